@@ -12,11 +12,17 @@
 //! assert_eq!(out.matrix.entry(0, 1).to_string(), "-sin(2*theta)");
 //! ```
 
+pub mod assume;
+pub mod construct;
 pub mod eval;
 pub mod expr;
+pub mod matrix;
+pub mod ops;
 pub mod poly;
 pub mod print;
 pub mod rational;
+pub mod simplify;
 
 pub use expr::{Expr, Func, Node, Symbol};
+pub use matrix::Matrix;
 pub use rational::Rat;

@@ -338,6 +338,11 @@ impl Ctx {
         true
     }
 
+    /// The base angles found in the input: (monomial, denominator), in a fixed order.
+    pub fn bases(&self) -> impl Iterator<Item = (&Mono, i64)> {
+        self.den.iter().map(|(m, d)| (m, *d))
+    }
+
     fn den_of(&self, m: &Mono, k: Rat) -> i64 {
         match self.den.get(m) {
             Some(d) if k.checked_mul(Rat::int(*d)).is_some_and(Rat::is_integer) => *d,
@@ -536,26 +541,66 @@ impl Ctx {
 
     /// The normal form of one node given its children's normal forms.
     pub fn nf_node(&self, node: &Node, kids: &[Poly]) -> Option<Poly> {
-        match node {
-            Node::Num(r) => Some(Poly::constant(*r)),
-            Node::Pi => Some(Poly::atom(Atom::Pi)),
-            Node::Sym(s) => self.reduce(Poly::atom(Atom::Sym(s.clone()))),
-            Node::Add(_) => {
+        self.nf_op(&Op::of(node), kids)
+    }
+
+    /// The normal form of an operator applied to normal-form operands.
+    pub fn nf_op(&self, op: &Op, kids: &[Poly]) -> Option<Poly> {
+        match op {
+            Op::Num(r) => Some(Poly::constant(*r)),
+            Op::Pi => Some(Poly::atom(Atom::Pi)),
+            Op::Sym(s) => self.reduce(Poly::atom(Atom::Sym(s.clone()))),
+            Op::Add => {
                 let mut acc = Poly::zero();
                 for k in kids {
                     acc = acc.add(k)?;
                 }
                 Some(acc)
             }
-            Node::Mul(_) => {
+            Op::Mul => {
                 let mut acc = Poly::constant(Rat::ONE);
                 for k in kids {
                     acc = self.mul(&acc, k)?;
                 }
                 Some(acc)
             }
-            Node::Pow(_, k) => self.pow(&kids[0], *k),
-            Node::Call(f, _) => self.call(*f, kids),
+            Op::Pow(k) => self.pow(&kids[0], *k),
+            Op::Call(f) => self.call(*f, kids),
+        }
+    }
+}
+
+/// An operator without its operands: what the normal form of a node depends on besides its
+/// children (shared by expressions and e-graph nodes).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Op {
+    /// A constant.
+    Num(Rat),
+    /// π.
+    Pi,
+    /// A symbol.
+    Sym(Symbol),
+    /// A sum.
+    Add,
+    /// A product.
+    Mul,
+    /// An integer power.
+    Pow(i32),
+    /// A call.
+    Call(Func),
+}
+
+impl Op {
+    /// The operator of an expression node.
+    pub fn of(node: &Node) -> Op {
+        match node {
+            Node::Num(r) => Op::Num(*r),
+            Node::Pi => Op::Pi,
+            Node::Sym(s) => Op::Sym(s.clone()),
+            Node::Add(_) => Op::Add,
+            Node::Mul(_) => Op::Mul,
+            Node::Pow(_, k) => Op::Pow(*k),
+            Node::Call(f, _) => Op::Call(*f),
         }
     }
 }

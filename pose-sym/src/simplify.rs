@@ -1,0 +1,777 @@
+//! The simplifier: an egg e-graph whose class analysis is the polynomial normal form.
+//!
+//! Following design.md §2, no associativity, commutativity, distribution or Pythagoras rewrite
+//! is needed. Instead:
+//!
+//! 1. every e-class carries the normal form of its terms ([`crate::poly`]); `modify` unions any
+//!    two classes with the same normal form, links classes whose forms are constant multiples,
+//!    and folds constant classes to a number — so polynomial identities in independent angles
+//!    are *decided*;
+//! 2. compact candidates (`sin`/`cos` of integer multiples and of sums and differences of the
+//!    input's angles, and a form collected over the non-trigonometric factors) are seeded only
+//!    where their normal form matches a class, which keeps the e-graph to a few hundred nodes;
+//! 3. rules for what polynomials cannot say — `atan2`, `asin`, `acos`, `sqrt`, `abs`, `sign`,
+//!    `min`, `max`, comparisons and `select` — fire only when [`Assumptions::bound`] proves the
+//!    sign or range they need;
+//! 4. extraction is canonical: cost = (operation count, tree size), ties broken by the
+//!    name-based order of [`crate::expr::cmp_expr`], never by e-class ids. The loop stops on
+//!    node and round limits, not wall-clock time, so the output is byte-identical on every run.
+
+use crate::assume::{Assumptions, Interval};
+use crate::expr::{cmp_expr, Expr, Func, Node};
+use crate::ops;
+use crate::poly::{poly_expr, Atom, Ctx, Mono, Op, Poly};
+use crate::rational::Rat;
+use egg::{Analysis, DidMerge, EGraph, Id, Language};
+use std::cmp::Ordering;
+use std::collections::{HashMap, HashSet};
+use std::f64::consts::PI;
+use std::time::{Duration, Instant};
+
+/// An e-graph node: an [`Op`] over child e-classes.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ENode {
+    /// A constant.
+    Num(Rat),
+    /// π.
+    Pi,
+    /// A symbol.
+    Sym(crate::expr::Symbol),
+    /// A sum of the children.
+    Add(Vec<Id>),
+    /// A product of the children.
+    Mul(Vec<Id>),
+    /// An integer power of the one child.
+    Pow([Id; 1], i32),
+    /// A call.
+    Call(Func, Vec<Id>),
+}
+
+impl ENode {
+    fn op(&self) -> Op {
+        match self {
+            ENode::Num(r) => Op::Num(*r),
+            ENode::Pi => Op::Pi,
+            ENode::Sym(s) => Op::Sym(s.clone()),
+            ENode::Add(_) => Op::Add,
+            ENode::Mul(_) => Op::Mul,
+            ENode::Pow(_, k) => Op::Pow(*k),
+            ENode::Call(f, _) => Op::Call(*f),
+        }
+    }
+}
+
+impl Language for ENode {
+    type Discriminant = Op;
+
+    fn discriminant(&self) -> Op {
+        self.op()
+    }
+
+    fn matches(&self, other: &Self) -> bool {
+        self.op() == other.op() && self.children().len() == other.children().len()
+    }
+
+    fn children(&self) -> &[Id] {
+        match self {
+            ENode::Num(_) | ENode::Pi | ENode::Sym(_) => &[],
+            ENode::Add(v) | ENode::Mul(v) | ENode::Call(_, v) => v,
+            ENode::Pow(v, _) => v,
+        }
+    }
+
+    fn children_mut(&mut self) -> &mut [Id] {
+        match self {
+            ENode::Num(_) | ENode::Pi | ENode::Sym(_) => &mut [],
+            ENode::Add(v) | ENode::Mul(v) | ENode::Call(_, v) => v,
+            ENode::Pow(v, _) => v,
+        }
+    }
+}
+
+/// The data of an e-class: the normal form of its terms (`None` if too large to compute).
+#[derive(Debug, Clone)]
+pub struct ClassData {
+    /// The normal form.
+    pub nf: Option<Poly>,
+}
+
+/// The normal-form analysis, with the index that makes equal forms one class.
+#[derive(Debug, Default)]
+pub struct NfAnalysis {
+    ctx: Ctx,
+    index: HashMap<Poly, (Id, Rat)>,
+    candidates: HashMap<Poly, (Expr, Rat)>,
+    seeded: HashSet<Poly>,
+}
+
+fn opaque_atoms(p: &Poly) -> usize {
+    p.atoms()
+        .iter()
+        .filter(|a| matches!(***a, Atom::Fun(..) | Atom::Recip(_)))
+        .count()
+}
+
+/// Which of two equal normal forms a merged class keeps: the one with fewer opaque atoms,
+/// then fewer terms, then the smaller in the structural order.
+fn better_nf(a: &Poly, b: &Poly) -> bool {
+    (opaque_atoms(a), a.len(), a) < (opaque_atoms(b), b.len(), b)
+}
+
+impl Analysis<ENode> for NfAnalysis {
+    type Data = ClassData;
+
+    fn make(egraph: &mut EGraph<ENode, Self>, enode: &ENode, _id: Id) -> ClassData {
+        let kids: Option<Vec<Poly>> = enode
+            .children()
+            .iter()
+            .map(|c| egraph[*c].data.nf.clone())
+            .collect();
+        let nf = kids.and_then(|k| egraph.analysis.ctx.nf_op(&enode.op(), &k));
+        ClassData { nf }
+    }
+
+    fn merge(&mut self, to: &mut ClassData, from: ClassData) -> DidMerge {
+        match (&to.nf, from.nf) {
+            (None, None) => DidMerge(false, false),
+            (None, Some(f)) => {
+                to.nf = Some(f);
+                DidMerge(true, false)
+            }
+            (Some(_), None) => DidMerge(false, true),
+            (Some(t), Some(f)) => {
+                if *t == f {
+                    DidMerge(false, false)
+                } else if better_nf(&f, t) {
+                    to.nf = Some(f);
+                    DidMerge(true, true)
+                } else {
+                    DidMerge(false, true)
+                }
+            }
+        }
+    }
+
+    fn modify(egraph: &mut EGraph<ENode, Self>, id: Id) {
+        let Some(nf) = egraph[id].data.nf.clone() else {
+            return;
+        };
+        if let Some(c) = nf.as_const() {
+            let n = egraph.add(ENode::Num(c));
+            egraph.union(id, n);
+            return;
+        }
+        let Some((prim, lc)) = nf.primitive() else {
+            return;
+        };
+        match egraph.analysis.index.get(&prim).copied() {
+            Some((other, lc2)) => {
+                if egraph.find(other) != egraph.find(id) {
+                    if let Some(ratio) = lc.checked_div(lc2) {
+                        link(egraph, id, other, ratio);
+                    }
+                }
+            }
+            None => {
+                egraph.analysis.index.insert(prim.clone(), (id, lc));
+            }
+        }
+        if egraph.analysis.candidates.contains_key(&prim) && egraph.analysis.seeded.insert(prim.clone()) {
+            let (cand, _) = egraph.analysis.candidates[&prim].clone();
+            // The candidate's own class finds `prim` in the index and is linked to this one.
+            add_expr(egraph, &cand, &mut HashMap::new());
+        }
+    }
+}
+
+/// Records `a = ratio · b` (and `b = a / ratio`, so either side can be extracted through
+/// the other).
+fn link(egraph: &mut EGraph<ENode, NfAnalysis>, a: Id, b: Id, ratio: Rat) {
+    if ratio.is_one() {
+        egraph.union(a, b);
+        return;
+    }
+    let Some(inv) = Rat::ONE.checked_div(ratio) else {
+        return;
+    };
+    let k = egraph.add(ENode::Num(ratio));
+    let m = egraph.add(ENode::Mul(vec![k, b]));
+    egraph.union(a, m);
+    let k = egraph.add(ENode::Num(inv));
+    let m = egraph.add(ENode::Mul(vec![k, a]));
+    egraph.union(b, m);
+}
+
+fn add_expr(egraph: &mut EGraph<ENode, NfAnalysis>, e: &Expr, memo: &mut HashMap<Expr, Id>) -> Id {
+    if let Some(id) = memo.get(e) {
+        return *id;
+    }
+    let kids: Vec<Id> = e
+        .children()
+        .iter()
+        .map(|c| add_expr(egraph, c, memo))
+        .collect();
+    let node = match e.node() {
+        Node::Num(r) => ENode::Num(*r),
+        Node::Pi => ENode::Pi,
+        Node::Sym(s) => ENode::Sym(s.clone()),
+        Node::Add(_) => ENode::Add(kids),
+        Node::Mul(_) => ENode::Mul(kids),
+        Node::Pow(_, k) => ENode::Pow([kids[0]], *k),
+        Node::Call(f, _) => ENode::Call(*f, kids),
+    };
+    let id = egraph.add(node);
+    memo.insert(e.clone(), id);
+    id
+}
+
+/// Why the simplifier stopped before it ran out of things to try.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Limit {
+    /// The e-graph reached this many nodes.
+    Nodes(usize),
+    /// This many rounds of rules ran without the e-graph settling.
+    Rounds(usize),
+    /// The failure guard on wall-clock time fired (a bug or a pathological input; reported,
+    /// never used to decide normal output).
+    Time(Duration),
+}
+
+impl std::fmt::Display for Limit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Limit::Nodes(n) => write!(f, "node limit of {n} e-nodes reached"),
+            Limit::Rounds(n) => write!(f, "round limit of {n} rounds reached"),
+            Limit::Time(d) => write!(f, "time guard of {:.1} s fired", d.as_secs_f64()),
+        }
+    }
+}
+
+/// What a simplification did.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Report {
+    /// Operations in the input (design.md §3 counting).
+    pub ops_before: usize,
+    /// Operations in the output.
+    pub ops_after: usize,
+    /// E-nodes in the final e-graph.
+    pub egraph_nodes: usize,
+    /// E-classes in the final e-graph.
+    pub egraph_classes: usize,
+    /// Rounds of rules run.
+    pub rounds: usize,
+    /// Set when a limit stopped the search; the output is then the best form found.
+    pub limit: Option<Limit>,
+    /// Set when a normal form was abandoned for size (the output is still correct).
+    pub gave_up_normal_form: bool,
+}
+
+impl Report {
+    /// Whether a limit was hit.
+    pub fn limit_hit(&self) -> bool {
+        self.limit.is_some()
+    }
+}
+
+/// The result of simplifying a list of expressions.
+#[derive(Clone, Debug)]
+pub struct Simplified {
+    /// The simplified expressions, in input order.
+    pub exprs: Vec<Expr>,
+    /// What happened.
+    pub report: Report,
+}
+
+/// The result of simplifying a matrix.
+#[derive(Clone, Debug)]
+pub struct SimplifiedMatrix {
+    /// The simplified matrix.
+    pub matrix: crate::matrix::Matrix,
+    /// What happened.
+    pub report: Report,
+}
+
+/// A configured simplifier.
+///
+/// ```
+/// use pose_sym::{simplify::Simplifier, Expr};
+/// let (a, b) = (Expr::sym("a"), Expr::sym("b"));
+/// let e = a.cos() * b.cos() - a.sin() * b.sin();
+/// assert_eq!(Simplifier::new().simplify(&e).to_string(), "cos(a + b)");
+/// ```
+#[derive(Clone, Debug)]
+pub struct Simplifier {
+    /// What is assumed about the symbols.
+    pub assumptions: Assumptions,
+    /// Stop once the e-graph has this many nodes.
+    pub node_limit: usize,
+    /// Stop after this many rounds of rules.
+    pub round_limit: usize,
+    /// A failure guard on wall-clock time; reported if it fires.
+    pub time_guard: Duration,
+}
+
+impl Default for Simplifier {
+    fn default() -> Self {
+        Simplifier::new()
+    }
+}
+
+struct AngleCand {
+    angle: Expr,
+    sin: Poly,
+    cos: Poly,
+    range: Interval,
+}
+
+impl Simplifier {
+    /// A simplifier with no assumptions and the default limits.
+    pub fn new() -> Simplifier {
+        Simplifier {
+            assumptions: Assumptions::new(),
+            node_limit: 20_000,
+            round_limit: 12,
+            time_guard: Duration::from_secs(30),
+        }
+    }
+
+    /// A simplifier with these assumptions.
+    pub fn with_assumptions(assumptions: Assumptions) -> Simplifier {
+        Simplifier {
+            assumptions,
+            ..Simplifier::new()
+        }
+    }
+
+    /// Simplifies one expression.
+    pub fn simplify(&self, e: &Expr) -> Expr {
+        self.simplify_all(std::slice::from_ref(e))
+            .exprs
+            .pop()
+            .unwrap_or_else(|| e.clone())
+    }
+
+    /// Simplifies every entry of a matrix in one e-graph.
+    pub fn simplify_matrix(&self, m: &crate::matrix::Matrix) -> SimplifiedMatrix {
+        let s = self.simplify_all(m.entries());
+        SimplifiedMatrix {
+            matrix: m.with_entries(s.exprs),
+            report: s.report,
+        }
+    }
+
+    /// Simplifies several expressions together (they share one e-graph and its discoveries).
+    pub fn simplify_all(&self, es: &[Expr]) -> Simplified {
+        let start = Instant::now();
+        let mut ctx = Ctx::for_exprs(es.iter());
+        for (l, r) in self.assumptions.relations() {
+            ctx.add_relation(l, r);
+        }
+        let angles = self.candidate_angles(&ctx);
+        let mut analysis = NfAnalysis {
+            ctx,
+            ..NfAnalysis::default()
+        };
+        for a in &angles {
+            for (f, p) in [(a.angle.sin(), &a.sin), (a.angle.cos(), &a.cos)] {
+                if let Some((prim, lc)) = p.primitive() {
+                    if p.as_const().is_none() {
+                        analysis.candidates.entry(prim).or_insert((f, lc));
+                    }
+                }
+            }
+        }
+        let mut egraph = EGraph::new(analysis);
+        let mut memo = HashMap::new();
+        let roots: Vec<Id> = es.iter().map(|e| add_expr(&mut egraph, e, &mut memo)).collect();
+        egraph.rebuild();
+
+        let mut report = Report {
+            ops_before: es.iter().map(|e| ops::count(e).total()).sum(),
+            ..Report::default()
+        };
+        let mut collected: HashSet<Poly> = HashSet::new();
+        loop {
+            if report.rounds >= self.round_limit {
+                report.limit = Some(Limit::Rounds(self.round_limit));
+                break;
+            }
+            if egraph.total_number_of_nodes() > self.node_limit {
+                report.limit = Some(Limit::Nodes(self.node_limit));
+                break;
+            }
+            if start.elapsed() > self.time_guard {
+                report.limit = Some(Limit::Time(self.time_guard));
+                break;
+            }
+            report.rounds += 1;
+            let before = (egraph.total_number_of_nodes(), egraph.number_of_classes());
+            let mut found: Vec<(Id, Expr)> = Vec::new();
+            for class in egraph.classes() {
+                for node in &class.nodes {
+                    if let ENode::Call(f, args) = node {
+                        if let Some(e) = self.rule(&egraph, *f, args, &angles) {
+                            found.push((class.id, e));
+                        }
+                    }
+                }
+                if let Some(nf) = &class.data.nf {
+                    if !collected.contains(nf) {
+                        if let Some(e) = collect_form(nf) {
+                            found.push((class.id, e));
+                        }
+                    }
+                }
+            }
+            for class in egraph.classes() {
+                if let Some(nf) = &class.data.nf {
+                    collected.insert(nf.clone());
+                }
+            }
+            for (id, e) in found {
+                let nid = add_expr(&mut egraph, &e, &mut memo);
+                egraph.union(id, nid);
+            }
+            egraph.rebuild();
+            let after = (egraph.total_number_of_nodes(), egraph.number_of_classes());
+            if after == before {
+                break;
+            }
+        }
+        report.gave_up_normal_form = egraph.analysis.ctx.gave_up.get();
+        let best = extract(&egraph);
+        let exprs: Vec<Expr> = roots
+            .iter()
+            .zip(es)
+            .map(|(r, e)| {
+                best.get(&egraph.find(*r))
+                    .map(|(_, x)| x.clone())
+                    .unwrap_or_else(|| e.clone())
+            })
+            .collect();
+        report.ops_after = exprs.iter().map(|e| ops::count(e).total()).sum();
+        report.egraph_nodes = egraph.total_number_of_nodes();
+        report.egraph_classes = egraph.number_of_classes();
+        Simplified { exprs, report }
+    }
+
+    /// Integer multiples, sums and differences of the base angles of the input.
+    fn candidate_angles(&self, ctx: &Ctx) -> Vec<AngleCand> {
+        let pi_mono = Mono(vec![(std::sync::Arc::new(Atom::Pi), 1)]);
+        let bases: Vec<Expr> = ctx
+            .bases()
+            .filter(|(m, _)| **m != pi_mono && !m.is_one())
+            .map(|(m, d)| crate::poly::angle_expr(&crate::poly::Angle { base: m.clone(), den: d }))
+            .collect();
+        let mut list: Vec<Expr> = Vec::new();
+        let n = bases.len();
+        for (i, a) in bases.iter().enumerate() {
+            for k in 1..=3 {
+                list.push(Expr::int(k) * a);
+            }
+            for b in &bases[i + 1..] {
+                for (p, q) in [(1, 1), (1, -1), (2, 1), (2, -1), (1, 2), (1, -2)] {
+                    list.push(Expr::int(p) * a + Expr::int(q) * b);
+                }
+            }
+            if n <= 6 {
+                for (j, b) in bases.iter().enumerate().skip(i + 1) {
+                    for c in &bases[j + 1..] {
+                        for (q, r) in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
+                            list.push(a + Expr::int(q) * b + Expr::int(r) * c);
+                        }
+                    }
+                }
+            }
+        }
+        list.sort_by(cmp_expr);
+        list.dedup();
+        list.into_iter()
+            .filter_map(|angle| {
+                let p = ctx.nf(&angle)?;
+                let (sin, cos) = ctx.trig(&p)?;
+                let range = self.assumptions.bound(&angle);
+                Some(AngleCand {
+                    angle,
+                    sin,
+                    cos,
+                    range,
+                })
+            })
+            .collect()
+    }
+
+    fn bound_nf(&self, p: &Poly) -> Interval {
+        self.assumptions.bound(&poly_expr(p))
+    }
+
+    /// One rule for a call node whose meaning the normal form cannot express.
+    fn rule(
+        &self,
+        egraph: &EGraph<ENode, NfAnalysis>,
+        f: Func,
+        args: &[Id],
+        angles: &[AngleCand],
+    ) -> Option<Expr> {
+        let nf = |i: usize| egraph[args[i]].data.nf.clone();
+        let ctx = &egraph.analysis.ctx;
+        let half_pi = || Expr::pi() / Expr::int(2);
+        match f {
+            Func::Atan2 => {
+                let (y, x) = (nf(0)?, nf(1)?);
+                let (by, bx) = (self.bound_nf(&y), self.bound_nf(&x));
+                if x.is_zero() {
+                    return if by.is_positive() {
+                        Some(half_pi())
+                    } else if by.is_negative() {
+                        Some(-half_pi())
+                    } else {
+                        None
+                    };
+                }
+                if y.is_zero() {
+                    return if bx.is_positive() {
+                        Some(Expr::zero())
+                    } else if bx.is_negative() {
+                        Some(Expr::pi())
+                    } else {
+                        None
+                    };
+                }
+                let full = Interval::new(-PI, true, PI, false);
+                for a in angles {
+                    // y = k sin L and x = k cos L exactly when y cos L = x sin L; then
+                    // k = y sin L + x cos L.
+                    if ctx.mul(&y, &a.cos)? != ctx.mul(&x, &a.sin)? {
+                        continue;
+                    }
+                    let k = ctx.mul(&y, &a.sin)?.add(&ctx.mul(&x, &a.cos)?)?;
+                    let bk = self.bound_nf(&k);
+                    if bk.is_positive() && a.range.within(&full) {
+                        return Some(a.angle.clone());
+                    }
+                    if bk.is_negative() {
+                        if a.range.within(&Interval::new(-PI, true, 0.0, false)) {
+                            return Some(&a.angle + Expr::pi());
+                        }
+                        if a.range.within(&Interval::new(0.0, true, PI, false)) {
+                            return Some(&a.angle - Expr::pi());
+                        }
+                    }
+                }
+                None
+            }
+            Func::Asin | Func::Acos => {
+                let y = nf(0)?;
+                let (target, sign_ok) = if f == Func::Asin {
+                    (Interval::closed(-PI / 2.0, PI / 2.0), true)
+                } else {
+                    (Interval::closed(0.0, PI), false)
+                };
+                for a in angles {
+                    let v = if f == Func::Asin { &a.sin } else { &a.cos };
+                    if *v == y && a.range.within(&target) {
+                        return Some(a.angle.clone());
+                    }
+                    if sign_ok && v.scale(Rat::MINUS_ONE)? == y && a.range.within(&target) {
+                        return Some(-&a.angle);
+                    }
+                }
+                None
+            }
+            Func::Sqrt => {
+                let p = nf(0)?;
+                self.square_root(ctx, &p)
+            }
+            Func::Abs | Func::Sign => {
+                let b = self.bound_nf(&nf(0)?);
+                let child = poly_expr(&nf(0)?);
+                match f {
+                    Func::Abs if b.is_nonneg() => Some(child),
+                    Func::Abs if b.is_nonpos() => Some(-child),
+                    Func::Sign if b.is_positive() => Some(Expr::one()),
+                    Func::Sign if b.is_negative() => Some(Expr::int(-1)),
+                    _ => None,
+                }
+            }
+            Func::Min | Func::Max => {
+                let d = self.bound_nf(&nf(0)?.sub(&nf(1)?)?);
+                let (a, b) = (poly_expr(&nf(0)?), poly_expr(&nf(1)?));
+                let first_smaller = if d.is_nonpos() {
+                    true
+                } else if d.is_nonneg() {
+                    false
+                } else {
+                    return None;
+                };
+                Some(if (f == Func::Min) == first_smaller { a } else { b })
+            }
+            Func::Lt | Func::Le | Func::Gt | Func::Ge | Func::Eq | Func::Ne => {
+                let diff = nf(0)?.sub(&nf(1)?)?;
+                let d = self.bound_nf(&diff);
+                let (neg, zero, pos) = (d.is_negative(), diff.is_zero(), d.is_positive());
+                let t = match f {
+                    Func::Lt if neg || zero || d.is_nonneg() => neg,
+                    Func::Le if neg || zero || pos || d.is_nonpos() => !pos,
+                    Func::Gt if pos || zero || d.is_nonpos() => pos,
+                    Func::Ge if neg || zero || pos || d.is_nonneg() => !neg,
+                    Func::Eq if zero || neg || pos => zero,
+                    Func::Ne if zero || neg || pos => !zero,
+                    _ => return None,
+                };
+                Some(Expr::int(t as i64))
+            }
+            Func::Select => {
+                let c = nf(0)?.as_const()?;
+                let pick = if c.is_zero() { nf(2)? } else { nf(1)? };
+                Some(poly_expr(&pick))
+            }
+            Func::Sin | Func::Cos | Func::Tan => None,
+        }
+    }
+
+    /// `sqrt(p)` as `sqrt(λ)·|q|` when `p = λ q²` for a product `q` of the atoms of `p`
+    /// (with `sin`/`cos` of each angle as alternatives).
+    fn square_root(&self, ctx: &Ctx, p: &Poly) -> Option<Expr> {
+        let (prim, lc) = p.primitive()?;
+        let mut choices: Vec<Vec<(Expr, Poly)>> = Vec::new();
+        let mut angles_done: HashSet<crate::poly::Angle> = HashSet::new();
+        for a in p.atoms() {
+            match &*a {
+                Atom::Sin(ang) | Atom::Cos(ang) => {
+                    if angles_done.insert(ang.clone()) {
+                        let s = Poly::atom(Atom::Sin(ang.clone()));
+                        let c = Poly::atom(Atom::Cos(ang.clone()));
+                        choices.push(vec![
+                            (Expr::one(), Poly::constant(Rat::ONE)),
+                            (crate::poly::atom_expr(&Atom::Sin(ang.clone())), s),
+                            (crate::poly::atom_expr(&Atom::Cos(ang.clone())), c),
+                        ]);
+                    }
+                }
+                other => {
+                    let maxe = p
+                        .0
+                        .keys()
+                        .flat_map(|m| m.0.iter().filter(|(b, _)| **b == *other).map(|(_, e)| *e))
+                        .max()
+                        .unwrap_or(0);
+                    let mut v = vec![(Expr::one(), Poly::constant(Rat::ONE))];
+                    let at = Poly::atom(other.clone());
+                    for e in 1..=(maxe / 2).min(3) {
+                        v.push((crate::poly::atom_expr(other).powi(e), ctx.pow(&at, e)?));
+                    }
+                    choices.push(v);
+                }
+            }
+        }
+        let total: usize = choices.iter().map(Vec::len).product();
+        if total > 729 {
+            return None;
+        }
+        for idx in 0..total {
+            let mut rest = idx;
+            let mut q_expr = Expr::one();
+            let mut q = Poly::constant(Rat::ONE);
+            for ch in &choices {
+                let (e, pq) = &ch[rest % ch.len()];
+                rest /= ch.len();
+                q_expr = q_expr * e;
+                q = ctx.mul(&q, pq)?;
+            }
+            let q2 = ctx.mul(&q, &q)?;
+            let Some((prim2, lc2)) = q2.primitive() else {
+                continue;
+            };
+            if prim2 != prim {
+                continue;
+            }
+            let lambda = lc.checked_div(lc2)?;
+            if lambda.is_negative() {
+                return None;
+            }
+            return Some(match lambda.sqrt_exact() {
+                Some(r) => Expr::num(r) * q_expr.abs(),
+                None => Expr::num(lambda).sqrt() * q_expr.abs(),
+            });
+        }
+        None
+    }
+}
+
+/// The polynomial collected over its non-trigonometric factors, e.g.
+/// `x·cos a·cos b − x·sin a·sin b + y` → `x·(cos a cos b − sin a sin b) + y`, whose
+/// trigonometric coefficients are then matched against the candidates.
+fn collect_form(p: &Poly) -> Option<Expr> {
+    let is_trig = |a: &Atom| matches!(a, Atom::Sin(_) | Atom::Cos(_));
+    let mut groups: std::collections::BTreeMap<Mono, Poly> = std::collections::BTreeMap::new();
+    for (m, c) in &p.0 {
+        let (t, o): (Vec<_>, Vec<_>) = m.0.iter().cloned().partition(|(a, _)| is_trig(a));
+        let g = groups.entry(Mono(o)).or_default();
+        *g = g.add(&Poly(std::collections::BTreeMap::from([(Mono(t), *c)])))?;
+    }
+    if groups.len() == p.len() || groups.len() == 1 && groups.keys().next().is_some_and(Mono::is_one) {
+        return None;
+    }
+    Some(Expr::add(
+        groups
+            .iter()
+            .map(|(m, coef)| {
+                poly_expr(&Poly(std::collections::BTreeMap::from([(m.clone(), Rat::ONE)])))
+                    * poly_expr(coef)
+            })
+            .collect(),
+    ))
+}
+
+type Cost = (usize, usize);
+
+fn better(c: Cost, e: &Expr, old: &(Cost, Expr)) -> bool {
+    match c.cmp(&old.0) {
+        Ordering::Less => true,
+        Ordering::Greater => false,
+        Ordering::Equal => cmp_expr(e, &old.1) == Ordering::Less,
+    }
+}
+
+/// Canonical extraction: every class's cheapest term by (op count, size), ties broken by the
+/// name-based expression order. Terms are rebuilt through the canonicalising constructors, so
+/// the result does not depend on the order in which nodes entered the e-graph.
+fn extract(egraph: &EGraph<ENode, NfAnalysis>) -> HashMap<Id, (Cost, Expr)> {
+    let mut best: HashMap<Id, (Cost, Expr)> = HashMap::new();
+    for _ in 0..64 {
+        let mut changed = false;
+        for class in egraph.classes() {
+            for node in &class.nodes {
+                let kids: Option<Vec<Expr>> = node
+                    .children()
+                    .iter()
+                    .map(|c| best.get(&egraph.find(*c)).map(|(_, e)| e.clone()))
+                    .collect();
+                let Some(kids) = kids else { continue };
+                let e = match node {
+                    ENode::Num(r) => Expr::num(*r),
+                    ENode::Pi => Expr::pi(),
+                    ENode::Sym(s) => Expr::symbol(s),
+                    ENode::Add(_) => Expr::add(kids),
+                    ENode::Mul(_) => Expr::mul(kids),
+                    ENode::Pow(_, k) => kids[0].powi(*k),
+                    ENode::Call(f, _) => Expr::call(*f, kids),
+                };
+                let c = (ops::count(&e).total(), e.tree_size());
+                let upd = match best.get(&class.id) {
+                    None => true,
+                    Some(old) => better(c, &e, old),
+                };
+                if upd {
+                    best.insert(class.id, (c, e));
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    best
+}
