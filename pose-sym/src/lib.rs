@@ -14,12 +14,14 @@
 
 pub mod assume;
 pub mod construct;
+pub mod derive;
 pub mod eval;
 pub mod expr;
 pub mod matrix;
 pub mod ops;
 pub mod poly;
 pub mod print;
+pub mod quat;
 pub mod rational;
 pub mod simplify;
 
