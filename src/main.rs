@@ -1,1 +1,47 @@
-fn main() {}
+//! The `pose` command: the chapter's MATLAB sessions, symbolically and (later) numerically.
+
+mod simplify_cmd;
+
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+usage: pose <command> [options]
+
+commands:
+  simplify [--json] [--assume A]... 'SCRIPT'
+        evaluate SCRIPT symbolically and print its last value simplified.
+        SCRIPT is the chapter's language: statements separated by ';' or newlines,
+        e.g. 'R = rot2(theta); R*R'. Every unknown name is a real symbol.
+        --assume takes 'x in (lo, hi)' (either end may be [ ] for closed),
+        'x > 0', or a side relation 's^2 + x^2 + y^2 + z^2 = 1'.
+  derive [SEQ]...
+        derive and prove the angle-extraction formulas of three-angle sequences
+        (all twelve when none is named), e.g. 'pose derive ZYX ZYZ'.
+  help  print this text.
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let Some(cmd) = args.first() else {
+        eprint!("{USAGE}");
+        return ExitCode::from(2);
+    };
+    let rest = &args[1..];
+    match cmd.as_str() {
+        "simplify" => simplify_cmd::simplify(rest),
+        "derive" => simplify_cmd::derive(rest),
+        "help" | "--help" | "-h" => {
+            print!("{USAGE}");
+            ExitCode::SUCCESS
+        }
+        "--version" | "-V" => {
+            println!("pose {}", env!("CARGO_PKG_VERSION"));
+            ExitCode::SUCCESS
+        }
+        other => {
+            eprintln!("Error: unknown command '{other}'\n");
+            eprint!("{USAGE}");
+            ExitCode::from(2)
+        }
+    }
+}

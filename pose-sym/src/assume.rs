@@ -282,6 +282,28 @@ impl Assumptions {
         true
     }
 
+    /// Declares `name > lo` (or `>=` when `open` is false). False if `lo` is not a constant.
+    pub fn assume_lower(&mut self, name: &str, lo: &Expr, open: bool) -> bool {
+        match crate::eval::eval(lo, &BTreeMap::new()) {
+            Ok(v) => {
+                self.intersect(name, Interval::new(snap(v).unwrap_or(v), open, f64::INFINITY, true));
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
+    /// Declares `name < hi` (or `<=` when `open` is false). False if `hi` is not a constant.
+    pub fn assume_upper(&mut self, name: &str, hi: &Expr, open: bool) -> bool {
+        match crate::eval::eval(hi, &BTreeMap::new()) {
+            Ok(v) => {
+                self.intersect(name, Interval::new(f64::NEG_INFINITY, true, snap(v).unwrap_or(v), open));
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
     fn intersect(&mut self, name: &str, i: Interval) {
         let e = self
             .intervals

@@ -185,7 +185,7 @@ pub enum Node {
 /// let y = Expr::sym("y");
 /// // Term order and association do not matter: the same expression is built.
 /// assert_eq!((&x + &y) + &x, &y + (&x * Expr::int(2)));
-/// assert_eq!(format!("{}", (&x + &y) * (&x - &y)), "(x + y)*(x - y)");
+/// assert_eq!(format!("{}", (&x + &y) * (&x - &y)), "(x - y)*(x + y)");
 /// ```
 #[derive(Clone)]
 pub struct Expr(Arc<Node>);
@@ -417,7 +417,10 @@ impl Expr {
                 v.extend(fs.iter().cloned());
                 intern(Node::Mul(v))
             }
-            Node::Num(r) => Expr::num(r.checked_mul(c).expect("scaled constant")),
+            Node::Num(r) => match r.checked_mul(c) {
+                Some(v) => Expr::num(v),
+                None => intern(Node::Mul(vec![Expr::num(c), e])),
+            },
             _ => intern(Node::Mul(vec![Expr::num(c), e])),
         }
     }
@@ -474,6 +477,13 @@ impl Expr {
         }
         if coeff.is_one() && rest.len() == 1 {
             return rest.pop().expect("one factor");
+        }
+        // A number times a sum distributes, as in SymPy: 2*(x + y) is 2*x + 2*y.
+        if let [only] = rest.as_slice() {
+            if let Node::Add(ts) = only.node() {
+                let c = Expr::num(coeff);
+                return Expr::add(ts.iter().map(|t| Expr::mul(vec![c.clone(), t.clone()])).collect());
+            }
         }
         if !coeff.is_one() {
             rest.insert(0, Expr::num(coeff));

@@ -16,6 +16,7 @@ pub mod assume;
 pub mod construct;
 pub mod derive;
 pub mod eval;
+pub mod lang;
 pub mod expr;
 pub mod matrix;
 pub mod ops;
@@ -23,6 +24,7 @@ pub mod poly;
 pub mod print;
 pub mod quat;
 pub mod rational;
+pub mod script;
 pub mod simplify;
 
 pub use expr::{Expr, Func, Node, Symbol};

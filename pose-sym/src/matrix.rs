@@ -86,7 +86,7 @@ impl std::error::Error for MatrixError {}
 /// assert_eq!(r.inverse().unwrap(), r.transpose());
 /// assert_eq!(Matrix::identity(3).trace().unwrap(), Expr::int(3));
 /// ```
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Debug, Eq, Hash)]
 pub struct Matrix {
     rows: usize,
     cols: usize,
@@ -463,6 +463,13 @@ impl Matrix {
             data: d,
             kind,
         }
+    }
+}
+
+impl PartialEq for Matrix {
+    /// Equal shape and entries (what is known about the structure does not matter).
+    fn eq(&self, o: &Matrix) -> bool {
+        self.rows == o.rows && self.cols == o.cols && self.data == o.data
     }
 }
 

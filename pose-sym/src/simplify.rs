@@ -28,6 +28,9 @@ use std::collections::{HashMap, HashSet};
 use std::f64::consts::PI;
 use std::time::{Duration, Instant};
 
+/// Normal forms with at most this many terms are offered, expanded, as candidates.
+const MAX_EXPANDED_TERMS: usize = 16;
+
 /// An e-graph node: an [`Op`] over child e-classes.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum ENode {
@@ -417,6 +420,11 @@ impl Simplifier {
                 }
                 if let Some(nf) = &class.data.nf {
                     if !collected.contains(nf) {
+                        // The reduced normal form itself (with side relations applied it can
+                        // be the cheapest form) and its collection over non-trig factors.
+                        if nf.len() <= MAX_EXPANDED_TERMS {
+                            found.push((class.id, poly_expr(nf)));
+                        }
                         if let Some(e) = collect_form(nf) {
                             found.push((class.id, e));
                         }

@@ -1,0 +1,93 @@
+//! The syntax tree of a script.
+
+/// Where a construct starts: 1-based line and column.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Span {
+    /// Line.
+    pub line: usize,
+    /// Column.
+    pub col: usize,
+}
+
+/// An expression with its position.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ex {
+    /// What it is.
+    pub kind: ExKind,
+    /// Where it starts.
+    pub span: Span,
+}
+
+/// The kinds of expression.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExKind {
+    /// A number literal as written.
+    Num(String),
+    /// A string literal.
+    Str(String),
+    /// A name.
+    Ident(String),
+    /// A bare `:` inside an index (all of that dimension).
+    Colon,
+    /// `end` inside an index (the last element).
+    End,
+    /// A prefix operator: `-`, `+`, `~`.
+    Unary(&'static str, Box<Ex>),
+    /// A binary operator.
+    Binary(&'static str, Box<Ex>, Box<Ex>),
+    /// Transpose `'` (or `.'`).
+    Transpose(Box<Ex>),
+    /// `f(args)`: a call or an index, decided when evaluated.
+    Call(Box<Ex>, Vec<Ex>),
+    /// `obj.name`.
+    Field(Box<Ex>, String),
+    /// A matrix literal: rows of elements (each may itself be a matrix, concatenated).
+    Matrix(Vec<Vec<Ex>>),
+    /// `start:stop` or `start:step:stop`.
+    Range(Box<Ex>, Option<Box<Ex>>, Box<Ex>),
+    /// `@(params) body`.
+    Lambda(Vec<String>, Box<Ex>),
+}
+
+/// The target of an assignment.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Target {
+    /// `name = …`
+    Name(String, Span),
+    /// `name(i, j) = …`
+    Index(String, Vec<Ex>, Span),
+    /// `~` in a multiple assignment: the value is discarded.
+    Discard,
+}
+
+/// A statement.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stmt {
+    /// What it is.
+    pub kind: StmtKind,
+    /// Where it starts.
+    pub span: Span,
+    /// Whether its value is displayed (no trailing `;`).
+    pub print: bool,
+}
+
+/// The kinds of statement.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StmtKind {
+    /// An expression; its value becomes `ans` unless it is a bare name.
+    Expr(Ex),
+    /// `a = e`, `a(i) = e` or `[a, b] = e`.
+    Assign(Vec<Target>, Ex),
+    /// Command syntax: `syms a b`, `format long`, `hold on`.
+    Command(String, Vec<String>),
+    /// `for v = e … end`.
+    For(String, Ex, Vec<Stmt>),
+    /// `while c … end`.
+    While(Ex, Vec<Stmt>),
+    /// `if c … elseif c … else … end`: the (condition, body) arms and the else body.
+    If(Vec<(Ex, Vec<Stmt>)>, Vec<Stmt>),
+    /// `break`.
+    Break,
+    /// `continue`.
+    Continue,
+}
