@@ -21,7 +21,12 @@ fn one_line(v: &Value) -> String {
         Value::Matrix(_) => {
             let rows: Vec<String> = rows_of(v)
                 .iter()
-                .map(|r| r.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(", "))
+                .map(|r| {
+                    r.iter()
+                        .map(|e| e.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
                 .collect();
             format!("[{}]", rows.join("; "))
         }
@@ -44,7 +49,10 @@ fn latex_of(v: &Value) -> String {
                 .iter()
                 .map(|r| r.iter().map(print::latex).collect::<Vec<_>>().join(" & "))
                 .collect();
-            format!("\\begin{{pmatrix}} {} \\end{{pmatrix}}", rows.join(" \\\\ "))
+            format!(
+                "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+                rows.join(" \\\\ ")
+            )
         }
     }
 }
@@ -104,7 +112,9 @@ pub fn simplify(args: &[String]) -> ExitCode {
         }
     }
     let Some(script) = script else {
-        eprintln!("Error: pose simplify needs a script, e.g. pose simplify 'rot2(theta)*rot2(theta)'");
+        eprintln!(
+            "Error: pose simplify needs a script, e.g. pose simplify 'rot2(theta)*rot2(theta)'"
+        );
         return ExitCode::from(2);
     };
     let mut session = Session::new();

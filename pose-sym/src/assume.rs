@@ -130,10 +130,7 @@ impl Interval {
     }
 
     fn mul(&self, o: &Interval) -> Interval {
-        let ends = [
-            (self.lo, self.lo_open),
-            (self.hi, self.hi_open),
-        ];
+        let ends = [(self.lo, self.lo_open), (self.hi, self.hi_open)];
         let oends = [(o.lo, o.lo_open), (o.hi, o.hi_open)];
         let mut lo = (f64::INFINITY, true);
         let mut hi = (f64::NEG_INFINITY, true);
@@ -141,7 +138,8 @@ impl Interval {
             for (b, bo) in oends {
                 let v = if a == 0.0 || b == 0.0 { 0.0 } else { a * b };
                 // A product with an exact zero factor is attained exactly.
-                let open = (ao || bo) && !((a == 0.0 && !ao) || (b == 0.0 && !bo));
+                let exact_zero = (a == 0.0 && !ao) || (b == 0.0 && !bo);
+                let open = (ao || bo) && !exact_zero;
                 if v < lo.0 || (v == lo.0 && !open) {
                     lo = (v, open);
                 }
@@ -215,11 +213,15 @@ impl Interval {
         } else if b < a {
             ((b, self.hi_open), (a, self.lo_open))
         } else {
-            ((a, self.lo_open && self.hi_open), (a, self.lo_open && self.hi_open))
+            (
+                (a, self.lo_open && self.hi_open),
+                (a, self.lo_open && self.hi_open),
+            )
         };
         // Interior extremes: cos(x - shift) = 1 at x = shift + 2kπ, −1 at shift + (2k+1)π.
         let inside = |x: f64| {
-            (x > self.lo || (x == self.lo && !self.lo_open)) && (x < self.hi || (x == self.hi && !self.hi_open))
+            (x > self.lo || (x == self.lo && !self.lo_open))
+                && (x < self.hi || (x == self.hi && !self.hi_open))
         };
         let k0 = ((self.lo - shift) / PI).floor() as i64 - 1;
         for k in k0..k0 + 4 {
@@ -286,7 +288,10 @@ impl Assumptions {
     pub fn assume_lower(&mut self, name: &str, lo: &Expr, open: bool) -> bool {
         match crate::eval::eval(lo, &BTreeMap::new()) {
             Ok(v) => {
-                self.intersect(name, Interval::new(snap(v).unwrap_or(v), open, f64::INFINITY, true));
+                self.intersect(
+                    name,
+                    Interval::new(snap(v).unwrap_or(v), open, f64::INFINITY, true),
+                );
                 true
             }
             Err(_) => false,
@@ -297,7 +302,10 @@ impl Assumptions {
     pub fn assume_upper(&mut self, name: &str, hi: &Expr, open: bool) -> bool {
         match crate::eval::eval(hi, &BTreeMap::new()) {
             Ok(v) => {
-                self.intersect(name, Interval::new(f64::NEG_INFINITY, true, snap(v).unwrap_or(v), open));
+                self.intersect(
+                    name,
+                    Interval::new(f64::NEG_INFINITY, true, snap(v).unwrap_or(v), open),
+                );
                 true
             }
             Err(_) => false,
@@ -331,7 +339,10 @@ impl Assumptions {
 
     /// The interval assumed for a symbol.
     pub fn interval_of(&self, s: &Symbol) -> Interval {
-        self.intervals.get(s).copied().unwrap_or_else(Interval::real)
+        self.intervals
+            .get(s)
+            .copied()
+            .unwrap_or_else(Interval::real)
     }
 
     /// A guaranteed enclosure of the values of `e` under these assumptions.
@@ -373,7 +384,12 @@ impl Assumptions {
             Func::Cos => b(0).cos(),
             Func::Sqrt => {
                 let x = b(0);
-                Interval::new(down(x.lo.max(0.0).sqrt()), x.lo_open && x.lo > 0.0, up(x.hi.sqrt()), x.hi_open)
+                Interval::new(
+                    down(x.lo.max(0.0).sqrt()),
+                    x.lo_open && x.lo > 0.0,
+                    up(x.hi.sqrt()),
+                    x.hi_open,
+                )
             }
             Func::Abs => {
                 let x = b(0);

@@ -43,7 +43,17 @@ pub fn rot_axis(axis: Axis, t: &Expr) -> Matrix {
     let (o, z) = (Expr::one(), Expr::zero());
     let d = match axis {
         Axis::X => vec![o, z.clone(), z.clone(), z.clone(), c.clone(), -&s, z, s, c],
-        Axis::Y => vec![c.clone(), z.clone(), s.clone(), z.clone(), o, z.clone(), -s, z, c],
+        Axis::Y => vec![
+            c.clone(),
+            z.clone(),
+            s.clone(),
+            z.clone(),
+            o,
+            z.clone(),
+            -s,
+            z,
+            c,
+        ],
         Axis::Z => vec![c.clone(), -&s, z.clone(), s, c, z.clone(), z.clone(), z, o],
     };
     Matrix::new(3, 3, d).with_kind(Kind::Rotation)
@@ -62,7 +72,10 @@ pub fn trot2(t: &Expr) -> Matrix {
 
 /// `transl2(x, y)`: a pure 2D translation (Eq. 2.11).
 pub fn transl2(x: &Expr, y: &Expr) -> Matrix {
-    Matrix::homogeneous(&Matrix::identity(2), &Matrix::column(vec![x.clone(), y.clone()]))
+    Matrix::homogeneous(
+        &Matrix::identity(2),
+        &Matrix::column(vec![x.clone(), y.clone()]),
+    )
 }
 
 /// `rotx(θ)`.
@@ -198,7 +211,11 @@ impl FromStr for Sequence {
                 _ => None,
             })
             .collect::<Option<_>>()
-            .ok_or_else(|| ArgError(format!("'{s}' is not an axis sequence such as 'zyz' or 'zyx'")))?;
+            .ok_or_else(|| {
+                ArgError(format!(
+                    "'{s}' is not an axis sequence such as 'zyz' or 'zyx'"
+                ))
+            })?;
         if axes.len() != 3 || axes[0] == axes[1] || axes[1] == axes[2] {
             return Err(ArgError(format!(
                 "'{s}' is not one of the twelve sequences (three axes, no two consecutive equal)"
@@ -318,7 +335,9 @@ pub fn vex(s: &Matrix) -> Result<Vec<Expr>, ArgError> {
             (s.entry(0, 2) - s.entry(2, 0)) * &half,
             (s.entry(1, 0) - s.entry(0, 1)) * &half,
         ]),
-        (r, c) => Err(ArgError(format!("vex needs a 2x2 or 3x3 matrix, got {r}x{c}"))),
+        (r, c) => Err(ArgError(format!(
+            "vex needs a 2x2 or 3x3 matrix, got {r}x{c}"
+        ))),
     }
 }
 
@@ -344,7 +363,11 @@ pub fn vexa(s: &Matrix) -> Result<Vec<Expr>, ArgError> {
     let n = match s.shape() {
         (3, 3) => 2,
         (4, 4) => 3,
-        (r, c) => return Err(ArgError(format!("vexa needs a 3x3 or 4x4 matrix, got {r}x{c}"))),
+        (r, c) => {
+            return Err(ArgError(format!(
+                "vexa needs a 3x3 or 4x4 matrix, got {r}x{c}"
+            )))
+        }
     };
     let mut out: Vec<Expr> = (0..n).map(|i| s.entry(i, n).clone()).collect();
     out.extend(vex(&s.block(0, 0, n, n)?)?);
@@ -364,7 +387,9 @@ pub fn h2e(v: &[Expr]) -> Result<Vec<Expr>, ArgError> {
         .split_last()
         .ok_or_else(|| ArgError("h2e needs a non-empty vector".into()))?;
     if last.is_zero() {
-        return Err(ArgError("h2e: the last element is 0 (a point at infinity)".into()));
+        return Err(ArgError(
+            "h2e: the last element is 0 (a point at infinity)".into(),
+        ));
     }
     Ok(rest.iter().map(|x| x / last).collect())
 }
@@ -372,7 +397,10 @@ pub fn h2e(v: &[Expr]) -> Result<Vec<Expr>, ArgError> {
 /// `angvec2r(θ, v)`: Rodrigues' rotation formula, Eq. 2.18, about `v` normalised.
 pub fn angvec2r(theta: &Expr, v: &[Expr]) -> Result<Matrix, ArgError> {
     if v.len() != 3 {
-        return Err(ArgError(format!("angvec2r needs a 3-vector axis, got {} elements", v.len())));
+        return Err(ArgError(format!(
+            "angvec2r needs a 3-vector axis, got {} elements",
+            v.len()
+        )));
     }
     if v.iter().all(Expr::is_zero) {
         return Err(ArgError("angvec2r: the axis is the zero vector".into()));

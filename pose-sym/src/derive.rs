@@ -164,9 +164,16 @@ pub fn derive(seq: Sequence) -> Option<Extraction> {
         }
     }
     let m = mid?;
-    let (a, b) = (entry_symbol(used3[0] / 3, used3[0] % 3), entry_symbol(used3[1] / 3, used3[1] % 3));
+    let (a, b) = (
+        entry_symbol(used3[0] / 3, used3[0] % 3),
+        entry_symbol(used3[1] / 3, used3[1] % 3),
+    );
     let norm = (a.powi(2) + b.powi(2)).sqrt();
-    let f2 = if want_sin { m.atan2(&norm) } else { norm.atan2(&m) };
+    let f2 = if want_sin {
+        m.atan2(&norm)
+    } else {
+        norm.atan2(&m)
+    };
     let formulas = [y1.atan2(&x1), f2, y3.atan2(&x3)];
 
     let pi = Expr::pi();
@@ -192,7 +199,12 @@ pub fn derive(seq: Sequence) -> Option<Extraction> {
     text.sort();
     let binding: BTreeMap<Symbol, Expr> = (0..3)
         .flat_map(|i| (0..3).map(move |j| (i, j)))
-        .map(|(i, j)| (Symbol::new(&format!("R{}{}", i + 1, j + 1)), raw.entry(i, j).clone()))
+        .map(|(i, j)| {
+            (
+                Symbol::new(&format!("R{}{}", i + 1, j + 1)),
+                raw.entry(i, j).clone(),
+            )
+        })
         .collect();
     let prover = Simplifier::with_assumptions(asm);
     let proven = [0, 1, 2].map(|i| prover.simplify(&formulas[i].subs(&binding)) == angles[i]);

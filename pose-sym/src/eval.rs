@@ -1,7 +1,8 @@
 //! Numeric evaluation of an expression at a binding of its symbols.
 
 use crate::expr::{Expr, Func, Node, Symbol};
-use std::collections::{BTreeMap, HashMap};
+use crate::fxhash::FxHashMap;
+use std::collections::BTreeMap;
 use std::fmt;
 
 /// Why an expression could not be evaluated.
@@ -31,14 +32,14 @@ impl std::error::Error for EvalError {}
 /// assert!((eval(&(t.sin().powi(2) + t.cos().powi(2)), &env).unwrap() - 1.0).abs() < 1e-15);
 /// ```
 pub fn eval(e: &Expr, env: &BTreeMap<Symbol, f64>) -> Result<f64, EvalError> {
-    let mut memo = HashMap::new();
+    let mut memo = FxHashMap::default();
     eval_memo(e, env, &mut memo)
 }
 
 fn eval_memo(
     e: &Expr,
     env: &BTreeMap<Symbol, f64>,
-    memo: &mut HashMap<Expr, f64>,
+    memo: &mut FxHashMap<Expr, f64>,
 ) -> Result<f64, EvalError> {
     if let Some(v) = memo.get(e) {
         return Ok(*v);

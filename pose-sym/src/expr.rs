@@ -6,9 +6,10 @@
 //! name-based order, like terms and like powers are collected, exact constants folded), so two
 //! inputs that differ only by term order or association are the same `Expr`.
 
+use crate::fxhash::FxHashMap;
 use crate::rational::Rat;
 use std::cmp::Ordering;
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::hash::{Hash, Hasher};
 use std::sync::{Arc, Mutex, OnceLock, Weak};
@@ -215,7 +216,7 @@ impl fmt::Display for Expr {
 }
 
 struct Interner {
-    table: HashMap<u64, Vec<Weak<Node>>>,
+    table: FxHashMap<u64, Vec<Weak<Node>>>,
     live_at_prune: usize,
     count: usize,
 }
@@ -224,7 +225,7 @@ fn interner() -> &'static Mutex<Interner> {
     static I: OnceLock<Mutex<Interner>> = OnceLock::new();
     I.get_or_init(|| {
         Mutex::new(Interner {
-            table: HashMap::new(),
+            table: FxHashMap::default(),
             live_at_prune: 1024,
             count: 0,
         })
@@ -232,7 +233,7 @@ fn interner() -> &'static Mutex<Interner> {
 }
 
 fn intern(node: Node) -> Expr {
-    let mut h = std::collections::hash_map::DefaultHasher::new();
+    let mut h = crate::fxhash::FxHasher::default();
     node.hash(&mut h);
     let key = h.finish();
     let mut guard = interner().lock().unwrap_or_else(|p| p.into_inner());
@@ -370,30 +371,32 @@ impl Expr {
             }
         }
         let mut konst = Rat::ZERO;
-        let mut groups: Vec<(Expr, Rat)> = Vec::new();
-        let mut index: HashMap<Expr, usize> = HashMap::new();
+        // (rest, coefficient, the one original term while the group has a single term)
+        let mut groups: Vec<(Expr, Rat, Option<Expr>)> = Vec::new();
+        let mut index: FxHashMap<Expr, usize> = FxHashMap::default();
         for t in flat {
             let (c, rest) = t.split_coeff();
             if rest.is_one() {
                 match konst.checked_add(c) {
                     Some(k) => konst = k,
-                    None => groups.push((t, Rat::ONE)),
+                    None => groups.push((t.clone(), Rat::ONE, Some(t))),
                 }
                 continue;
             }
             if let Some(&i) = index.get(&rest) {
                 if let Some(s) = groups[i].1.checked_add(c) {
                     groups[i].1 = s;
+                    groups[i].2 = None;
                     continue;
                 }
             }
             index.insert(rest.clone(), groups.len());
-            groups.push((rest, c));
+            groups.push((rest, c, Some(t)));
         }
         let mut out: Vec<Expr> = groups
             .into_iter()
-            .filter(|(_, c)| !c.is_zero())
-            .map(|(rest, c)| Expr::scale(c, rest))
+            .filter(|(_, c, _)| !c.is_zero())
+            .map(|(rest, c, orig)| orig.unwrap_or_else(|| Expr::scale(c, rest)))
             .collect();
         if !konst.is_zero() {
             out.push(Expr::num(konst));
@@ -436,7 +439,7 @@ impl Expr {
         }
         let mut coeff = Rat::ONE;
         let mut groups: Vec<(Expr, i32)> = Vec::new();
-        let mut index: HashMap<Expr, usize> = HashMap::new();
+        let mut index: FxHashMap<Expr, usize> = FxHashMap::default();
         for f in flat {
             if let Some(r) = f.as_num() {
                 match coeff.checked_mul(r) {
@@ -482,7 +485,11 @@ impl Expr {
         if let [only] = rest.as_slice() {
             if let Node::Add(ts) = only.node() {
                 let c = Expr::num(coeff);
-                return Expr::add(ts.iter().map(|t| Expr::mul(vec![c.clone(), t.clone()])).collect());
+                return Expr::add(
+                    ts.iter()
+                        .map(|t| Expr::mul(vec![c.clone(), t.clone()]))
+                        .collect(),
+                );
             }
         }
         if !coeff.is_one() {
@@ -589,11 +596,11 @@ impl Expr {
 
     /// Calls `f` on every subexpression, children first, each shared node once.
     pub fn visit(&self, f: &mut impl FnMut(&Expr)) {
-        let mut seen = std::collections::HashSet::new();
+        let mut seen = crate::fxhash::FxHashSet::default();
         self.visit_inner(f, &mut seen);
     }
 
-    fn visit_inner(&self, f: &mut impl FnMut(&Expr), seen: &mut std::collections::HashSet<Expr>) {
+    fn visit_inner(&self, f: &mut impl FnMut(&Expr), seen: &mut crate::fxhash::FxHashSet<Expr>) {
         if !seen.insert(self.clone()) {
             return;
         }
@@ -633,11 +640,11 @@ impl Expr {
     /// assert_eq!(e.subs(&m).to_string(), "3*b");
     /// ```
     pub fn subs(&self, map: &BTreeMap<Symbol, Expr>) -> Expr {
-        let mut memo = HashMap::new();
+        let mut memo = FxHashMap::default();
         self.subs_inner(map, &mut memo)
     }
 
-    fn subs_inner(&self, map: &BTreeMap<Symbol, Expr>, memo: &mut HashMap<Expr, Expr>) -> Expr {
+    fn subs_inner(&self, map: &BTreeMap<Symbol, Expr>, memo: &mut FxHashMap<Expr, Expr>) -> Expr {
         if let Some(v) = memo.get(self) {
             return v.clone();
         }
@@ -751,7 +758,11 @@ fn fold_call(f: Func, a: &[Expr]) -> Option<Expr> {
                 return Some(a[1].clone());
             }
             let c = n(0)?;
-            Some(if c.is_zero() { a[2].clone() } else { a[1].clone() })
+            Some(if c.is_zero() {
+                a[2].clone()
+            } else {
+                a[1].clone()
+            })
         }
         Func::Atan2 => {
             let (y, x) = (n(0)?, n(1)?);
@@ -821,12 +832,15 @@ fn cmp_lists(xs: &[Expr], ys: &[Expr], f: fn(&Expr, &Expr) -> Ordering) -> Order
     xs.len().cmp(&ys.len())
 }
 
-fn factors_of(e: &Expr) -> (Rat, Vec<Expr>) {
-    let (c, rest) = e.split_coeff();
-    match rest.node() {
-        Node::Mul(fs) => (c, fs.clone()),
-        Node::Num(_) => (c, vec![]),
-        _ => (c, vec![rest]),
+/// The coefficient and the non-numeric factors of a term, borrowed (no allocation).
+fn factors_of(e: &Expr) -> (Rat, &[Expr]) {
+    match e.node() {
+        Node::Num(r) => (*r, &[]),
+        Node::Mul(fs) => match fs[0].as_num() {
+            Some(c) => (c, &fs[1..]),
+            None => (Rat::ONE, fs),
+        },
+        _ => (Rat::ONE, std::slice::from_ref(e)),
     }
 }
 
@@ -837,7 +851,7 @@ fn cmp_term(a: &Expr, b: &Expr) -> Ordering {
     }
     let (ca, fa) = factors_of(a);
     let (cb, fb) = factors_of(b);
-    cmp_lists(&fa, &fb, cmp_factor).then(ca.cmp(&cb))
+    cmp_lists(fa, fb, cmp_factor).then(ca.cmp(&cb))
 }
 
 /// The canonical total order on expressions: name-based and independent of interning order,
@@ -946,7 +960,10 @@ mod tests {
         let half = Expr::pi() / Expr::int(2);
         assert_eq!(half.sin(), Expr::one());
         assert_eq!(half.cos(), Expr::zero());
-        assert_eq!((Expr::pi() * Expr::int(3) / Expr::int(2)).sin(), Expr::int(-1));
+        assert_eq!(
+            (Expr::pi() * Expr::int(3) / Expr::int(2)).sin(),
+            Expr::int(-1)
+        );
         assert_eq!((-Expr::sym("t")).sin(), -Expr::sym("t").sin());
         assert_eq!((-Expr::sym("t")).cos(), Expr::sym("t").cos());
     }

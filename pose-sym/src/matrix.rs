@@ -86,7 +86,7 @@ impl std::error::Error for MatrixError {}
 /// assert_eq!(r.inverse().unwrap(), r.transpose());
 /// assert_eq!(Matrix::identity(3).trace().unwrap(), Expr::int(3));
 /// ```
-#[derive(Clone, Debug, Eq, Hash)]
+#[derive(Clone, Debug, Eq)]
 pub struct Matrix {
     rows: usize,
     cols: usize,
@@ -97,7 +97,11 @@ pub struct Matrix {
 impl Matrix {
     /// A matrix from row-major entries. Panics if `data.len() != rows * cols`.
     pub fn new(rows: usize, cols: usize, data: Vec<Expr>) -> Matrix {
-        assert_eq!(data.len(), rows * cols, "matrix data does not fit its shape");
+        assert_eq!(
+            data.len(),
+            rows * cols,
+            "matrix data does not fit its shape"
+        );
         Matrix {
             rows,
             cols,
@@ -201,7 +205,10 @@ impl Matrix {
 
     /// The rows as vectors of entries.
     pub fn to_rows(&self) -> Vec<Vec<Expr>> {
-        self.data.chunks(self.cols.max(1)).map(<[Expr]>::to_vec).collect()
+        self.data
+            .chunks(self.cols.max(1))
+            .map(<[Expr]>::to_vec)
+            .collect()
     }
 
     /// Applies `f` to every entry (the structure is dropped).
@@ -255,7 +262,11 @@ impl Matrix {
         Ok(Matrix::new(
             self.rows,
             self.cols,
-            self.data.iter().zip(&o.data).map(|(a, b)| f(a, b)).collect(),
+            self.data
+                .iter()
+                .zip(&o.data)
+                .map(|(a, b)| f(a, b))
+                .collect(),
         ))
     }
 
@@ -308,7 +319,9 @@ impl Matrix {
     /// The trace.
     pub fn trace(&self) -> Result<Expr, MatrixError> {
         let n = self.square("trace")?;
-        Ok(Expr::add((0..n).map(|i| self.entry(i, i).clone()).collect()))
+        Ok(Expr::add(
+            (0..n).map(|i| self.entry(i, i).clone()).collect(),
+        ))
     }
 
     /// The determinant, by cofactor expansion (exact; not assumed from the structure, so
@@ -470,6 +483,12 @@ impl PartialEq for Matrix {
     /// Equal shape and entries (what is known about the structure does not matter).
     fn eq(&self, o: &Matrix) -> bool {
         self.rows == o.rows && self.cols == o.cols && self.data == o.data
+    }
+}
+
+impl std::hash::Hash for Matrix {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        (self.rows, self.cols, &self.data).hash(h)
     }
 }
 

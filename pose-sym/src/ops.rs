@@ -5,6 +5,7 @@
 //! elimination).
 
 use crate::expr::{Expr, Node};
+use crate::fxhash::FxHashMap;
 use std::ops::AddAssign;
 
 /// An operation count with its breakdown.
@@ -117,6 +118,57 @@ fn count_unsigned(e: &Expr, c: &mut OpCount) {
     }
 }
 
+/// The total of [`count`], memoised over shared subtrees (for extraction, which costs many
+/// candidate trees that share their children).
+pub fn total_memo(e: &Expr, memo: &mut FxHashMap<Expr, usize>) -> usize {
+    if let Some(v) = memo.get(e) {
+        return *v;
+    }
+    let v = match e.node() {
+        Node::Num(_) | Node::Pi | Node::Sym(_) => 0,
+        Node::Add(ts) => {
+            let mut c = ts.len() - 1 + usize::from(ts.iter().all(Expr::is_negated));
+            for t in ts {
+                // A negated product's sign is absorbed into the subtraction.
+                let absorbed = usize::from(t.is_negated() && matches!(t.node(), Node::Mul(_)));
+                c += total_memo(t, memo) - absorbed;
+            }
+            c
+        }
+        Node::Mul(_) | Node::Pow(..) => {
+            let (coeff, rest) = e.split_coeff();
+            let factors = match rest.node() {
+                Node::Mul(fs) => fs.clone(),
+                Node::Num(_) => vec![],
+                _ => vec![rest.clone()],
+            };
+            let mut c = usize::from(e.is_negated());
+            let mut num = usize::from(coeff.numer().abs() != 1);
+            let mut den = usize::from(coeff.denom() != 1);
+            for f in &factors {
+                match f.node() {
+                    Node::Pow(b, k) => {
+                        c += k.unsigned_abs() as usize - 1 + total_memo(b, memo);
+                        if *k < 0 {
+                            den += 1;
+                        } else {
+                            num += 1;
+                        }
+                    }
+                    _ => {
+                        c += total_memo(f, memo);
+                        num += 1;
+                    }
+                }
+            }
+            c + num.saturating_sub(1) + den.saturating_sub(1) + usize::from(den > 0)
+        }
+        Node::Call(_, args) => 1 + args.iter().map(|a| total_memo(a, memo)).sum::<usize>(),
+    };
+    memo.insert(e.clone(), v);
+    v
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -131,5 +183,24 @@ mod tests {
         assert_eq!(count(&(&a / (&b * &x))).total(), 2);
         assert_eq!(count(&(Expr::int(2) * &x).sin()).total(), 2);
         assert_eq!(count(&(-(&a * &b) - &x)).total(), 3);
+    }
+
+    #[test]
+    fn memoised_total_agrees() {
+        let [a, b, x] = ["a", "b", "x"].map(Expr::sym);
+        let es = [
+            -(&a * &b) - &x,
+            (&a / (&b * x.sin())) - Expr::frac(3, 2) * a.powi(-2),
+            -(&a + &b).powi(3) * Expr::int(-2) + (a.cos() * b.sin()).atan2(&x),
+            Expr::int(-3) - &a,
+            -&a - &b,
+        ];
+        for e in es {
+            assert_eq!(
+                total_memo(&e, &mut FxHashMap::default()),
+                count(&e).total(),
+                "{e}"
+            );
+        }
     }
 }

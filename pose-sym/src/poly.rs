@@ -320,11 +320,10 @@ impl Ctx {
         if maxdeg <= 0 {
             return false;
         }
-        let Some((lead, lc)) = p
-            .0
-            .iter()
-            .find(|(m, _)| m.degree() == maxdeg)
-            .map(|(m, c)| (m.clone(), *c))
+        let Some((lead, lc)) =
+            p.0.iter()
+                .find(|(m, _)| m.degree() == maxdeg)
+                .map(|(m, c)| (m.clone(), *c))
         else {
             return false;
         };
@@ -354,9 +353,10 @@ impl Ctx {
     pub fn reduce(&self, p: Poly) -> Option<Poly> {
         let mut p = p;
         for _ in 0..MAX_REDUCTION_STEPS {
-            let Some((m, c, repl)) = p.0.iter().find_map(|(m, c)| {
-                self.reduction_of(m).map(|r| (m.clone(), *c, r))
-            }) else {
+            let Some((m, c, repl)) =
+                p.0.iter()
+                    .find_map(|(m, c)| self.reduction_of(m).map(|r| (m.clone(), *c, r)))
+            else {
                 return Some(p);
             };
             p.0.remove(&m);
@@ -374,7 +374,8 @@ impl Ctx {
                 let rest = m.divide(&s2)?;
                 let cos = Arc::new(Atom::Cos(ang.clone()));
                 // s² → 1 − c²
-                let repl = Poly::constant(Rat::ONE).sub(&Poly::mono(Mono(vec![(cos, 2)]), Rat::ONE));
+                let repl =
+                    Poly::constant(Rat::ONE).sub(&Poly::mono(Mono(vec![(cos, 2)]), Rat::ONE));
                 return repl?.mul_raw(&Poly::mono(rest, Rat::ONE));
             }
         }
@@ -483,18 +484,23 @@ impl Ctx {
     }
 
     /// The normal form of a call over normal-form arguments.
-    pub fn call(&self, f: Func, args: &[Poly]) -> Option<Poly> {
-        let consts: Option<Vec<Rat>> = args.iter().map(Poly::as_const).collect();
+    pub fn call(&self, f: Func, args: &[&Poly]) -> Option<Poly> {
+        let consts: Option<Vec<Rat>> = args.iter().map(|a| a.as_const()).collect();
         if let Some(cs) = &consts {
             let folded = Expr::call(f, cs.iter().map(|c| Expr::num(*c)).collect());
             if let Some(v) = folded.as_num() {
                 return Some(Poly::constant(v));
             }
         }
-        let opaque = || Some(Poly::atom(Atom::Fun(f, args.to_vec())));
+        let opaque = || {
+            Some(Poly::atom(Atom::Fun(
+                f,
+                args.iter().map(|a| (*a).clone()).collect(),
+            )))
+        };
         match f {
             Func::Sin | Func::Cos | Func::Tan => {
-                let Some((s, c)) = self.trig(&args[0]) else {
+                let Some((s, c)) = self.trig(args[0]) else {
                     return opaque();
                 };
                 match f {
@@ -518,14 +524,14 @@ impl Ctx {
     /// assert_eq!(ctx.nf(&lhs), ctx.nf(&rhs));
     /// ```
     pub fn nf(&self, e: &Expr) -> Option<Poly> {
-        let mut memo = std::collections::HashMap::new();
+        let mut memo = crate::fxhash::FxHashMap::default();
         self.nf_memo(e, &mut memo)
     }
 
     fn nf_memo(
         &self,
         e: &Expr,
-        memo: &mut std::collections::HashMap<Expr, Option<Poly>>,
+        memo: &mut crate::fxhash::FxHashMap<Expr, Option<Poly>>,
     ) -> Option<Poly> {
         if let Some(v) = memo.get(e) {
             return v.clone();
@@ -534,18 +540,19 @@ impl Ctx {
         for c in e.children() {
             kids.push(self.nf_memo(&c, memo)?);
         }
-        let v = self.nf_node(e.node(), &kids);
+        let refs: Vec<&Poly> = kids.iter().collect();
+        let v = self.nf_node(e.node(), &refs);
         memo.insert(e.clone(), v.clone());
         v
     }
 
     /// The normal form of one node given its children's normal forms.
-    pub fn nf_node(&self, node: &Node, kids: &[Poly]) -> Option<Poly> {
+    pub fn nf_node(&self, node: &Node, kids: &[&Poly]) -> Option<Poly> {
         self.nf_op(&Op::of(node), kids)
     }
 
     /// The normal form of an operator applied to normal-form operands.
-    pub fn nf_op(&self, op: &Op, kids: &[Poly]) -> Option<Poly> {
+    pub fn nf_op(&self, op: &Op, kids: &[&Poly]) -> Option<Poly> {
         match op {
             Op::Num(r) => Some(Poly::constant(*r)),
             Op::Pi => Some(Poly::atom(Atom::Pi)),
@@ -564,7 +571,7 @@ impl Ctx {
                 }
                 Some(acc)
             }
-            Op::Pow(k) => self.pow(&kids[0], *k),
+            Op::Pow(k) => self.pow(kids[0], *k),
             Op::Call(f) => self.call(*f, kids),
         }
     }
@@ -680,7 +687,10 @@ mod tests {
         let norm = s.powi(2) + x.powi(2) + y.powi(2) + z.powi(2);
         assert!(ctx.add_relation(&norm, &Expr::one()));
         assert_eq!(ctx.nf(&norm).unwrap().as_const(), Some(Rat::ONE));
-        assert_eq!(ctx.nf(&(s.powi(4))), ctx.nf(&(Expr::one() - x.powi(2) - y.powi(2) - z.powi(2)).powi(2)));
+        assert_eq!(
+            ctx.nf(&(s.powi(4))),
+            ctx.nf(&(Expr::one() - x.powi(2) - y.powi(2) - z.powi(2)).powi(2))
+        );
     }
 
     #[test]

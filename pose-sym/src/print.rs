@@ -322,7 +322,10 @@ pub fn rust(e: &Expr) -> String {
                 Func::Atan2 => format!("{}.atan2({})", a[0], a[1]),
                 Func::Min => format!("{}.min({})", a[0], a[1]),
                 Func::Max => format!("{}.max({})", a[0], a[1]),
-                Func::Sign => format!("(if {0} > 0.0 {{ 1.0 }} else if {0} < 0.0 {{ -1.0 }} else {{ 0.0 }})", a[0]),
+                Func::Sign => format!(
+                    "(if {0} > 0.0 {{ 1.0 }} else if {0} < 0.0 {{ -1.0 }} else {{ 0.0 }})",
+                    a[0]
+                ),
                 Func::Lt => cmp("<"),
                 Func::Le => cmp("<="),
                 Func::Gt => cmp(">"),
@@ -345,7 +348,13 @@ pub fn rust(e: &Expr) -> String {
 pub fn plain_matrix(entries: &[Vec<String>]) -> String {
     let cols = entries.first().map_or(0, Vec::len);
     let widths: Vec<usize> = (0..cols)
-        .map(|j| entries.iter().map(|r| r[j].chars().count()).max().unwrap_or(0))
+        .map(|j| {
+            entries
+                .iter()
+                .map(|r| r[j].chars().count())
+                .max()
+                .unwrap_or(0)
+        })
         .collect();
     let mut out = String::new();
     for row in entries {

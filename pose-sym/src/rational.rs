@@ -288,6 +288,9 @@ mod tests {
         assert_eq!(Rat::new(9, 4).sqrt_exact(), Some(Rat::new(3, 2)));
         assert_eq!(Rat::int(2).sqrt_exact(), None);
         assert_eq!(Rat::new(5, 2).rem_euclid(Rat::int(2)), Some(Rat::new(1, 2)));
-        assert_eq!(Rat::new(-1, 2).rem_euclid(Rat::int(2)), Some(Rat::new(3, 2)));
+        assert_eq!(
+            Rat::new(-1, 2).rem_euclid(Rat::int(2)),
+            Some(Rat::new(3, 2))
+        );
     }
 }

@@ -90,7 +90,11 @@ pub struct ScriptError {
 
 impl fmt::Display for ScriptError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "line {}, column {}: {}", self.line, self.col, self.message)
+        write!(
+            f,
+            "line {}, column {}: {}",
+            self.line, self.col, self.message
+        )
     }
 }
 
@@ -189,7 +193,12 @@ impl Session {
                 let r = s.simplify_all(&q.to_vec());
                 let e = r.exprs;
                 (
-                    Value::Quat(Quaternion::new(e[0].clone(), e[1].clone(), e[2].clone(), e[3].clone())),
+                    Value::Quat(Quaternion::new(
+                        e[0].clone(),
+                        e[1].clone(),
+                        e[2].clone(),
+                        e[3].clone(),
+                    )),
                     r.report,
                 )
             }
@@ -197,7 +206,11 @@ impl Session {
         }
     }
 
-    fn block(&mut self, body: &[Stmt], last: &mut Option<(String, Value)>) -> Result<Flow, ScriptError> {
+    fn block(
+        &mut self,
+        body: &[Stmt],
+        last: &mut Option<(String, Value)>,
+    ) -> Result<Flow, ScriptError> {
         for st in body {
             match self.stmt(st, last)? {
                 Flow::Normal => {}
@@ -230,7 +243,10 @@ impl Session {
                 } else {
                     let m = v.to_matrix().filter(Matrix::is_vector);
                     let Some(m) = m.filter(|m| m.entries().len() >= targets.len()) else {
-                        return err(e.span, format!("this value cannot be split into {} outputs", targets.len()));
+                        return err(
+                            e.span,
+                            format!("this value cannot be split into {} outputs", targets.len()),
+                        );
                     };
                     for (t, x) in targets.iter().zip(m.entries()) {
                         if let Some(n) = self.assign(t, Value::Scalar(x.clone()), e.span)? {
@@ -285,7 +301,9 @@ impl Session {
         let v = self.eval(c)?;
         let s = self.simplify_value(&v).0;
         let m = s.to_matrix();
-        let vals: Option<Vec<Rat>> = m.as_ref().map(|m| m.entries().iter().map(Expr::as_num).collect::<Option<Vec<_>>>()).flatten();
+        let vals: Option<Vec<Rat>> = m
+            .as_ref()
+            .and_then(|m| m.entries().iter().map(Expr::as_num).collect());
         match vals {
             Some(v) => Ok(!v.is_empty() && v.iter().all(|x| !x.is_zero())),
             None => err(c.span, "the condition is symbolic: its truth is not known"),
@@ -310,7 +328,10 @@ impl Session {
                 let (i, j) = self.index_pair(&m, idx, *span)?;
                 let mut d = m.entries().to_vec();
                 d[i * m.cols() + j] = x;
-                self.vars.insert(n.clone(), Value::from_matrix(Matrix::new(m.rows(), m.cols(), d)));
+                self.vars.insert(
+                    n.clone(),
+                    Value::from_matrix(Matrix::new(m.rows(), m.cols(), d)),
+                );
                 Ok(Some(n.clone()))
             }
         }
@@ -323,7 +344,9 @@ impl Session {
                 for w in words {
                     match w.as_str() {
                         "real" => {}
-                        "positive" => names.iter().for_each(|n: &String| self.assumptions.assume_positive(n)),
+                        "positive" => names
+                            .iter()
+                            .for_each(|n: &String| self.assumptions.assume_positive(n)),
                         _ => names.push(w.clone()),
                     }
                 }
@@ -342,12 +365,19 @@ impl Session {
                 }
                 Ok(())
             }
-            "format" | "clc" | "close" | "hold" | "figure" | "grid" | "axis" | "more" | "clf" => Ok(()),
+            "format" | "clc" | "close" | "hold" | "figure" | "grid" | "axis" | "more" | "clf" => {
+                Ok(())
+            }
             _ => err(span, format!("unknown command '{name}'")),
         }
     }
 
-    fn index_pair(&mut self, m: &Matrix, idx: &[Ex], span: Span) -> Result<(usize, usize), ScriptError> {
+    fn index_pair(
+        &mut self,
+        m: &Matrix,
+        idx: &[Ex],
+        span: Span,
+    ) -> Result<(usize, usize), ScriptError> {
         let n = m.entries().len();
         let get = |s: &mut Session, e: &Ex, end: usize| -> Result<usize, ScriptError> {
             let v = match e.kind {
@@ -359,7 +389,13 @@ impl Session {
                     Some(r) if r.is_integer() && r.numer() >= 1 => Ok(r.numer() as usize),
                     _ => err(e.span, format!("index must be a positive integer, got {x}")),
                 },
-                other => err(e.span, format!("index must be a positive integer, got a {}", other.type_name())),
+                other => err(
+                    e.span,
+                    format!(
+                        "index must be a positive integer, got a {}",
+                        other.type_name()
+                    ),
+                ),
             }
         };
         match idx {
@@ -376,7 +412,14 @@ impl Session {
                 let i = get(self, a, m.rows())?;
                 let j = get(self, b, m.cols())?;
                 if i > m.rows() || j > m.cols() {
-                    return err(span, format!("index ({i},{j}) is outside a {}x{} matrix", m.rows(), m.cols()));
+                    return err(
+                        span,
+                        format!(
+                            "index ({i},{j}) is outside a {}x{} matrix",
+                            m.rows(),
+                            m.cols()
+                        ),
+                    );
                 }
                 Ok((i - 1, j - 1))
             }
@@ -402,7 +445,13 @@ impl Session {
                     mm.entries()
                         .iter()
                         .map(|x| match x.as_num() {
-                            Some(r) if r.is_integer() && r.numer() >= 1 && r.numer() as usize <= end => Ok(r.numer() as usize),
+                            Some(r)
+                                if r.is_integer()
+                                    && r.numer() >= 1
+                                    && r.numer() as usize <= end =>
+                            {
+                                Ok(r.numer() as usize)
+                            }
                             _ => err(e.span, format!("index {x} is out of range 1..{end}")),
                         })
                         .collect()
@@ -456,7 +505,9 @@ impl Session {
                 None if n == "eye" => Value::Scalar(Expr::one()),
                 None => Value::Scalar(Expr::sym(n)),
             }),
-            ExKind::Colon | ExKind::End => err(e.span, "':' and 'end' are only allowed inside an index"),
+            ExKind::Colon | ExKind::End => {
+                err(e.span, "':' and 'end' are only allowed inside an index")
+            }
             ExKind::Unary(op, x) => {
                 let v = self.eval(x)?;
                 match *op {
@@ -474,7 +525,10 @@ impl Session {
             ExKind::Transpose(x) => match self.eval(x)? {
                 Value::Matrix(m) => Ok(Value::Matrix(m.transpose())),
                 v @ Value::Scalar(_) => Ok(v),
-                other => err(e.span, format!("a {} cannot be transposed", other.type_name())),
+                other => err(
+                    e.span,
+                    format!("a {} cannot be transposed", other.type_name()),
+                ),
             },
             ExKind::Field(obj, name) => {
                 let v = self.eval(obj)?;
@@ -482,7 +536,10 @@ impl Session {
                     (Value::Quat(q), "s") => Ok(Value::Scalar(q.s.clone())),
                     (Value::Quat(q), "v") => Ok(Value::Matrix(Matrix::new(1, 3, q.v.to_vec()))),
                     (Value::Quat(q), "R") => Ok(Value::Matrix(q.to_rotation())),
-                    _ => err(e.span, format!("a {} has no property '{name}'", v.type_name())),
+                    _ => err(
+                        e.span,
+                        format!("a {} has no property '{name}'", v.type_name()),
+                    ),
                 }
             }
             ExKind::Matrix(rows) => {
@@ -544,7 +601,10 @@ impl Session {
                 }
                 Ok(Value::from_matrix(Matrix::new(1, v.len(), v)))
             }
-            ExKind::Lambda(..) => err(e.span, "anonymous functions need the numeric interpreter (pose run)"),
+            ExKind::Lambda(..) => err(
+                e.span,
+                "anonymous functions need the numeric interpreter (pose run)",
+            ),
             ExKind::Call(f, args) => {
                 if let ExKind::Ident(name) = &f.kind {
                     if let Some(v) = self.vars.get(name).cloned() {
@@ -604,7 +664,9 @@ impl Session {
                 m.entries()[k].clone()
             }
         };
-        let d = (0..shape.0 * shape.1).map(|k| f(&at(&x, k), &at(&y, k))).collect();
+        let d = (0..shape.0 * shape.1)
+            .map(|k| f(&at(&x, k), &at(&y, k)))
+            .collect();
         Ok(Value::from_matrix(Matrix::new(shape.0, shape.1, d)))
     }
 
@@ -627,7 +689,10 @@ impl Session {
             }
             ("/", Quat(a), Quat(b)) => Ok(Quat(a.mul(&b.inverse()))),
             ("/", Quat(a), Scalar(k)) => Ok(Quat(a.scale(&k.recip()))),
-            (_, Quat(_), _) | (_, _, Quat(_)) => err(span, format!("'{op}' is not defined for these quaternion operands")),
+            (_, Quat(_), _) | (_, _, Quat(_)) => err(
+                span,
+                format!("'{op}' is not defined for these quaternion operands"),
+            ),
             ("+", ..) => self.elementwise(x, y, span, |a, b| a + b),
             ("-", ..) => self.elementwise(x, y, span, |a, b| a - b),
             (".*", ..) => self.elementwise(x, y, span, |a, b| a * b),
@@ -649,8 +714,13 @@ impl Session {
                 inv.try_mul(b).map(Value::from_matrix).map_err(mat_err)
             }
             ("^", Matrix(m), Scalar(k)) => match k.as_num() {
-                Some(r) if r.is_integer() => m.pow(r.numer()).map(Value::from_matrix).map_err(mat_err),
-                _ => err(span, format!("a matrix power needs an integer exponent, got {k}")),
+                Some(r) if r.is_integer() => {
+                    m.pow(r.numer()).map(Value::from_matrix).map_err(mat_err)
+                }
+                _ => err(
+                    span,
+                    format!("a matrix power needs an integer exponent, got {k}"),
+                ),
             },
             ("^" | ".^", _, Scalar(k)) => {
                 let Some(r) = k.as_num() else {
@@ -664,7 +734,10 @@ impl Session {
                 } else if r == Rat::new(-1, 2) {
                     self.elementwise(x, y, span, |a, _| a.sqrt().recip())
                 } else {
-                    err(span, format!("only integer and ±1/2 powers are exact here, got {r}"))
+                    err(
+                        span,
+                        format!("only integer and ±1/2 powers are exact here, got {r}"),
+                    )
                 }
             }
             ("==" | "~=" | "<" | "<=" | ">" | ">=", ..) => {
@@ -686,11 +759,23 @@ impl Session {
                 let nb = Expr::call(Func::Ne, vec![b.clone(), Expr::zero()]);
                 Expr::call(Func::Select, vec![a.clone(), Expr::one(), nb])
             }),
-            _ => err(span, format!("'{op}' is not defined for a {} and a {}", x.type_name(), y.type_name())),
+            _ => err(
+                span,
+                format!(
+                    "'{op}' is not defined for a {} and a {}",
+                    x.type_name(),
+                    y.type_name()
+                ),
+            ),
         }
     }
 
-    fn call(&mut self, name: &str, args: &[(Value, Span)], span: Span) -> Result<Value, ScriptError> {
+    fn call(
+        &mut self,
+        name: &str,
+        args: &[(Value, Span)],
+        span: Span,
+    ) -> Result<Value, ScriptError> {
         builtin(self, name, args, span)
     }
 }
@@ -712,7 +797,12 @@ impl<'a> Args<'a> {
                 _ => vals.push(a),
             }
         }
-        Args { name, vals, opts, span }
+        Args {
+            name,
+            vals,
+            opts,
+            span,
+        }
     }
 
     fn count(&self, ok: &[usize]) -> Result<(), ScriptError> {
@@ -732,7 +822,11 @@ impl<'a> Args<'a> {
     }
 
     fn take_opt(&mut self, o: &str) -> bool {
-        match self.opts.iter().position(|(s, _)| s.eq_ignore_ascii_case(o)) {
+        match self
+            .opts
+            .iter()
+            .position(|(s, _)| s.eq_ignore_ascii_case(o))
+        {
             Some(i) => {
                 self.opts.remove(i);
                 true
@@ -752,13 +846,23 @@ impl<'a> Args<'a> {
         let (v, s) = self.vals[i];
         match v {
             Value::Scalar(e) => Ok(e.clone()),
-            other => err(*s, format!("argument {} of {} must be a scalar, got a {}", i + 1, self.name, other.type_name())),
+            other => err(
+                *s,
+                format!(
+                    "argument {} of {} must be a scalar, got a {}",
+                    i + 1,
+                    self.name,
+                    other.type_name()
+                ),
+            ),
         }
     }
 
     fn vector(&self, i: usize, n: Option<usize>) -> Result<Vec<Expr>, ScriptError> {
         let (v, s) = self.vals[i];
-        let m = v.to_matrix().filter(|m| m.is_vector() || m.shape() == (1, 1));
+        let m = v
+            .to_matrix()
+            .filter(|m| m.is_vector() || m.shape() == (1, 1));
         match m {
             Some(m) if n.is_none_or(|n| m.entries().len() == n) => Ok(m.entries().to_vec()),
             _ => err(
@@ -776,7 +880,15 @@ impl<'a> Args<'a> {
         match v {
             Value::Matrix(m) => Ok(m.clone()),
             Value::Scalar(e) => Ok(Matrix::new(1, 1, vec![e.clone()])),
-            other => err(*s, format!("argument {} of {} must be a matrix, got a {}", i + 1, self.name, other.type_name())),
+            other => err(
+                *s,
+                format!(
+                    "argument {} of {} must be a matrix, got a {}",
+                    i + 1,
+                    self.name,
+                    other.type_name()
+                ),
+            ),
         }
     }
 
@@ -786,7 +898,13 @@ impl<'a> Args<'a> {
             let want: Vec<String> = n.iter().map(|k| format!("{k}x{k}")).collect();
             return err(
                 self.vals[i].1,
-                format!("{} needs a {} matrix, got {}x{}", self.name, want.join(" or "), m.rows(), m.cols()),
+                format!(
+                    "{} needs a {} matrix, got {}x{}",
+                    self.name,
+                    want.join(" or "),
+                    m.rows(),
+                    m.cols()
+                ),
             );
         }
         Ok(m)
@@ -838,7 +956,12 @@ fn extract_angles(seq: Sequence, r: &Matrix) -> Option<[Expr; 3]> {
     let x = crate::derive::derive(seq)?;
     let binding: BTreeMap<crate::Symbol, Expr> = (0..3)
         .flat_map(|i| (0..3).map(move |j| (i, j)))
-        .map(|(i, j)| (crate::Symbol::new(&format!("R{}{}", i + 1, j + 1)), r.entry(i, j).clone()))
+        .map(|(i, j)| {
+            (
+                crate::Symbol::new(&format!("R{}{}", i + 1, j + 1)),
+                r.entry(i, j).clone(),
+            )
+        })
         .collect();
     Some(x.formulas.map(|f| f.subs(&binding)))
 }
@@ -852,7 +975,12 @@ fn rotation_part(a: &Args, i: usize) -> Result<Matrix, ScriptError> {
     }
 }
 
-fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Result<Value, ScriptError> {
+fn builtin(
+    s: &mut Session,
+    name: &str,
+    all: &[(Value, Span)],
+    span: Span,
+) -> Result<Value, ScriptError> {
     let mut a = Args::new(name, all, span);
     let unary = |a: &Args, f: Func| -> Result<Value, ScriptError> {
         a.count(&[1])?;
@@ -872,7 +1000,9 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
         "atan2" | "min" | "max" => {
             a.count(&[2])?;
             let f = Func::from_name(name).expect("known function");
-            s.elementwise(&a.vals[0].0, &a.vals[1].0, span, |x, y| Expr::call(f, vec![x.clone(), y.clone()]))?
+            s.elementwise(&a.vals[0].0, &a.vals[1].0, span, |x, y| {
+                Expr::call(f, vec![x.clone(), y.clone()])
+            })?
         }
         "simplify" => {
             a.count(&[1])?;
@@ -919,7 +1049,11 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
             let v = a.angles(3)?;
             a.no_more_opts()?;
             let r = construct::eul2r(&v[0], &v[1], &v[2]);
-            Value::Matrix(if name == "eul2r" { r } else { construct::r2t(&r) })
+            Value::Matrix(if name == "eul2r" {
+                r
+            } else {
+                construct::r2t(&r)
+            })
         }
         "rpy2r" | "rpy2tr" => {
             let mut order = RpyOrder::Zyx;
@@ -931,7 +1065,11 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
             let v = a.angles(3)?;
             a.no_more_opts()?;
             let r = construct::rpy2r(&v[0], &v[1], &v[2], order);
-            Value::Matrix(if name == "rpy2r" { r } else { construct::r2t(&r) })
+            Value::Matrix(if name == "rpy2r" {
+                r
+            } else {
+                construct::r2t(&r)
+            })
         }
         "seq2r" => {
             let Some((seq, sspan)) = a.opts.first().cloned() else {
@@ -963,7 +1101,11 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
                 col: span.col,
                 message: "no extraction formula for this sequence".into(),
             })?;
-            row(if name == "tr2eul" { vec![t1, t2, t3] } else { vec![t3, t2, t1] })
+            row(if name == "tr2eul" {
+                vec![t1, t2, t3]
+            } else {
+                vec![t3, t2, t1]
+            })
         }
         "angvec2r" | "angvec2tr" => {
             a.count(&[2])?;
@@ -974,12 +1116,21 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
                 t = t * Expr::pi() / Expr::int(180);
             }
             let r = construct::angvec2r(&t, &a.vector(1, Some(3))?).map_err(arg_err(span))?;
-            Value::Matrix(if name == "angvec2r" { r } else { construct::r2t(&r) })
+            Value::Matrix(if name == "angvec2r" {
+                r
+            } else {
+                construct::r2t(&r)
+            })
         }
         "oa2r" | "oa2tr" => {
             a.count(&[2])?;
-            let r = construct::oa2r(&a.vector(0, Some(3))?, &a.vector(1, Some(3))?).map_err(arg_err(span))?;
-            Value::Matrix(if name == "oa2r" { r } else { construct::r2t(&r) })
+            let r = construct::oa2r(&a.vector(0, Some(3))?, &a.vector(1, Some(3))?)
+                .map_err(arg_err(span))?;
+            Value::Matrix(if name == "oa2r" {
+                r
+            } else {
+                construct::r2t(&r)
+            })
         }
         "skew" => {
             a.count(&[1])?;
@@ -1016,14 +1167,23 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
         "expm" | "trexp" | "trexp2" => {
             a.count(&[1])?;
             let m = match &a.vals[0].0 {
-                Value::Scalar(t) if name == "trexp2" => return Ok(Value::Matrix(construct::exp_so2(t))),
-                Value::Scalar(_) | Value::Matrix(_) if name != "expm" && a.vector(0, None).is_ok() => {
+                Value::Scalar(t) if name == "trexp2" => {
+                    return Ok(Value::Matrix(construct::exp_so2(t)))
+                }
+                Value::Scalar(_) | Value::Matrix(_)
+                    if name != "expm" && a.vector(0, None).is_ok() =>
+                {
                     let v = a.vector(0, None)?;
                     match v.len() {
                         3 if name == "trexp" => construct::skew(&v).map_err(arg_err(span))?,
                         3 => construct::skewa(&v).map_err(arg_err(span))?,
                         6 => construct::skewa(&v).map_err(arg_err(span))?,
-                        n => return err(a.vals[0].1, format!("{name} of a {n}-vector is not defined")),
+                        n => {
+                            return err(
+                                a.vals[0].1,
+                                format!("{name} of a {n}-vector is not defined"),
+                            )
+                        }
                     }
                 }
                 _ => a.matrix(0)?,
@@ -1051,7 +1211,12 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
                     Quaternion::new(a.scalar(0)?, v[0].clone(), v[1].clone(), v[2].clone())
                 }
                 4 => Quaternion::new(a.scalar(0)?, a.scalar(1)?, a.scalar(2)?, a.scalar(3)?),
-                _ => return err(span, "Quaternion takes (s, x, y, z), (s, v) or a 4-vector [s x y z]"),
+                _ => {
+                    return err(
+                        span,
+                        "Quaternion takes (s, x, y, z), (s, v) or a 4-vector [s x y z]",
+                    )
+                }
             };
             Value::Quat(q)
         }
@@ -1097,7 +1262,10 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
             a.count(&[2])?;
             let (x, y) = (a.vector(0, None)?, a.vector(1, None)?);
             if x.len() != y.len() || (name == "cross" && x.len() != 3) {
-                return err(span, format!("{name} needs two vectors of the same length (3 for cross)"));
+                return err(
+                    span,
+                    format!("{name} needs two vectors of the same length (3 for cross)"),
+                );
             }
             if name == "dot" {
                 Value::Scalar(Expr::add(x.iter().zip(&y).map(|(p, q)| p * q).collect()))
@@ -1113,7 +1281,9 @@ fn builtin(s: &mut Session, name: &str, all: &[(Value, Span)], span: Span) -> Re
             a.count(&[0, 1, 2])?;
             let dim = |i: usize| -> Result<usize, ScriptError> {
                 match a.scalar(i)?.as_num() {
-                    Some(r) if r.is_integer() && r.numer() >= 0 && r.numer() <= 64 => Ok(r.numer() as usize),
+                    Some(r) if r.is_integer() && r.numer() >= 0 && r.numer() <= 64 => {
+                        Ok(r.numer() as usize)
+                    }
                     _ => err(a.vals[i].1, format!("{name} needs a size from 0 to 64")),
                 }
             };
@@ -1151,15 +1321,29 @@ fn expm_structured(m: &Matrix) -> Option<Matrix> {
         (2, 2) if skew_ok(m, 2) => Some(construct::exp_so2(m.entry(1, 0))),
         (3, 3) if skew_ok(m, 3) => {
             let w = construct::vex(m).ok()?;
-            Some(construct::exp_so3(&[w[0].clone(), w[1].clone(), w[2].clone()]))
+            Some(construct::exp_so3(&[
+                w[0].clone(),
+                w[1].clone(),
+                w[2].clone(),
+            ]))
         }
         (3, 3) if (0..3).all(|j| zero(m.entry(2, j))) && skew_ok(&m.block(0, 0, 2, 2).ok()?, 2) => {
-            Some(construct::exp_se2(&[m.entry(0, 2).clone(), m.entry(1, 2).clone()], m.entry(1, 0)))
+            Some(construct::exp_se2(
+                &[m.entry(0, 2).clone(), m.entry(1, 2).clone()],
+                m.entry(1, 0),
+            ))
         }
         (4, 4) if (0..4).all(|j| zero(m.entry(3, j))) && skew_ok(&m.block(0, 0, 3, 3).ok()?, 3) => {
             let w = construct::vex(&m.block(0, 0, 3, 3).ok()?).ok()?;
-            let v = [m.entry(0, 3).clone(), m.entry(1, 3).clone(), m.entry(2, 3).clone()];
-            Some(construct::exp_se3(&v, &[w[0].clone(), w[1].clone(), w[2].clone()]))
+            let v = [
+                m.entry(0, 3).clone(),
+                m.entry(1, 3).clone(),
+                m.entry(2, 3).clone(),
+            ];
+            Some(construct::exp_se3(
+                &v,
+                &[w[0].clone(), w[1].clone(), w[2].clone()],
+            ))
         }
         _ => None,
     }
@@ -1181,7 +1365,11 @@ pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String
     let constant = |src: &str| -> Result<Expr, String> {
         let mut s = Session::new();
         let prog = parse(src).map_err(|e| format!("in '{src}': {}", e.message))?;
-        let [Stmt { kind: StmtKind::Expr(e), .. }] = prog.as_slice() else {
+        let [Stmt {
+            kind: StmtKind::Expr(e),
+            ..
+        }] = prog.as_slice()
+        else {
             return Err(format!("'{src}' is not an expression"));
         };
         match s.eval(e).map_err(|e| e.message)? {
@@ -1189,7 +1377,11 @@ pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String
             _ => Err(format!("'{src}' must be a constant such as -pi/2")),
         }
     };
-    let name_ok = |n: &str| !n.is_empty() && n.chars().all(|c| c.is_alphanumeric() || c == '_') && !n.starts_with(|c: char| c.is_ascii_digit());
+    let name_ok = |n: &str| {
+        !n.is_empty()
+            && n.chars().all(|c| c.is_alphanumeric() || c == '_')
+            && !n.starts_with(|c: char| c.is_ascii_digit())
+    };
     if let Some((name, range)) = t.split_once(" in ") {
         let name = name.trim();
         if !name_ok(name) {
@@ -1198,7 +1390,11 @@ pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String
         let r = range.trim();
         let (open_lo, open_hi) = match (r.chars().next(), r.chars().last()) {
             (Some(a @ ('(' | '[')), Some(b @ (')' | ']'))) if r.len() >= 2 => (a == '(', b == ')'),
-            _ => return Err(format!("'{r}' is not an interval: write (lo, hi), [lo, hi], (lo, hi] or [lo, hi)")),
+            _ => {
+                return Err(format!(
+                    "'{r}' is not an interval: write (lo, hi), [lo, hi], (lo, hi] or [lo, hi)"
+                ))
+            }
         };
         let inner = &r[1..r.len() - 1];
         let Some((lo, hi)) = inner.split_once(',') else {
@@ -1223,7 +1419,11 @@ pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String
                 "<" => into.assume_upper(name, &b, true),
                 _ => into.assume_upper(name, &b, false),
             };
-            return if ok { Ok(()) } else { Err(format!("'{bound}' is not a number")) };
+            return if ok {
+                Ok(())
+            } else {
+                Err(format!("'{bound}' is not a number"))
+            };
         }
     }
     let eq = t.replace("==", "=");
@@ -1231,7 +1431,11 @@ pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String
         let side = |src: &str| -> Result<Expr, String> {
             let mut s = Session::new();
             let prog = parse(src).map_err(|e| format!("in '{}': {}", src.trim(), e.message))?;
-            let [Stmt { kind: StmtKind::Expr(e), .. }] = prog.as_slice() else {
+            let [Stmt {
+                kind: StmtKind::Expr(e),
+                ..
+            }] = prog.as_slice()
+            else {
                 return Err(format!("'{}' is not an expression", src.trim()));
             };
             match s.eval(e).map_err(|e| e.message)? {

@@ -19,16 +19,18 @@
 
 use crate::assume::{Assumptions, Interval};
 use crate::expr::{cmp_expr, Expr, Func, Node};
+use crate::fxhash::{FxHashMap, FxHashSet};
 use crate::ops;
 use crate::poly::{poly_expr, Atom, Ctx, Mono, Op, Poly};
 use crate::rational::Rat;
 use egg::{Analysis, DidMerge, EGraph, Id, Language};
 use std::cmp::Ordering;
-use std::collections::{HashMap, HashSet};
 use std::f64::consts::PI;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// Normal forms with at most this many terms are offered, expanded, as candidates.
+/// The normal forms of the outputs with at most this many terms are offered, expanded, as
+/// candidates.
 const MAX_EXPANDED_TERMS: usize = 16;
 
 /// An e-graph node: an [`Op`] over child e-classes.
@@ -95,17 +97,17 @@ impl Language for ENode {
 /// The data of an e-class: the normal form of its terms (`None` if too large to compute).
 #[derive(Debug, Clone)]
 pub struct ClassData {
-    /// The normal form.
-    pub nf: Option<Poly>,
+    /// The normal form (shared: classes and rules read it without copying).
+    pub nf: Option<Arc<Poly>>,
 }
 
 /// The normal-form analysis, with the index that makes equal forms one class.
 #[derive(Debug, Default)]
 pub struct NfAnalysis {
     ctx: Ctx,
-    index: HashMap<Poly, (Id, Rat)>,
-    candidates: HashMap<Poly, (Expr, Rat)>,
-    seeded: HashSet<Poly>,
+    index: FxHashMap<Poly, (Id, Rat)>,
+    candidates: FxHashMap<Poly, (Expr, Rat)>,
+    seeded: FxHashSet<Poly>,
 }
 
 fn opaque_atoms(p: &Poly) -> usize {
@@ -125,13 +127,18 @@ impl Analysis<ENode> for NfAnalysis {
     type Data = ClassData;
 
     fn make(egraph: &mut EGraph<ENode, Self>, enode: &ENode, _id: Id) -> ClassData {
-        let kids: Option<Vec<Poly>> = enode
+        let kids: Option<Vec<Arc<Poly>>> = enode
             .children()
             .iter()
             .map(|c| egraph[*c].data.nf.clone())
             .collect();
-        let nf = kids.and_then(|k| egraph.analysis.ctx.nf_op(&enode.op(), &k));
-        ClassData { nf }
+        let nf = kids.and_then(|k| {
+            let refs: Vec<&Poly> = k.iter().map(|p| &**p).collect();
+            egraph.analysis.ctx.nf_op(&enode.op(), &refs)
+        });
+        ClassData {
+            nf: nf.map(Arc::new),
+        }
     }
 
     fn merge(&mut self, to: &mut ClassData, from: ClassData) -> DidMerge {
@@ -179,10 +186,12 @@ impl Analysis<ENode> for NfAnalysis {
                 egraph.analysis.index.insert(prim.clone(), (id, lc));
             }
         }
-        if egraph.analysis.candidates.contains_key(&prim) && egraph.analysis.seeded.insert(prim.clone()) {
+        if egraph.analysis.candidates.contains_key(&prim)
+            && egraph.analysis.seeded.insert(prim.clone())
+        {
             let (cand, _) = egraph.analysis.candidates[&prim].clone();
             // The candidate's own class finds `prim` in the index and is linked to this one.
-            add_expr(egraph, &cand, &mut HashMap::new());
+            add_expr(egraph, &cand, &mut FxHashMap::default());
         }
     }
 }
@@ -205,7 +214,11 @@ fn link(egraph: &mut EGraph<ENode, NfAnalysis>, a: Id, b: Id, ratio: Rat) {
     egraph.union(b, m);
 }
 
-fn add_expr(egraph: &mut EGraph<ENode, NfAnalysis>, e: &Expr, memo: &mut HashMap<Expr, Id>) -> Id {
+fn add_expr(
+    egraph: &mut EGraph<ENode, NfAnalysis>,
+    e: &Expr,
+    memo: &mut FxHashMap<Expr, Id>,
+) -> Id {
     if let Some(id) = memo.get(e) {
         return *id;
     }
@@ -385,15 +398,18 @@ impl Simplifier {
             }
         }
         let mut egraph = EGraph::new(analysis);
-        let mut memo = HashMap::new();
-        let roots: Vec<Id> = es.iter().map(|e| add_expr(&mut egraph, e, &mut memo)).collect();
+        let mut memo = FxHashMap::default();
+        let roots: Vec<Id> = es
+            .iter()
+            .map(|e| add_expr(&mut egraph, e, &mut memo))
+            .collect();
         egraph.rebuild();
 
         let mut report = Report {
             ops_before: es.iter().map(|e| ops::count(e).total()).sum(),
             ..Report::default()
         };
-        let mut collected: HashSet<Poly> = HashSet::new();
+        let mut collected: FxHashSet<Arc<Poly>> = FxHashSet::default();
         loop {
             if report.rounds >= self.round_limit {
                 report.limit = Some(Limit::Rounds(self.round_limit));
@@ -409,6 +425,7 @@ impl Simplifier {
             }
             report.rounds += 1;
             let before = (egraph.total_number_of_nodes(), egraph.number_of_classes());
+            let root_set: FxHashSet<Id> = roots.iter().map(|r| egraph.find(*r)).collect();
             let mut found: Vec<(Id, Expr)> = Vec::new();
             for class in egraph.classes() {
                 for node in &class.nodes {
@@ -418,10 +435,10 @@ impl Simplifier {
                         }
                     }
                 }
+                // For the outputs: the reduced normal form itself (with side relations applied
+                // it can be the cheapest form) and its collection over non-trig factors.
                 if let Some(nf) = &class.data.nf {
-                    if !collected.contains(nf) {
-                        // The reduced normal form itself (with side relations applied it can
-                        // be the cheapest form) and its collection over non-trig factors.
+                    if root_set.contains(&class.id) && !collected.contains(&**nf) {
                         if nf.len() <= MAX_EXPANDED_TERMS {
                             found.push((class.id, poly_expr(nf)));
                         }
@@ -469,7 +486,12 @@ impl Simplifier {
         let bases: Vec<Expr> = ctx
             .bases()
             .filter(|(m, _)| **m != pi_mono && !m.is_one())
-            .map(|(m, d)| crate::poly::angle_expr(&crate::poly::Angle { base: m.clone(), den: d }))
+            .map(|(m, d)| {
+                crate::poly::angle_expr(&crate::poly::Angle {
+                    base: m.clone(),
+                    den: d,
+                })
+            })
             .collect();
         let mut list: Vec<Expr> = Vec::new();
         let n = bases.len();
@@ -521,7 +543,7 @@ impl Simplifier {
         args: &[Id],
         angles: &[AngleCand],
     ) -> Option<Expr> {
-        let nf = |i: usize| egraph[args[i]].data.nf.clone();
+        let nf = |i: usize| egraph[args[i]].data.nf.as_deref().cloned();
         let ctx = &egraph.analysis.ctx;
         let half_pi = || Expr::pi() / Expr::int(2);
         match f {
@@ -612,7 +634,11 @@ impl Simplifier {
                 } else {
                     return None;
                 };
-                Some(if (f == Func::Min) == first_smaller { a } else { b })
+                Some(if (f == Func::Min) == first_smaller {
+                    a
+                } else {
+                    b
+                })
             }
             Func::Lt | Func::Le | Func::Gt | Func::Ge | Func::Eq | Func::Ne => {
                 let diff = nf(0)?.sub(&nf(1)?)?;
@@ -643,7 +669,7 @@ impl Simplifier {
     fn square_root(&self, ctx: &Ctx, p: &Poly) -> Option<Expr> {
         let (prim, lc) = p.primitive()?;
         let mut choices: Vec<Vec<(Expr, Poly)>> = Vec::new();
-        let mut angles_done: HashSet<crate::poly::Angle> = HashSet::new();
+        let mut angles_done: FxHashSet<crate::poly::Angle> = FxHashSet::default();
         for a in p.atoms() {
             match &*a {
                 Atom::Sin(ang) | Atom::Cos(ang) => {
@@ -718,14 +744,19 @@ fn collect_form(p: &Poly) -> Option<Expr> {
         let g = groups.entry(Mono(o)).or_default();
         *g = g.add(&Poly(std::collections::BTreeMap::from([(Mono(t), *c)])))?;
     }
-    if groups.len() == p.len() || groups.len() == 1 && groups.keys().next().is_some_and(Mono::is_one) {
+    if groups.len() == p.len()
+        || groups.len() == 1 && groups.keys().next().is_some_and(Mono::is_one)
+    {
         return None;
     }
     Some(Expr::add(
         groups
             .iter()
             .map(|(m, coef)| {
-                poly_expr(&Poly(std::collections::BTreeMap::from([(m.clone(), Rat::ONE)])))
+                poly_expr(&Poly(std::collections::BTreeMap::from([(
+                    m.clone(),
+                    Rat::ONE,
+                )])))
                     * poly_expr(coef)
             })
             .collect(),
@@ -733,6 +764,19 @@ fn collect_form(p: &Poly) -> Option<Expr> {
 }
 
 type Cost = (usize, usize);
+
+fn size_memo(e: &Expr, memo: &mut FxHashMap<Expr, usize>) -> usize {
+    if let Some(v) = memo.get(e) {
+        return *v;
+    }
+    let v = 1 + e
+        .children()
+        .iter()
+        .map(|c| size_memo(c, memo))
+        .sum::<usize>();
+    memo.insert(e.clone(), v);
+    v
+}
 
 fn better(c: Cost, e: &Expr, old: &(Cost, Expr)) -> bool {
     match c.cmp(&old.0) {
@@ -745,8 +789,10 @@ fn better(c: Cost, e: &Expr, old: &(Cost, Expr)) -> bool {
 /// Canonical extraction: every class's cheapest term by (op count, size), ties broken by the
 /// name-based expression order. Terms are rebuilt through the canonicalising constructors, so
 /// the result does not depend on the order in which nodes entered the e-graph.
-fn extract(egraph: &EGraph<ENode, NfAnalysis>) -> HashMap<Id, (Cost, Expr)> {
-    let mut best: HashMap<Id, (Cost, Expr)> = HashMap::new();
+fn extract(egraph: &EGraph<ENode, NfAnalysis>) -> FxHashMap<Id, (Cost, Expr)> {
+    let mut best: FxHashMap<Id, (Cost, Expr)> = FxHashMap::default();
+    let mut op_memo = FxHashMap::default();
+    let mut size = FxHashMap::default();
     for _ in 0..64 {
         let mut changed = false;
         for class in egraph.classes() {
@@ -766,7 +812,7 @@ fn extract(egraph: &EGraph<ENode, NfAnalysis>) -> HashMap<Id, (Cost, Expr)> {
                     ENode::Pow(_, k) => kids[0].powi(*k),
                     ENode::Call(f, _) => Expr::call(*f, kids),
                 };
-                let c = (ops::count(&e).total(), e.tree_size());
+                let c = (ops::total_memo(&e, &mut op_memo), size_memo(&e, &mut size));
                 let upd = match best.get(&class.id) {
                     None => true,
                     Some(old) => better(c, &e, old),

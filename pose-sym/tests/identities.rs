@@ -23,7 +23,10 @@ fn half_pi() -> Expr {
 struct Lcg(u64);
 impl Lcg {
     fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
     }
 }
@@ -37,10 +40,16 @@ fn assert_same_values(a: &Matrix, b: &Matrix) {
     }
     let mut rng = Lcg(7);
     for _ in 0..50 {
-        let env: BTreeMap<Symbol, f64> = syms.iter().map(|x| (x.clone(), rng.next(-3.0, 3.0))).collect();
+        let env: BTreeMap<Symbol, f64> = syms
+            .iter()
+            .map(|x| (x.clone(), rng.next(-3.0, 3.0)))
+            .collect();
         for (x, y) in a.entries().iter().zip(b.entries()) {
             let (u, v) = (eval(x, &env).unwrap(), eval(y, &env).unwrap());
-            assert!((u - v).abs() < 1e-9 * (1.0 + u.abs()), "{x} = {u} but {y} = {v}");
+            assert!(
+                (u - v).abs() < 1e-9 * (1.0 + u.abs()),
+                "{x} = {u} but {y} = {v}"
+            );
         }
     }
 }
@@ -73,11 +82,17 @@ fn determinants_of_rotations_are_one() {
     let one = Matrix::new(1, 1, vec![Expr::one()]);
     let dets = [
         rot2(&s("theta")).det().unwrap(),
-        rpy2r(&s("r"), &s("p"), &s("y"), RpyOrder::Zyx).det().unwrap(),
+        rpy2r(&s("r"), &s("p"), &s("y"), RpyOrder::Zyx)
+            .det()
+            .unwrap(),
         eul2r(&s("phi"), &s("theta"), &s("psi")).det().unwrap(),
     ];
     for d in dets {
-        assert_ne!(d, Expr::one(), "the determinant must be derived, not assumed");
+        assert_ne!(
+            d,
+            Expr::one(),
+            "the determinant must be derived, not assumed"
+        );
         let m = Matrix::new(1, 1, vec![d]);
         assert_eq!(simplified(&m), one);
     }
@@ -168,7 +183,10 @@ fn roll_from_an_rpy_matrix_needs_the_pitch_range() {
     let mut asm = Assumptions::new();
     parse_assumption("p in (pi/2, 3*pi/2)", &mut asm).unwrap();
     parse_assumption("r in (0, pi]", &mut asm).unwrap();
-    assert_eq!(Simplifier::with_assumptions(asm).simplify(&e).to_string(), "r - pi");
+    assert_eq!(
+        Simplifier::with_assumptions(asm).simplify(&e).to_string(),
+        "r - pi"
+    );
 }
 
 #[test]
@@ -178,7 +196,10 @@ fn unit_quaternion_times_its_conjugate_is_one() {
     parse_assumption("s^2 + x^2 + y^2 + z^2 = 1", &mut asm).unwrap();
     let simp = Simplifier::with_assumptions(asm);
     let out = simp.simplify_all(&q.mul(&q.conj()).to_vec());
-    assert_eq!(out.exprs, vec![Expr::one(), Expr::zero(), Expr::zero(), Expr::zero()]);
+    assert_eq!(
+        out.exprs,
+        vec![Expr::one(), Expr::zero(), Expr::zero(), Expr::zero()]
+    );
     // Without the side relation it is the squared norm.
     let out = Simplifier::new().simplify_all(&q.mul(&q.conj()).to_vec());
     assert_eq!(out.exprs[0].to_string(), "s^2 + x^2 + y^2 + z^2");

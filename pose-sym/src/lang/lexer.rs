@@ -83,7 +83,11 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ParseError> {
         let prev_value = out.last().is_some_and(|t| {
             matches!(
                 &t.tok,
-                Tok::Num(_) | Tok::Ident(_) | Tok::Str(_) | Tok::Kw("end") | Tok::Op(")" | "]" | "}" | "'" | ".'")
+                Tok::Num(_)
+                    | Tok::Ident(_)
+                    | Tok::Str(_)
+                    | Tok::Kw("end")
+                    | Tok::Op(")" | "]" | "}" | "'" | ".'")
             )
         });
         let push = |out: &mut Vec<Token>, tok: Tok, space: bool| {
@@ -189,7 +193,11 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ParseError> {
             .find(|o| rest.starts_with(**o))
             .copied();
         let Some(op) = op else {
-            return Err(ParseError::new(line, col, &format!("unexpected character '{c}'")));
+            return Err(ParseError::new(
+                line,
+                col,
+                &format!("unexpected character '{c}'"),
+            ));
         };
         let n = op.chars().count();
         i += n;
@@ -207,7 +215,13 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ParseError> {
             space = true;
             continue;
         }
-        let op = if op == "!=" { "~=" } else if op == "!" { "~" } else { op };
+        let op = if op == "!=" {
+            "~="
+        } else if op == "!" {
+            "~"
+        } else {
+            op
+        };
         push(&mut out, Tok::Op(op), space);
         space = false;
     }

@@ -178,7 +178,13 @@ impl Parser {
                 }
                 let var = match self.next().tok {
                     Tok::Ident(v) => v,
-                    _ => return Err(ParseError::new(span.line, span.col + 4, "expected a loop variable after 'for'")),
+                    _ => {
+                        return Err(ParseError::new(
+                            span.line,
+                            span.col + 4,
+                            "expected a loop variable after 'for'",
+                        ))
+                    }
                 };
                 self.expect_op("=", None)?;
                 let range = self.expr()?;
@@ -253,7 +259,10 @@ impl Parser {
                             return Err(ParseError::new(
                                 s.line,
                                 s.col,
-                                &format!("expected a name in the output list, found {}", describe(&t)),
+                                &format!(
+                                    "expected a name in the output list, found {}",
+                                    describe(&t)
+                                ),
                             ))
                         }
                     }
@@ -270,9 +279,21 @@ impl Parser {
                         ExKind::Ident(n) => Target::Name(n, e.span),
                         ExKind::Call(f, args) => match f.kind {
                             ExKind::Ident(n) => Target::Index(n, args, e.span),
-                            _ => return Err(ParseError::new(eq.line, eq.col, "cannot assign to this expression")),
+                            _ => {
+                                return Err(ParseError::new(
+                                    eq.line,
+                                    eq.col,
+                                    "cannot assign to this expression",
+                                ))
+                            }
                         },
-                        _ => return Err(ParseError::new(eq.line, eq.col, "cannot assign to this expression")),
+                        _ => {
+                            return Err(ParseError::new(
+                                eq.line,
+                                eq.col,
+                                "cannot assign to this expression",
+                            ))
+                        }
                     };
                     StmtKind::Assign(vec![target], self.expr()?)
                 } else {
@@ -543,10 +564,7 @@ impl Parser {
                 self.ctx.pop();
                 let e = e?;
                 self.expect_op(")", Some(("(", span)))?;
-                return Ok(Ex {
-                    kind: e.kind,
-                    span,
-                });
+                return Ok(Ex { kind: e.kind, span });
             }
             Tok::Op(b @ ("[" | "{")) => {
                 let close = if b == "[" { "]" } else { "}" };
@@ -570,7 +588,10 @@ impl Parser {
                             return Err(ParseError::new(
                                 span.line,
                                 span.col,
-                                &format!("expected a parameter name in @(...), found {}", describe(&t)),
+                                &format!(
+                                    "expected a parameter name in @(...), found {}",
+                                    describe(&t)
+                                ),
                             ))
                         }
                     }
@@ -644,17 +665,23 @@ mod tests {
 
     #[test]
     fn whitespace_separates_matrix_elements() {
-        let ExKind::Matrix(rows) = one("[a -b; c - d, e]") else { panic!() };
+        let ExKind::Matrix(rows) = one("[a -b; c - d, e]") else {
+            panic!()
+        };
         assert_eq!(rows.len(), 2);
         assert_eq!(rows[0].len(), 2);
         assert_eq!(rows[1].len(), 2);
-        let ExKind::Matrix(rows) = one("[f(1) (2)]") else { panic!() };
+        let ExKind::Matrix(rows) = one("[f(1) (2)]") else {
+            panic!()
+        };
         assert_eq!(rows[0].len(), 2);
     }
 
     #[test]
     fn unary_minus_binds_looser_than_power() {
-        let ExKind::Unary("-", inner) = one("-2^2") else { panic!() };
+        let ExKind::Unary("-", inner) = one("-2^2") else {
+            panic!()
+        };
         assert!(matches!(inner.kind, ExKind::Binary("^", ..)));
     }
 
@@ -673,7 +700,9 @@ mod tests {
 
     #[test]
     fn index_end_and_colon() {
-        let ExKind::Call(_, args) = one("R(end, :)") else { panic!() };
+        let ExKind::Call(_, args) = one("R(end, :)") else {
+            panic!()
+        };
         assert_eq!(args[0].kind, ExKind::End);
         assert_eq!(args[1].kind, ExKind::Colon);
     }

@@ -1,0 +1,168 @@
+//! `pose simplify` and `pose derive` end to end, through the built binary.
+
+use std::process::{Command, Output};
+
+fn pose(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_pose"))
+        .args(args)
+        .output()
+        .expect("the pose binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).expect("utf-8")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).expect("utf-8")
+}
+
+#[test]
+fn the_symbolic_session_of_sect_2_1_1_1() {
+    let o = pose(&["simplify", "syms theta\nR = rot2(theta)\nsimplify(R*R)"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stdout(&o),
+        "ans =\n [ cos(2*theta), -sin(2*theta)]\n [ sin(2*theta),  cos(2*theta)]\n"
+    );
+    let o = pose(&["simplify", "syms theta; R = rot2(theta); simplify(det(R))"]);
+    assert_eq!(stdout(&o), "ans =\n    1\n");
+}
+
+#[test]
+fn an_assignment_is_echoed_by_name() {
+    let o = pose(&["simplify", "R = rotz(a) * rotz(b)"]);
+    assert_eq!(
+        stdout(&o),
+        "R =\n [ cos(a + b), -sin(a + b), 0]\n [ sin(a + b),  cos(a + b), 0]\n [          0,           0, 1]\n"
+    );
+}
+
+#[test]
+fn json_output_has_every_field() {
+    let o = pose(&["simplify", "--json", "rot2(theta)*rot2(theta)"]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_str(stdout(&o).trim()).expect("one JSON object");
+    assert_eq!(
+        v["result"],
+        "[cos(2*theta), -sin(2*theta); sin(2*theta), cos(2*theta)]"
+    );
+    assert_eq!(v["rows"], 2);
+    assert_eq!(v["cols"], 2);
+    assert_eq!(v["entries"][0][1], "-sin(2*theta)");
+    assert_eq!(
+        v["latex"],
+        r"\begin{pmatrix} \cos\left(2 \theta\right) & -\sin\left(2 \theta\right) \\ \sin\left(2 \theta\right) & \cos\left(2 \theta\right) \end{pmatrix}"
+    );
+    assert_eq!(v["ops_before"], 19);
+    assert_eq!(v["ops_after"], 9);
+    assert!(v["egraph_nodes"].as_u64().unwrap() > 0);
+    assert_eq!(v["limit_hit"], false);
+    assert!(v["ms"].as_f64().unwrap() >= 0.0);
+    // A quaternion is one row [s, x, y, z]; a scalar is 1x1.
+    let o = pose(&[
+        "simplify",
+        "--json",
+        "--assume",
+        "s^2 + x^2 + y^2 + z^2 = 1",
+        "q = Quaternion(s, x, y, z); q * conj(q)",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+    assert_eq!(v["entries"], serde_json::json!([["1", "0", "0", "0"]]));
+    assert_eq!(v["result"], "1 < 0, 0, 0 >");
+}
+
+#[test]
+fn assumptions_decide_atan2() {
+    let script = "R = rpy2r(r, p, y); atan2(R(3,2), R(3,3))";
+    let o = pose(&[
+        "simplify",
+        "--assume",
+        "p in (-pi/2, pi/2)",
+        "--assume",
+        "r in (-pi, pi]",
+        script,
+    ]);
+    assert_eq!(stdout(&o), "ans =\n    r\n");
+    let o = pose(&["simplify", script]);
+    assert_eq!(
+        stdout(&o),
+        "ans =\n    atan2(cos(p)*sin(r), cos(p)*cos(r))\n"
+    );
+    let o = pose(&["simplify", "--assume", "x > 0", "sqrt(x^2) + abs(-x)"]);
+    assert_eq!(stdout(&o), "ans =\n    2*x\n");
+    let o = pose(&["simplify", "--assume", "p in (1, 2", "p"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("not an interval"), "{}", stderr(&o));
+}
+
+#[test]
+fn output_is_byte_identical_for_permuted_and_reassociated_input() {
+    let variants = [
+        "cos(a)*cos(b)*x - sin(a)*sin(b)*x + y",
+        "y + (x*cos(b)*cos(a) - x*(sin(b)*sin(a)))",
+        "(-(sin(a)*sin(b)) + cos(b)*cos(a))*x + y",
+        "y - x*sin(b)*sin(a) + (cos(a)*(cos(b)*x))",
+    ];
+    let outs: Vec<String> = variants
+        .iter()
+        .map(|v| stdout(&pose(&["simplify", "--json", v])))
+        .map(|s| {
+            let v: serde_json::Value = serde_json::from_str(s.trim()).unwrap();
+            v["result"].as_str().unwrap().to_string()
+        })
+        .collect();
+    assert_eq!(outs[0], "x*cos(a + b) + y");
+    for o in &outs {
+        assert_eq!(o, &outs[0]);
+    }
+    // And the same bytes from separate runs of a larger task.
+    let task =
+        "T = transl(x, y, z) * rpy2tr(r, p, w); R = rpy2r(r, p, w, 'xyz'); [T(1:3,1:3)*R' ; R*R']";
+    let a = stdout(&pose(&["simplify", task]));
+    let b = stdout(&pose(&["simplify", task]));
+    assert_eq!(a, b);
+}
+
+#[test]
+fn parse_errors_name_line_and_column() {
+    let o = pose(&["simplify", "R = rot2(theta);\nS = [1 2; 3"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        stderr(&o).trim(),
+        "Error: line 2, column 12: expected ']' to close '[' opened at 2:5"
+    );
+    let o = pose(&["simplify", "x = 3 +"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("line 1, column 8"), "{}", stderr(&o));
+    let o = pose(&["simplify", "rotx(1, 2, 3)"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("rotx takes 1 argument(s), got 3"),
+        "{}",
+        stderr(&o)
+    );
+    let o = pose(&["simplify", "[1 2] * [3 4]"]);
+    assert!(
+        stderr(&o).contains("shapes 1x2 and 1x2 do not fit"),
+        "{}",
+        stderr(&o)
+    );
+    let o = pose(&["simplify", "--json", "a = (1"]);
+    let v: serde_json::Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+    assert_eq!((v["line"].as_u64(), v["col"].as_u64()), (Some(1), Some(7)));
+}
+
+#[test]
+fn derive_prints_proven_formulas() {
+    let o = pose(&["derive", "ZYX"]);
+    assert!(o.status.success());
+    let out = stdout(&o);
+    assert!(
+        out.contains("theta1 = atan2(R21, R11)    [proven]"),
+        "{out}"
+    );
+    assert!(out.contains("singular where cos(theta2) = 0"), "{out}");
+    let o = pose(&["derive", "ZZX"]);
+    assert_eq!(o.status.code(), Some(2));
+}
