@@ -12,6 +12,8 @@
 //! assert_eq!(out.matrix.entry(0, 1).to_string(), "-sin(2*theta)");
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod assume;
 pub mod construct;
 pub mod derive;
