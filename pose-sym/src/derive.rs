@@ -116,6 +116,85 @@ fn find_pair(
     None
 }
 
+/// The extraction at the singular set of a sequence, in the Toolbox's convention: for
+/// Cardanian sequences the last angle is set to 0 and the first takes the combination; for
+/// Eulerian ones the first is set to 0 and the last takes the sum (conventions.md).
+#[derive(Clone, Debug)]
+pub struct Singular {
+    /// The (signed) entry that is ±1 exactly at the singularity: ±sin θ₂ or ±cos θ₂.
+    pub mid: Expr,
+    /// The formula for the angle that takes the combination.
+    pub combined: Expr,
+    /// Whether θ₁ (rather than θ₃) is the one set to 0.
+    pub zero_first: bool,
+}
+
+/// Derives the singular-case formula of `seq` and checks it on both singular branches
+/// (θ₂ = ±π/2 for Cardanian, θ₂ = 0 and π for Eulerian sequences): at each, the matrix rebuilt
+/// from the formula with the zeroed angle must equal the original.
+pub fn derive_singular(seq: Sequence) -> Option<Singular> {
+    let x = derive(seq)?;
+    let zero_first = seq.is_eulerian();
+    let names = ["theta1", "theta2", "theta3"];
+    let angles = names.map(Expr::sym);
+    let pi = Expr::pi();
+    let mids = if zero_first {
+        [Expr::zero(), pi.clone()]
+    } else {
+        [&pi / Expr::int(2), -&pi / Expr::int(2)]
+    };
+    let keep = if zero_first { 2 } else { 0 };
+    let simp = Simplifier::new();
+    // Matrices at each singular branch with the zeroed angle at 0.
+    let mats: Vec<Matrix> = mids
+        .iter()
+        .map(|m| {
+            let mut a = angles.clone();
+            a[1] = m.clone();
+            a[2 - keep] = Expr::zero();
+            simp.simplify_matrix(&seq.matrix(&a)).matrix
+        })
+        .collect();
+    let (sin, cos) = (angles[keep].sin(), angles[keep].cos());
+    let signed = |m: &Matrix, k: usize, neg: bool| {
+        let e = m.entries()[k].clone();
+        if neg {
+            -e
+        } else {
+            e
+        }
+    };
+    for i in 0..9 {
+        for j in 0..9 {
+            for (ni, nj) in [(false, false), (true, false), (false, true), (true, true)] {
+                let ok = mats
+                    .iter()
+                    .all(|m| signed(m, i, ni) == sin && signed(m, j, nj) == cos);
+                if ok {
+                    let e = |k: usize, n: bool| {
+                        let r = entry_symbol(k / 3, k % 3);
+                        if n {
+                            -r
+                        } else {
+                            r
+                        }
+                    };
+                    let crate::Node::Call(crate::Func::Atan2, a) = x.formulas[1].node() else {
+                        return None;
+                    };
+                    let mid = if zero_first { a[1].clone() } else { a[0].clone() };
+                    return Some(Singular {
+                        mid,
+                        combined: e(i, ni).atan2(&e(j, nj)),
+                        zero_first,
+                    });
+                }
+            }
+        }
+    }
+    None
+}
+
 /// Derives and proves the extraction formulas of `seq`; `None` if the structure is not found
 /// (which does not happen for the twelve sequences).
 ///

@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 pub mod assume;
+pub mod codegen;
 pub mod construct;
 pub mod derive;
 pub mod eval;

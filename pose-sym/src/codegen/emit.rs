@@ -1,0 +1,778 @@
+//! Lowering symbolic outputs to straight-line Rust: common subexpressions across all outputs,
+//! greedy sharing of partial products and sums, `if`/`else` for branches, and the op count.
+//!
+//! Expressions are lowered to an SSA list of binary operations. Products and sums are first
+//! kept n-ary; then the pair of operands occurring together in the most products (then sums)
+//! is bound to a temporary, repeatedly, so `2*x*y`, `2*x*z` share `2*x` and `cos(y)*sin(p)*sin(r)`,
+//! `sin(y)*sin(p)*sin(r)` share `sin(p)*sin(r)`. What remains is lowered left to right.
+
+use crate::expr::{Expr, Func, Node};
+use crate::ops::OpCount;
+use crate::rational::Rat;
+use proc_macro2::{Ident, Span, TokenStream};
+use quote::{format_ident, quote};
+use std::collections::BTreeMap;
+
+/// The symbolic result of a kernel: output values, possibly under branches.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Body {
+    /// The outputs, in the layout of the return type.
+    Leaf(Vec<Expr>),
+    /// `let name = value;` then `body` (an intermediate the definition names, kept as a
+    /// temporary when the unsimplified form is the cheaper one).
+    Let {
+        /// The symbol the body uses for the value.
+        name: crate::expr::Symbol,
+        /// The value.
+        value: Expr,
+        /// The rest.
+        body: Box<Body>,
+    },
+    /// `if cond { then } else { otherwise }`; `cond` is a comparison.
+    Branch {
+        /// The condition (a comparison call).
+        cond: Expr,
+        /// Taken when the condition holds.
+        then: Box<Body>,
+        /// Taken otherwise.
+        otherwise: Box<Body>,
+    },
+}
+
+impl Body {
+    /// Applies `f` to every leaf.
+    pub fn map(&self, f: &mut impl FnMut(&[Expr]) -> Vec<Expr>) -> Body {
+        match self {
+            Body::Leaf(v) => Body::Leaf(f(v)),
+            Body::Let { name, value, body } => Body::Let {
+                name: name.clone(),
+                value: value.clone(),
+                body: Box::new(body.map(f)),
+            },
+            Body::Branch {
+                cond,
+                then,
+                otherwise,
+            } => Body::Branch {
+                cond: cond.clone(),
+                then: Box::new(then.map(f)),
+                otherwise: Box::new(otherwise.map(f)),
+            },
+        }
+    }
+
+    /// The same body with every `Let` substituted into what follows it.
+    pub fn inline_lets(&self) -> Body {
+        self.inline_with(&BTreeMap::new())
+    }
+
+    fn inline_with(&self, env: &BTreeMap<crate::expr::Symbol, Expr>) -> Body {
+        match self {
+            Body::Leaf(v) => Body::Leaf(v.iter().map(|e| e.subs(env)).collect()),
+            Body::Let { name, value, body } => {
+                let mut env = env.clone();
+                env.insert(name.clone(), value.subs(&env));
+                body.inline_with(&env)
+            }
+            Body::Branch {
+                cond,
+                then,
+                otherwise,
+            } => Body::Branch {
+                cond: cond.subs(env),
+                then: Box::new(then.inline_with(env)),
+                otherwise: Box::new(otherwise.inline_with(env)),
+            },
+        }
+    }
+
+    /// Combines two bodies leaf by leaf (branches of both are nested).
+    pub fn zip(&self, o: &Body, f: &mut impl FnMut(&[Expr], &[Expr]) -> Vec<Expr>) -> Body {
+        match self {
+            Body::Leaf(a) => o.map(&mut |b| f(a, b)),
+            Body::Let { name, value, body } => Body::Let {
+                name: name.clone(),
+                value: value.clone(),
+                body: Box::new(body.zip(o, f)),
+            },
+            Body::Branch {
+                cond,
+                then,
+                otherwise,
+            } => Body::Branch {
+                cond: cond.clone(),
+                then: Box::new(then.zip(o, f)),
+                otherwise: Box::new(otherwise.zip(o, f)),
+            },
+        }
+    }
+
+    /// Every leaf, in order.
+    pub fn leaves(&self) -> Vec<&[Expr]> {
+        match self {
+            Body::Leaf(v) => vec![v.as_slice()],
+            Body::Let { body, .. } => body.leaves(),
+            Body::Branch { then, otherwise, .. } => {
+                let mut l = then.leaves();
+                l.extend(otherwise.leaves());
+                l
+            }
+        }
+    }
+}
+
+type Id = usize;
+
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Op {
+    Load(String),
+    Lit(String),
+    MulN { neg: bool, num: Vec<Id>, den: Vec<Id> },
+    AddN(Vec<(bool, Id)>),
+    Mul(Id, Id),
+    Add(Id, Id),
+    Sub(Id, Id),
+    Div(Id, Id),
+    Neg(Id),
+    Call(Func, Vec<Id>),
+    /// `1/x`, only as an operand of an n-ary product (pairs with a factor into a division).
+    Recip(Id),
+}
+
+/// One scope of SSA operations (the function body, or one arm of a branch).
+#[derive(Default)]
+struct Scope {
+    ops: Vec<Op>,
+    /// Index of the first op belonging to this scope (earlier ids are the outer scopes').
+    base: Id,
+    memo: BTreeMap<Op, Id>,
+    /// After binarisation: the new id of each n-ary-stage id.
+    remap: BTreeMap<Id, Id>,
+}
+
+impl Scope {
+    fn new_id(&self, id: Id) -> Id {
+        if id < self.base {
+            id
+        } else {
+            self.remap.get(&id).copied().unwrap_or(id)
+        }
+    }
+}
+
+struct Lowering<'a> {
+    outer: Vec<&'a Scope>,
+    scope: Scope,
+    exprs: std::collections::HashMap<Expr, Id>,
+}
+
+fn lit_text(r: Rat) -> String {
+    let v = r.to_f64();
+    let s = format!("{v:?}");
+    if s.contains('.') || s.contains('e') {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+impl Lowering<'_> {
+    fn lookup(&self, op: &Op) -> Option<Id> {
+        if let Some(id) = self.scope.memo.get(op) {
+            return Some(*id);
+        }
+        self.outer.iter().rev().find_map(|s| s.memo.get(op).copied())
+    }
+
+    fn push(&mut self, op: Op) -> Id {
+        if let Some(id) = self.lookup(&op) {
+            return id;
+        }
+        let id = self.scope.base + self.scope.ops.len();
+        self.scope.ops.push(op.clone());
+        self.scope.memo.insert(op, id);
+        id
+    }
+
+    fn lit(&mut self, r: Rat) -> Id {
+        self.push(Op::Lit(lit_text(r)))
+    }
+
+    fn lower(&mut self, e: &Expr) -> Id {
+        if let Some(id) = self.exprs.get(e) {
+            return *id;
+        }
+        let id = match e.node() {
+            Node::Num(r) => self.lit(*r),
+            Node::Pi => self.push(Op::Lit("core::f64::consts::PI".into())),
+            Node::Sym(s) => self.push(Op::Load(s.name().to_string())),
+            Node::Add(ts) => {
+                let terms = ts
+                    .iter()
+                    .map(|t| {
+                        if t.is_negated() {
+                            (true, self.lower(&-t))
+                        } else {
+                            (false, self.lower(t))
+                        }
+                    })
+                    .collect();
+                self.push(Op::AddN(terms))
+            }
+            Node::Pow(b, k) if *k > 0 => {
+                // A positive power on its own: repeated products of the base.
+                let bid = self.lower(b);
+                self.push(Op::MulN {
+                    neg: false,
+                    num: vec![bid; *k as usize],
+                    den: vec![],
+                })
+            }
+            Node::Mul(_) | Node::Pow(..) => {
+                let (c, rest) = e.split_coeff();
+                let factors = match rest.node() {
+                    Node::Mul(fs) => fs.clone(),
+                    _ => vec![rest.clone()],
+                };
+                let mut num = Vec::new();
+                let mut den = Vec::new();
+                // A power-of-two denominator is an exact binary literal: multiply by it.
+                let pow2 = c.denom() & (c.denom() - 1) == 0;
+                if pow2 && c.denom() != 1 {
+                    num.push(self.lit(c.abs()));
+                } else {
+                    if c.numer().abs() != 1 {
+                        num.push(self.lit(Rat::int(c.numer().abs())));
+                    }
+                    if c.denom() != 1 {
+                        den.push(self.lit(Rat::int(c.denom())));
+                    }
+                }
+                for f in &factors {
+                    let (b, k) = match f.node() {
+                        Node::Pow(b, k) => (b.clone(), *k),
+                        _ => (f.clone(), 1),
+                    };
+                    // A power contributes its base repeatedly; pair sharing then finds x·x
+                    // wherever it recurs (2·x·x shares 2·x with 2·x·y).
+                    let id = self.lower(&b);
+                    let target = if k < 0 { &mut den } else { &mut num };
+                    for _ in 0..k.unsigned_abs() {
+                        target.push(id);
+                    }
+                }
+                for d in den.drain(..) {
+                    let r = self.push(Op::Recip(d));
+                    num.push(r);
+                }
+                num.sort_unstable();
+                self.push(Op::MulN {
+                    neg: c.is_negative(),
+                    num,
+                    den,
+                })
+            }
+            Node::Call(f, args) => {
+                let a = args.iter().map(|x| self.lower(x)).collect();
+                self.push(Op::Call(*f, a))
+            }
+        };
+        self.exprs.insert(e.clone(), id);
+        id
+    }
+}
+
+/// Replaces the most frequent operand pair in n-ary products, then sums, by a binary op.
+fn share_pairs(scope: &mut Scope) {
+    loop {
+        let mut count: BTreeMap<(Id, Id), usize> = BTreeMap::new();
+        for op in &scope.ops {
+            if let Op::MulN { num, .. } = op {
+                let mut seen = Vec::new();
+                for i in 0..num.len() {
+                    for j in i + 1..num.len() {
+                        let p = (num[i], num[j]);
+                        if !seen.contains(&p) {
+                            seen.push(p);
+                            *count.entry(p).or_default() += 1;
+                        }
+                    }
+                }
+            }
+        }
+        let best = count
+            .iter()
+            .filter(|(_, c)| **c >= 2)
+            .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
+            .map(|(p, _)| *p);
+        let Some((u, v)) = best else { break };
+        let id = scope.base + scope.ops.len();
+        let recip = |x: Id| match scope.ops.get(x.wrapping_sub(scope.base)) {
+            Some(Op::Recip(d)) if x >= scope.base => Some(*d),
+            _ => None,
+        };
+        let op = match (recip(u), recip(v)) {
+            (None, Some(d)) => Op::Div(u, d),
+            (Some(d), None) => Op::Div(v, d),
+            _ => Op::Mul(u, v),
+        };
+        scope.ops.push(op);
+        for op in scope.ops.iter_mut() {
+            if let Op::MulN { num, .. } = op {
+                let Some(i) = num.iter().position(|x| *x == u) else { continue };
+                let mut rest = num.clone();
+                rest.remove(i);
+                let Some(j) = rest.iter().position(|x| *x == v) else { continue };
+                rest.remove(j);
+                rest.push(id);
+                rest.sort_unstable();
+                *num = rest;
+            }
+        }
+    }
+    loop {
+        let mut count: BTreeMap<((bool, Id), (bool, Id)), usize> = BTreeMap::new();
+        for op in &scope.ops {
+            if let Op::AddN(ts) = op {
+                let mut seen = Vec::new();
+                for i in 0..ts.len() {
+                    for j in i + 1..ts.len() {
+                        let (a, b) = if ts[i].1 <= ts[j].1 { (ts[i], ts[j]) } else { (ts[j], ts[i]) };
+                        // Normalise the sign pattern so a - b and -a + b count together.
+                        let key = if a.0 { ((false, a.1), (!b.0, b.1)) } else { (a, b) };
+                        if !seen.contains(&key) {
+                            seen.push(key);
+                            *count.entry(key).or_default() += 1;
+                        }
+                    }
+                }
+            }
+        }
+        let best = count
+            .iter()
+            .filter(|(_, c)| **c >= 2)
+            .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
+            .map(|(p, _)| *p);
+        let Some(((_, u), (bneg, v))) = best else { break };
+        let id = scope.base + scope.ops.len();
+        scope.ops.push(if bneg { Op::Sub(u, v) } else { Op::Add(u, v) });
+        for op in scope.ops.iter_mut() {
+            if let Op::AddN(ts) = op {
+                let iu = ts.iter().position(|t| t.1 == u);
+                let iv = ts.iter().position(|t| t.1 == v);
+                let (Some(iu), Some(iv)) = (iu, iv) else { continue };
+                let (su, sv) = (ts[iu].0, ts[iv].0);
+                // Matches u ± v (sign +) or -(u ± v) (sign -).
+                let sign = if !su && sv == bneg {
+                    Some(false)
+                } else if su && sv != bneg {
+                    Some(true)
+                } else {
+                    None
+                };
+                if let Some(s) = sign {
+                    let (hi, lo) = if iu > iv { (iu, iv) } else { (iv, iu) };
+                    ts.remove(hi);
+                    ts.remove(lo);
+                    ts.push((s, id));
+                    ts.sort_by_key(|t| t.1);
+                }
+            }
+        }
+    }
+}
+
+/// Lowers the remaining n-ary ops to binary ones, renumbering, in dependency order.
+fn binarize(scope: &Scope) -> Scope {
+    let mut out = Scope {
+        base: scope.base,
+        ..Scope::default()
+    };
+    let mut map: BTreeMap<Id, Id> = BTreeMap::new();
+    fn emit(out: &mut Scope, op: Op) -> Id {
+        if let Some(id) = out.memo.get(&op) {
+            return *id;
+        }
+        let id = out.base + out.ops.len();
+        out.ops.push(op.clone());
+        out.memo.insert(op, id);
+        id
+    }
+    // Ops may refer to later ids (pairs created after the n-ary ops that use them), so
+    // process in dependency order with an explicit stack.
+    fn get(
+        id: Id,
+        scope: &Scope,
+        out: &mut Scope,
+        map: &mut BTreeMap<Id, Id>,
+    ) -> Id {
+        if id < scope.base {
+            return id;
+        }
+        if let Some(m) = map.get(&id) {
+            return *m;
+        }
+        let op = scope.ops[id - scope.base].clone();
+        let r = match op {
+            Op::Load(_) | Op::Lit(_) => emit(out, op),
+            Op::Mul(a, b) => {
+                let (a, b) = (get(a, scope, out, map), get(b, scope, out, map));
+                emit(out, Op::Mul(a, b))
+            }
+            Op::Add(a, b) => {
+                let (a, b) = (get(a, scope, out, map), get(b, scope, out, map));
+                emit(out, Op::Add(a, b))
+            }
+            Op::Sub(a, b) => {
+                let (a, b) = (get(a, scope, out, map), get(b, scope, out, map));
+                emit(out, Op::Sub(a, b))
+            }
+            Op::Div(a, b) => {
+                let (a, b) = (get(a, scope, out, map), get(b, scope, out, map));
+                emit(out, Op::Div(a, b))
+            }
+            Op::Neg(a) => {
+                let a = get(a, scope, out, map);
+                emit(out, Op::Neg(a))
+            }
+            Op::Call(f, args) => {
+                let a = args.iter().map(|x| get(*x, scope, out, map)).collect();
+                emit(out, Op::Call(f, a))
+            }
+            Op::Recip(d) => {
+                let d = get(d, scope, out, map);
+                let one = emit(out, Op::Lit("1.0".into()));
+                emit(out, Op::Div(one, d))
+            }
+            Op::MulN { neg, num, den } => {
+                let mut dens: Vec<Id> = den.clone();
+                let mut nums: Vec<Id> = Vec::new();
+                for x in &num {
+                    match scope.ops.get(x.wrapping_sub(scope.base)) {
+                        Some(Op::Recip(d)) if *x >= scope.base => dens.push(*d),
+                        _ => nums.push(*x),
+                    }
+                }
+                let num: Vec<Id> = nums.iter().map(|x| get(*x, scope, out, map)).collect();
+                let den: Vec<Id> = dens.iter().map(|x| get(*x, scope, out, map)).collect();
+                let prod = |out: &mut Scope, v: &[Id]| -> Option<Id> {
+                    let mut it = v.iter();
+                    let first = *it.next()?;
+                    Some(it.fold(first, |acc, x| emit(out, Op::Mul(acc, *x))))
+                };
+                let n = prod(out, &num);
+                let d = prod(out, &den);
+                let v = match (n, d) {
+                    (Some(n), None) => n,
+                    (Some(n), Some(d)) => emit(out, Op::Div(n, d)),
+                    (None, Some(d)) => {
+                        let one = emit(out, Op::Lit("1.0".into()));
+                        emit(out, Op::Div(one, d))
+                    }
+                    (None, None) => emit(out, Op::Lit("1.0".into())),
+                };
+                if neg {
+                    emit(out, Op::Neg(v))
+                } else {
+                    v
+                }
+            }
+            Op::AddN(ts) => {
+                let ts: Vec<(bool, Id)> = ts.iter().map(|(s, x)| (*s, get(*x, scope, out, map))).collect();
+                // Start from a positive term when there is one.
+                let start = ts.iter().position(|t| !t.0);
+                let (mut acc, rest): (Id, Vec<(bool, Id)>) = match start {
+                    Some(i) => {
+                        let mut r = ts.clone();
+                        let first = r.remove(i);
+                        (first.1, r)
+                    }
+                    None => {
+                        let n = emit(out, Op::Neg(ts[0].1));
+                        (n, ts[1..].to_vec())
+                    }
+                };
+                for (neg, x) in rest {
+                    acc = emit(out, if neg { Op::Sub(acc, x) } else { Op::Add(acc, x) });
+                }
+                acc
+            }
+        };
+        map.insert(id, r);
+        r
+    }
+    for id in scope.base..scope.base + scope.ops.len() {
+        get(id, scope, &mut out, &mut map);
+    }
+    out.remap = map;
+    out
+}
+
+/// The result of lowering: tokens of the function body and its op count.
+pub struct Lowered {
+    /// The body of the function, an expression block.
+    pub body: TokenStream,
+    /// Operation count (worst branch).
+    pub ops: OpCount,
+}
+
+fn count_op(op: &Op, c: &mut OpCount) {
+    match op {
+        Op::Mul(..) => c.mul += 1,
+        Op::Add(..) | Op::Sub(..) => c.add += 1,
+        Op::Div(..) => c.div += 1,
+        Op::Neg(_) => c.neg += 1,
+        Op::Call(..) => c.call += 1,
+        _ => {}
+    }
+}
+
+struct Emitter<'a> {
+    real: &'a TokenStream,
+}
+
+/// How inner scopes refer to the values of outer ones.
+type Names = BTreeMap<Id, TokenStream>;
+
+impl Emitter<'_> {
+    /// Lowers a body in the context of the outer scopes; returns statements and count.
+    fn block(
+        &self,
+        body: &Body,
+        outer: &[&Scope],
+        names: &Names,
+        outer_exprs: &std::collections::HashMap<Expr, Id>,
+    ) -> (TokenStream, OpCount) {
+        let base = outer.last().map_or(0, |s| s.base + s.ops.len());
+        let mut low = Lowering {
+            outer: outer.to_vec(),
+            scope: Scope {
+                base,
+                ..Scope::default()
+            },
+            exprs: outer_exprs.clone(),
+        };
+        let mut body = body;
+        while let Body::Let { name, value, body: rest } = body {
+            let id = low.lower(value);
+            low.exprs.insert(Expr::symbol(name), id);
+            body = rest;
+        }
+        let (roots, arms) = match body {
+            Body::Leaf(outs) => (outs.iter().map(|e| low.lower(e)).collect::<Vec<_>>(), None),
+            Body::Let { .. } => unreachable!("lets were consumed above"),
+            Body::Branch {
+                cond,
+                then,
+                otherwise,
+            } => (vec![low.lower(cond)], Some((then, otherwise))),
+        };
+        let mut scope = low.scope;
+        share_pairs(&mut scope);
+        let bin = binarize(&scope);
+        let roots: Vec<Id> = roots.iter().map(|r| bin.new_id(*r)).collect();
+        match arms {
+            None => self.emit_scope(&bin, &roots, names),
+            Some((then, otherwise)) => {
+                let mut exprs = outer_exprs.clone();
+                for (e, id) in &low.exprs {
+                    exprs.insert(e.clone(), bin.new_id(*id));
+                }
+                // Every value of this scope is bound, so the arms can use any of them.
+                let (stmts, ops, inner_names) = self.bind_all(&bin, names);
+                let mut scopes = outer.to_vec();
+                scopes.push(&bin);
+                let (t_toks, t_ops) = self.block(then, &scopes, &inner_names, &exprs);
+                let (e_toks, e_ops) = self.block(otherwise, &scopes, &inner_names, &exprs);
+                let worst = if t_ops.total() >= e_ops.total() { t_ops } else { e_ops };
+                let mut c = ops;
+                c += worst;
+                let cond = &inner_names[&roots[0]];
+                (quote! { #stmts if #cond { #t_toks } else { #e_toks } }, c)
+            }
+        }
+    }
+
+    fn name(id: Id) -> Ident {
+        format_ident!("t{}", id)
+    }
+
+    fn op_tokens(&self, op: &Op, arg: &dyn Fn(Id) -> TokenStream) -> TokenStream {
+        let real = self.real;
+        match op {
+            Op::Load(name) => {
+                let n = format_ident!("{}", name);
+                quote! { #n }
+            }
+            Op::Lit(t) => {
+                let l: TokenStream = t.parse().unwrap_or_default();
+                quote! { <#real>::lit(#l) }
+            }
+            Op::Mul(a, b) => {
+                let (a, b) = (arg(*a), arg(*b));
+                quote! { (#a * #b) }
+            }
+            Op::Add(a, b) => {
+                let (a, b) = (arg(*a), arg(*b));
+                quote! { (#a + #b) }
+            }
+            Op::Sub(a, b) => {
+                let (a, b) = (arg(*a), arg(*b));
+                quote! { (#a - #b) }
+            }
+            Op::Div(a, b) => {
+                let (a, b) = (arg(*a), arg(*b));
+                quote! { (#a / #b) }
+            }
+            Op::Neg(a) => {
+                let a = arg(*a);
+                quote! { (-#a) }
+            }
+            Op::Call(f, args) => {
+                let a: Vec<TokenStream> = args.iter().map(|x| arg(*x)).collect();
+                call_tokens(*f, &a)
+            }
+            Op::MulN { .. } | Op::AddN(_) | Op::Recip(_) => unreachable!("binarized"),
+        }
+    }
+
+    /// Binds every op of a scope with `let` (loads and literals are referred to directly).
+    fn bind_all(&self, s: &Scope, names: &Names) -> (TokenStream, OpCount, Names) {
+        let mut names = names.clone();
+        let mut stmts = TokenStream::new();
+        let mut c = OpCount::default();
+        for (i, op) in s.ops.iter().enumerate() {
+            let id = s.base + i;
+            let expr = self.op_tokens(op, &|x| names[&x].clone());
+            if matches!(op, Op::Load(_) | Op::Lit(_)) {
+                names.insert(id, expr);
+            } else {
+                count_op(op, &mut c);
+                let n = Self::name(id);
+                stmts.extend(quote! { let #n = #expr; });
+                names.insert(id, quote! { #n });
+            }
+        }
+        (stmts, c, names)
+    }
+
+    /// Emits a scope's live ops, inlining single-use values, then the output array.
+    fn emit_scope(
+        &self,
+        s: &Scope,
+        outs: &[Id],
+        names: &Names,
+    ) -> (TokenStream, OpCount) {
+        let mut live = vec![false; s.ops.len()];
+        let mut stack: Vec<Id> = outs.to_vec();
+        while let Some(id) = stack.pop() {
+            if id < s.base || live[id - s.base] {
+                continue;
+            }
+            live[id - s.base] = true;
+            stack.extend(children(&s.ops[id - s.base]));
+        }
+        let mut uses = vec![0usize; s.ops.len()];
+        for (i, op) in s.ops.iter().enumerate() {
+            if live[i] {
+                for c in children(op) {
+                    if c >= s.base {
+                        uses[c - s.base] += 1;
+                    }
+                }
+            }
+        }
+        for o in outs {
+            if *o >= s.base {
+                uses[*o - s.base] += 2;
+            }
+        }
+        let mut c = OpCount::default();
+        let mut stmts = TokenStream::new();
+        let mut names = names.clone();
+        for (i, op) in s.ops.iter().enumerate() {
+            if !live[i] {
+                continue;
+            }
+            let id = s.base + i;
+            count_op(op, &mut c);
+            let expr = self.op_tokens(op, &|x| names[&x].clone());
+            let trivial = matches!(op, Op::Load(_) | Op::Lit(_));
+            if uses[i] <= 1 || trivial {
+                names.insert(id, expr);
+            } else {
+                let n = Self::name(id);
+                stmts.extend(quote! { let #n = #expr; });
+                names.insert(id, quote! { #n });
+            }
+        }
+        let out_tokens: Vec<TokenStream> = outs.iter().map(|o| names[o].clone()).collect();
+        (quote! { #stmts [#(#out_tokens),*] }, c)
+    }
+}
+
+fn children(op: &Op) -> Vec<Id> {
+    match op {
+        Op::Load(_) | Op::Lit(_) => vec![],
+        Op::Mul(a, b) | Op::Add(a, b) | Op::Sub(a, b) | Op::Div(a, b) => vec![*a, *b],
+        Op::Neg(a) => vec![*a],
+        Op::Call(_, a) => a.clone(),
+        Op::Recip(a) => vec![*a],
+        Op::MulN { num, den, .. } => num.iter().chain(den).copied().collect(),
+        Op::AddN(ts) => ts.iter().map(|t| t.1).collect(),
+    }
+}
+
+fn call_tokens(f: Func, a: &[TokenStream]) -> TokenStream {
+    let x = &a[0];
+    match f {
+        Func::Lt => {
+            let y = &a[1];
+            quote! { (#x < #y) }
+        }
+        Func::Le => {
+            let y = &a[1];
+            quote! { (#x <= #y) }
+        }
+        Func::Gt => {
+            let y = &a[1];
+            quote! { (#x > #y) }
+        }
+        Func::Ge => {
+            let y = &a[1];
+            quote! { (#x >= #y) }
+        }
+        Func::Eq => {
+            let y = &a[1];
+            quote! { (#x == #y) }
+        }
+        Func::Ne => {
+            let y = &a[1];
+            quote! { (#x != #y) }
+        }
+        Func::Select => {
+            let (y, z) = (&a[1], &a[2]);
+            quote! { (if #x { #y } else { #z }) }
+        }
+        Func::Atan2 | Func::Min | Func::Max => {
+            let m = Ident::new(f.name(), Span::call_site());
+            let y = &a[1];
+            quote! { #x.#m(#y) }
+        }
+        _ => {
+            let m = Ident::new(f.name(), Span::call_site());
+            quote! { #x.#m() }
+        }
+    }
+}
+
+/// Lowers a body to the tokens of a function body, using `real` as the scalar type path
+/// for literals (`<T>::lit(2.0)`).
+pub fn lower(body: &Body, real: &TokenStream) -> Lowered {
+    let e = Emitter { real };
+    let (toks, ops) = e.block(body, &[], &Names::new(), &std::collections::HashMap::new());
+    Lowered {
+        body: quote! { { #toks } },
+        ops,
+    }
+}

@@ -1,0 +1,451 @@
+//! The code generator behind `pose::kernel!`: a kernel spec in, specialised Rust out.
+//!
+//! A spec is a Rust function whose parameter and return types name symbolic kinds
+//! ([`model::Kind`], with the array layouts documented there) and whose body is an expression
+//! over them:
+//!
+//! ```
+//! let spec = "pub fn so2_compose(a: SO2, b: SO2) -> SO2 { a * b }";
+//! let k = pose_sym::codegen::generate_str(spec).unwrap();
+//! assert_eq!(k.ops.total(), 6);
+//! assert!(k.source().contains("pub fn so2_compose<T: ::pose::Real>(a: &[T; 2], b: &[T; 2]) -> [T; 2]"));
+//! ```
+//!
+//! The body is evaluated over pose-sym; each output is both kept as defined (with the named
+//! intermediates of the definition as temporaries) and simplified under the inputs' side
+//! relations (unit quaternions, unit complex numbers); the variant with fewer operations after
+//! common-subexpression elimination is emitted. Branches (Taylor forms near θ = 0, the
+//! singular set of an angle extraction) become `if`/`else`. The result is one function,
+//! generic over a scalar `T` implementing the runtime's `Real` trait, on plain arrays, with no
+//! allocation; its doc comment carries the formula and the op count.
+
+pub mod emit;
+pub mod model;
+
+use crate::construct::Sequence;
+use crate::ops::OpCount;
+use crate::simplify::Simplifier;
+use emit::Body;
+use model::{Fresh, Kind, Value};
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote, ToTokens};
+use syn::spanned::Spanned;
+
+/// A generated kernel.
+#[derive(Clone, Debug)]
+pub struct Kernel {
+    /// The function name.
+    pub name: String,
+    /// Parameters and their kinds.
+    pub params: Vec<(String, Kind)>,
+    /// The return kind.
+    pub ret: Kind,
+    /// The symbolic body that was emitted.
+    pub body: Body,
+    /// Whether the simplified variant was chosen (otherwise the definition as written).
+    pub simplified: bool,
+    /// The op count of the emitted code (worst branch).
+    pub ops: OpCount,
+    /// The function's tokens.
+    pub tokens: TokenStream,
+}
+
+impl Kernel {
+    /// The expansion formatted with prettyplease-compatible layout (one item).
+    pub fn source(&self) -> String {
+        self.tokens.to_string()
+    }
+}
+
+fn err<T>(span: proc_macro2::Span, msg: impl std::fmt::Display) -> syn::Result<T> {
+    Err(syn::Error::new(span, msg))
+}
+
+fn kind_of(ty: &syn::Type) -> syn::Result<Kind> {
+    if let syn::Type::Path(p) = ty {
+        if let Some(id) = p.path.get_ident() {
+            if let Some(k) = Kind::from_name(&id.to_string()) {
+                return Ok(k);
+            }
+        }
+    }
+    err(
+        ty.span(),
+        format!(
+            "unknown kind `{}`: use one of {}",
+            ty.to_token_stream(),
+            Kind::NAMES
+        ),
+    )
+}
+
+struct Eval<'a> {
+    params: &'a [(String, Kind)],
+    ret: Kind,
+    fresh: Fresh,
+}
+
+fn str_arg(e: &syn::Expr) -> syn::Result<String> {
+    match e {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Str(s),
+            ..
+        }) => Ok(s.value()),
+        other => err(other.span(), "expected a string option such as \"zyx\""),
+    }
+}
+
+impl Eval<'_> {
+    fn expr(&mut self, e: &syn::Expr, top: bool) -> syn::Result<Value> {
+        let sp = e.span();
+        let lift = |r: Result<Value, String>| r.or_else(|m| err(sp, m));
+        match e {
+            syn::Expr::Paren(p) => self.expr(&p.expr, top),
+            syn::Expr::Group(g) => self.expr(&g.expr, top),
+            syn::Expr::Path(p) => {
+                let Some(id) = p.path.get_ident() else {
+                    return err(sp, "expected a parameter name");
+                };
+                let n = id.to_string();
+                match self.params.iter().find(|(p, _)| *p == n) {
+                    Some((p, k)) => Ok(Value::param(*k, p)),
+                    None => err(sp, format!("unknown name `{n}`: not a parameter")),
+                }
+            }
+            syn::Expr::Lit(l) => match &l.lit {
+                syn::Lit::Float(f) => {
+                    let r: crate::Rat = f.base10_digits().parse().or_else(|_| err(sp, "not an exact number"))?;
+                    Ok(Value::scalar(crate::Expr::num(r)))
+                }
+                syn::Lit::Int(i) => {
+                    let v: i64 = i.base10_parse()?;
+                    Ok(Value::scalar(crate::Expr::int(v)))
+                }
+                _ => err(sp, "expected a number"),
+            },
+            syn::Expr::Binary(b) => {
+                let (x, y) = (self.expr(&b.left, false)?, self.expr(&b.right, false)?);
+                match b.op {
+                    syn::BinOp::Mul(_) => lift(x.mul(&y, &mut self.fresh)),
+                    _ => err(b.op.span(), "only `*` (compose, act, scale) is defined between kernel values"),
+                }
+            }
+            syn::Expr::MethodCall(m) => {
+                let recv = self.expr(&m.receiver, false)?;
+                let args: Vec<&syn::Expr> = m.args.iter().collect();
+                self.call(&m.method.to_string(), m.method.span(), Some(recv), &args, top)
+            }
+            syn::Expr::Call(c) => {
+                let syn::Expr::Path(p) = &*c.func else {
+                    return err(c.func.span(), "expected a function name");
+                };
+                let Some(id) = p.path.get_ident() else {
+                    return err(c.func.span(), "expected a function name");
+                };
+                let args: Vec<&syn::Expr> = c.args.iter().collect();
+                self.call(&id.to_string(), id.span(), None, &args, top)
+            }
+            other => err(other.span(), "unsupported expression in a kernel body"),
+        }
+    }
+
+    fn call(
+        &mut self,
+        name: &str,
+        span: proc_macro2::Span,
+        recv: Option<Value>,
+        args: &[&syn::Expr],
+        top: bool,
+    ) -> syn::Result<Value> {
+        let lift = |r: Result<Value, String>| r.or_else(|m| err(span, m));
+        let mut vals: Vec<Value> = recv.into_iter().collect();
+        let mut opts: Vec<String> = Vec::new();
+        for a in args {
+            if matches!(a, syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(_), .. })) {
+                opts.push(str_arg(a)?);
+            } else {
+                vals.push(self.expr(a, false)?);
+            }
+        }
+        let want = |n: usize| -> syn::Result<()> {
+            if vals.len() == n {
+                Ok(())
+            } else {
+                err(span, format!("`{name}` takes {n} value argument(s), got {}", vals.len()))
+            }
+        };
+        let opt = |d: &str| opts.first().cloned().unwrap_or_else(|| d.to_string());
+        match name {
+            "inverse" | "inv" => {
+                want(1)?;
+                lift(vals[0].inverse(&mut self.fresh))
+            }
+            "act" => {
+                want(2)?;
+                lift(vals[0].mul(&vals[1], &mut self.fresh))
+            }
+            "exp" => {
+                want(1)?;
+                if !top {
+                    return err(span, "`exp` must be the whole body (its target is the return kind)");
+                }
+                lift(vals[0].exp(self.ret, &mut self.fresh))
+            }
+            "log" => {
+                want(1)?;
+                lift(vals[0].log())
+            }
+            "to_matrix" => {
+                want(1)?;
+                lift(vals[0].to_matrix())
+            }
+            "rpy2r" => {
+                want(1)?;
+                lift(vals[0].rpy2r(&opt("zyx")))
+            }
+            "eul2r" => {
+                want(1)?;
+                lift(vals[0].eul2r())
+            }
+            "tr2rpy" => {
+                want(1)?;
+                let order: crate::construct::RpyOrder =
+                    opt("zyx").parse().or_else(|e: crate::construct::ArgError| err(span, e.0))?;
+                lift(vals[0].extract_angles(order.sequence(), true))
+            }
+            "tr2eul" => {
+                want(1)?;
+                let seq: Sequence = opt("zyz").parse().or_else(|e: crate::construct::ArgError| err(span, e.0))?;
+                lift(vals[0].extract_angles(seq, false))
+            }
+            _ => err(
+                span,
+                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, rpy2r, eul2r, tr2rpy, tr2eul"),
+            ),
+        }
+    }
+}
+
+fn simplify_body(body: &Body, simp: &Simplifier) -> Body {
+    match body {
+        Body::Leaf(v) => Body::Leaf(simp.simplify_all(v).exprs),
+        Body::Let { .. } => simplify_body(&body.inline_lets(), simp),
+        Body::Branch {
+            cond,
+            then,
+            otherwise,
+        } => Body::Branch {
+            cond: cond.clone(),
+            then: Box::new(simplify_body(then, simp)),
+            otherwise: Box::new(simplify_body(otherwise, simp)),
+        },
+    }
+}
+
+fn describe(body: &Body, depth: usize, out: &mut Vec<String>) {
+    let pad = "    ".repeat(depth);
+    match body {
+        Body::Leaf(v) => {
+            for (i, e) in v.iter().enumerate() {
+                out.push(format!("{pad}out[{i}] = {e}"));
+            }
+        }
+        Body::Let { name, value, body } => {
+            out.push(format!("{pad}{name} = {value}"));
+            describe(body, depth, out);
+        }
+        Body::Branch {
+            cond,
+            then,
+            otherwise,
+        } => {
+            out.push(format!("{pad}if {cond}:"));
+            describe(then, depth + 1, out);
+            out.push(format!("{pad}else:"));
+            describe(otherwise, depth + 1, out);
+        }
+    }
+}
+
+/// Generates one kernel from a parsed spec; `real` is the path of the scalar trait.
+pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
+    let sig = &item.sig;
+    if !sig.generics.params.is_empty() {
+        return err(sig.generics.span(), "a kernel spec takes no generics: it is made generic over the scalar");
+    }
+    let mut params = Vec::new();
+    for input in &sig.inputs {
+        match input {
+            syn::FnArg::Typed(pt) => {
+                let syn::Pat::Ident(pi) = &*pt.pat else {
+                    return err(pt.pat.span(), "expected a parameter name");
+                };
+                params.push((pi.ident.to_string(), kind_of(&pt.ty)?));
+            }
+            syn::FnArg::Receiver(r) => return err(r.span(), "a kernel spec has no `self`"),
+        }
+    }
+    let ret = match &sig.output {
+        syn::ReturnType::Type(_, ty) => kind_of(ty)?,
+        syn::ReturnType::Default => return err(sig.span(), "a kernel spec needs a return kind"),
+    };
+    let stmts = &item.block.stmts;
+    let body_expr = match stmts.as_slice() {
+        [syn::Stmt::Expr(e, None)] => e,
+        _ => return err(item.block.span(), "a kernel body is one expression"),
+    };
+    let mut ev = Eval {
+        params: &params,
+        ret,
+        fresh: Fresh::default(),
+    };
+    let value = ev.expr(body_expr, true)?;
+    if value.kind != ret {
+        return err(
+            body_expr.span(),
+            format!("the body is a {} but the spec returns {}", value.kind.name(), ret.name()),
+        );
+    }
+    // The simplified variant, under the inputs' side relations.
+    let mut asm = crate::assume::Assumptions::new();
+    for (p, k) in &params {
+        for (l, r) in k.relations(&k.symbols(p)) {
+            asm.assume_relation(l, r);
+        }
+    }
+    let simp = Simplifier::with_assumptions(asm);
+    let raw = value.body.clone();
+    let simplified = simplify_body(&raw, &simp);
+    let t = quote! { T };
+    let lr = emit::lower(&raw, &t);
+    let ls = emit::lower(&simplified, &t);
+    let (body, lowered, is_simp) = if ls.ops.total() < lr.ops.total() {
+        (simplified, ls, true)
+    } else {
+        (raw, lr, false)
+    };
+
+    let name = sig.ident.clone();
+    let vis = &item.vis;
+    let arr = |k: Kind| -> TokenStream {
+        if k.is_scalar() {
+            quote! { T }
+        } else {
+            let n = k.len();
+            quote! { [T; #n] }
+        }
+    };
+    let mut args = Vec::new();
+    let mut loads = Vec::new();
+    for (p, k) in &params {
+        let id = format_ident!("{}", p);
+        if k.is_scalar() {
+            args.push(quote! { #id: T });
+        } else {
+            let a = arr(*k);
+            args.push(quote! { #id: &#a });
+            let fields: Vec<_> = k
+                .symbols(p)
+                .iter()
+                .map(|s| format_ident!("{}", s.to_string()))
+                .collect();
+            loads.push(quote! { #[allow(unused_variables)] let [#(#fields),*] = *#id; });
+        }
+    }
+    let ret_ty = arr(ret);
+    let inner = &lowered.body;
+    let result = if ret.is_scalar() {
+        quote! { let [r] = #inner; r }
+    } else {
+        quote! { #inner }
+    };
+    let user_docs: Vec<&syn::Attribute> = item.attrs.iter().filter(|a| a.path().is_ident("doc")).collect();
+    let c = lowered.ops;
+    let mut doc = vec![
+        String::new(),
+        format!(
+            "Generated by pose-codegen: {} ops (mul {}, add {}, neg {}, div {}, call {}; worst branch), {} form.",
+            c.total(),
+            c.mul,
+            c.add,
+            c.neg,
+            c.div,
+            c.call,
+            if is_simp { "simplified" } else { "as defined" }
+        ),
+        String::new(),
+        "```text".to_string(),
+    ];
+    describe(&body, 0, &mut doc);
+    doc.push("```".to_string());
+    let doc_attrs: Vec<TokenStream> = doc.iter().map(|d| {
+        let d = if d.is_empty() { String::new() } else { format!(" {d}") };
+        quote! { #[doc = #d] }
+    }).collect();
+    let tokens = quote! {
+        #(#user_docs)*
+        #(#doc_attrs)*
+        #[inline]
+        #[allow(unused_parens, clippy::all)]
+        #vis fn #name<T: #real>(#(#args),*) -> #ret_ty {
+            #(#loads)*
+            #result
+        }
+    };
+    Ok(Kernel {
+        name: sig.ident.to_string(),
+        params,
+        ret,
+        body,
+        simplified: is_simp,
+        ops: c,
+        tokens,
+    })
+}
+
+/// The parsed input of `kernel!`: an optional `real = path;` then function specs.
+pub struct Specs {
+    /// The scalar trait path (default `::pose::Real`).
+    pub real: syn::Path,
+    /// The specs.
+    pub items: Vec<syn::ItemFn>,
+}
+
+impl syn::parse::Parse for Specs {
+    fn parse(input: syn::parse::ParseStream) -> syn::Result<Specs> {
+        let mut real: syn::Path = syn::parse_quote!(::pose::Real);
+        if input.peek(syn::Ident) && input.peek2(syn::Token![=]) {
+            let kw: syn::Ident = input.parse()?;
+            if kw != "real" {
+                return err(kw.span(), "expected `real = path::to::Real;` or a function spec");
+            }
+            input.parse::<syn::Token![=]>()?;
+            real = input.parse()?;
+            input.parse::<syn::Token![;]>()?;
+        }
+        let mut items = Vec::new();
+        while !input.is_empty() {
+            items.push(input.parse()?);
+        }
+        Ok(Specs { real, items })
+    }
+}
+
+/// Expands the whole input of `kernel!` (what the proc-macro calls).
+pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
+    let specs: Specs = syn::parse2(input)?;
+    let mut out = TokenStream::new();
+    for item in &specs.items {
+        out.extend(generate(item, &specs.real)?.tokens);
+    }
+    Ok(out)
+}
+
+/// Generates one kernel from spec text (for `pose codegen` and tests).
+pub fn generate_str(spec: &str) -> syn::Result<Kernel> {
+    let specs: Specs = syn::parse_str(spec)?;
+    match specs.items.as_slice() {
+        [item] => generate(item, &specs.real),
+        _ => err(proc_macro2::Span::call_site(), "give exactly one function spec"),
+    }
+}

@@ -1,0 +1,574 @@
+//! The symbolic kinds a kernel works on, their array layouts, and their group operations.
+//!
+//! Layouts (what the generated functions take and return, `T` the scalar):
+//!
+//! | kind | array | layout |
+//! |---|---|---|
+//! | `Scalar` | `T` | |
+//! | `Vec2`, `Vec3`, `Vec6` | `[T; n]` | |
+//! | `Mat2`, `Mat3`, `Mat4` | `[T; n²]` | row-major |
+//! | `SO2` | `[T; 2]` | `[cos θ, sin θ]` |
+//! | `SE2` | `[T; 4]` | `[cos θ, sin θ, x, y]` |
+//! | `SO3` | `[T; 9]` | rotation matrix, row-major |
+//! | `SE3` | `[T; 12]` | `R` row-major, then `t` |
+//! | `UnitQuaternion` | `[T; 4]` | `[s, x, y, z]`, scalar first |
+//! | `VQPose` | `[T; 7]` | `[tx, ty, tz, s, x, y, z]` (Sect. 2.2.2.2) |
+//! | `UnitDualQuaternion` | `[T; 8]` | real `[s, x, y, z]`, then dual |
+//! | `Twist2` | `[T; 3]` | `[v1, v2, ω]` (moment first) |
+//! | `Twist3` | `[T; 6]` | `[v1, v2, v3, ω1, ω2, ω3]` |
+
+use super::emit::Body;
+use crate::construct::{self, RpyOrder, Sequence};
+use crate::expr::{Expr, Func, Symbol};
+use crate::matrix::Matrix;
+use crate::quat::Quaternion;
+
+/// A symbolic kind, as named in a kernel signature.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Kind {
+    /// A scalar.
+    Scalar,
+    /// A vector of length n (2, 3 or 6).
+    Vec(usize),
+    /// A square matrix of size n (2, 3 or 4).
+    Mat(usize),
+    /// A 2D rotation.
+    SO2,
+    /// A 2D rigid transform.
+    SE2,
+    /// A 3D rotation matrix.
+    SO3,
+    /// A 3D rigid transform (R, t).
+    SE3,
+    /// A unit quaternion.
+    UnitQuaternion,
+    /// The vector–quaternion pose.
+    VQPose,
+    /// The unit dual quaternion.
+    UnitDualQuaternion,
+    /// A 2D twist.
+    Twist2,
+    /// A 3D twist.
+    Twist3,
+}
+
+impl Kind {
+    /// The kind with this name in a signature.
+    pub fn from_name(n: &str) -> Option<Kind> {
+        Some(match n {
+            "Scalar" => Kind::Scalar,
+            "Vec2" => Kind::Vec(2),
+            "Vec3" => Kind::Vec(3),
+            "Vec6" => Kind::Vec(6),
+            "Mat2" => Kind::Mat(2),
+            "Mat3" => Kind::Mat(3),
+            "Mat4" => Kind::Mat(4),
+            "SO2" => Kind::SO2,
+            "SE2" => Kind::SE2,
+            "SO3" => Kind::SO3,
+            "SE3" => Kind::SE3,
+            "UnitQuaternion" => Kind::UnitQuaternion,
+            "VQPose" => Kind::VQPose,
+            "UnitDualQuaternion" => Kind::UnitDualQuaternion,
+            "Twist2" => Kind::Twist2,
+            "Twist3" => Kind::Twist3,
+            _ => return None,
+        })
+    }
+
+    /// All names, for error messages.
+    pub const NAMES: &'static str = "Scalar, Vec2, Vec3, Vec6, Mat2, Mat3, Mat4, SO2, SE2, SO3, SE3, UnitQuaternion, VQPose, UnitDualQuaternion, Twist2, Twist3";
+
+    /// The name.
+    pub fn name(self) -> String {
+        match self {
+            Kind::Scalar => "Scalar".into(),
+            Kind::Vec(n) => format!("Vec{n}"),
+            Kind::Mat(n) => format!("Mat{n}"),
+            other => format!("{other:?}"),
+        }
+    }
+
+    /// The names of the array's fields (used to name the loaded values).
+    pub fn fields(self) -> Vec<String> {
+        let f = |v: &[&str]| v.iter().map(|s| s.to_string()).collect();
+        match self {
+            Kind::Scalar => vec![String::new()],
+            Kind::Vec(n) => (0..n).map(|i| i.to_string()).collect(),
+            Kind::Mat(n) => (0..n * n).map(|i| format!("m{}{}", i / n, i % n)).collect(),
+            Kind::SO2 => f(&["c", "s"]),
+            Kind::SE2 => f(&["c", "s", "x", "y"]),
+            Kind::SO3 => (0..9).map(|i| format!("r{}{}", i / 3, i % 3)).collect(),
+            Kind::SE3 => {
+                let mut v: Vec<String> = (0..9).map(|i| format!("r{}{}", i / 3, i % 3)).collect();
+                v.extend(["tx", "ty", "tz"].map(String::from));
+                v
+            }
+            Kind::UnitQuaternion => f(&["s", "x", "y", "z"]),
+            Kind::VQPose => f(&["tx", "ty", "tz", "s", "x", "y", "z"]),
+            Kind::UnitDualQuaternion => f(&["rs", "rx", "ry", "rz", "ds", "dx", "dy", "dz"]),
+            Kind::Twist2 => f(&["v1", "v2", "w"]),
+            Kind::Twist3 => f(&["v1", "v2", "v3", "w1", "w2", "w3"]),
+        }
+    }
+
+    /// The array length (1 for a scalar, passed by value).
+    pub fn len(self) -> usize {
+        self.fields().len()
+    }
+
+    /// Whether this is the scalar kind (never empty otherwise).
+    pub fn is_scalar(self) -> bool {
+        self == Kind::Scalar
+    }
+
+    /// The symbols a parameter of this kind is loaded into.
+    pub fn symbols(self, param: &str) -> Vec<Expr> {
+        self.fields()
+            .iter()
+            .map(|f| {
+                if f.is_empty() {
+                    Expr::sym(param)
+                } else {
+                    Expr::sym(&format!("{param}_{f}"))
+                }
+            })
+            .collect()
+    }
+
+    /// The side relations its values satisfy (unit norm), as `lhs = 1`.
+    pub fn relations(self, syms: &[Expr]) -> Vec<(Expr, Expr)> {
+        let sq = |v: &[Expr]| Expr::add(v.iter().map(|x| x.powi(2)).collect());
+        match self {
+            Kind::SO2 | Kind::SE2 => vec![(sq(&syms[..2]), Expr::one())],
+            Kind::UnitQuaternion => vec![(sq(&syms[..4]), Expr::one())],
+            Kind::VQPose => vec![(sq(&syms[3..7]), Expr::one())],
+            Kind::UnitDualQuaternion => vec![(sq(&syms[..4]), Expr::one())],
+            _ => vec![],
+        }
+    }
+}
+
+/// A typed symbolic value: a kind and its entries (possibly under branches).
+#[derive(Clone, Debug)]
+pub struct Value {
+    /// What it is.
+    pub kind: Kind,
+    /// Its entries in the kind's layout.
+    pub body: Body,
+}
+
+/// An error in a kernel body, with what went wrong (the caller attaches the span).
+pub type OpError = String;
+
+fn quat(v: &[Expr]) -> Quaternion {
+    Quaternion::new(v[0].clone(), v[1].clone(), v[2].clone(), v[3].clone())
+}
+
+fn mat(n: usize, v: &[Expr]) -> Matrix {
+    Matrix::new(n, n, v[..n * n].to_vec())
+}
+
+fn cross(a: &[Expr], b: &[Expr]) -> Vec<Expr> {
+    vec![
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
+}
+
+/// Fresh names for intermediate values within one kernel.
+#[derive(Default)]
+pub struct Fresh(usize);
+
+impl Fresh {
+    /// `n` fresh names `l1`, `l2`, ….
+    pub fn names(&mut self, n: usize) -> Vec<Symbol> {
+        (0..n)
+            .map(|_| {
+                self.0 += 1;
+                Symbol::new(&format!("l{}", self.0))
+            })
+            .collect()
+    }
+}
+
+/// Wraps `body` in `let`s binding `names` to `values`.
+fn lets(names: Vec<Symbol>, values: Vec<Expr>, body: Body) -> Body {
+    names.into_iter().zip(values).rev().fold(body, |b, (name, value)| Body::Let {
+        name,
+        value,
+        body: Box::new(b),
+    })
+}
+
+/// `q · v · q⁻¹` in the cross-product form — w = u × v, h = s w + u × w, v' = v + 2h — which
+/// costs 30 ops where the expanded polynomial costs 43.
+fn rotate_cross(fresh: &mut Fresh, q: &[Expr], v: &[Expr], then: impl FnOnce(Vec<Expr>) -> Body) -> Body {
+    let (s, u) = (&q[0], &q[1..4]);
+    let wn = fresh.names(3);
+    let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
+    let uw = cross(u, &w);
+    let hv: Vec<Expr> = (0..3).map(|i| s * &w[i] + &uw[i]).collect();
+    let hn = fresh.names(3);
+    let h: Vec<Expr> = hn.iter().map(Expr::symbol).collect();
+    let inner = then((0..3).map(|i| &v[i] + &h[i] + &h[i]).collect());
+    lets(wn, cross(u, v), lets(hn, hv, inner))
+}
+
+impl Value {
+    fn leaf(kind: Kind, v: Vec<Expr>) -> Value {
+        Value {
+            kind,
+            body: Body::Leaf(v),
+        }
+    }
+
+    /// The value of a parameter.
+    pub fn param(kind: Kind, name: &str) -> Value {
+        Value::leaf(kind, kind.symbols(name))
+    }
+
+    /// A literal scalar.
+    pub fn scalar(e: Expr) -> Value {
+        Value::leaf(Kind::Scalar, vec![e])
+    }
+
+    fn map(&self, kind: Kind, mut f: impl FnMut(&[Expr]) -> Vec<Expr>) -> Value {
+        Value {
+            kind,
+            body: self.body.map(&mut f),
+        }
+    }
+
+    fn zip(&self, o: &Value, kind: Kind, mut f: impl FnMut(&[Expr], &[Expr]) -> Vec<Expr>) -> Value {
+        Value {
+            kind,
+            body: self.body.zip(&o.body, &mut f),
+        }
+    }
+
+    /// `a * b`: composition of two group elements, action on a point, a matrix product,
+    /// or scaling.
+    pub fn mul(&self, o: &Value, fresh: &mut Fresh) -> Result<Value, OpError> {
+        use Kind::*;
+        Ok(match (self.kind, o.kind) {
+            (Scalar, k) => self.zip(o, k, |a, b| b.iter().map(|x| &a[0] * x).collect()),
+            (SO2, SO2) => self.zip(o, SO2, |a, b| vec![&a[0] * &b[0] - &a[1] * &b[1], &a[1] * &b[0] + &a[0] * &b[1]]),
+            (SE2, SE2) => self.zip(o, SE2, |a, b| {
+                vec![
+                    &a[0] * &b[0] - &a[1] * &b[1],
+                    &a[1] * &b[0] + &a[0] * &b[1],
+                    &a[2] + &a[0] * &b[2] - &a[1] * &b[3],
+                    &a[3] + &a[1] * &b[2] + &a[0] * &b[3],
+                ]
+            }),
+            (SO2, Vec(2)) => self.zip(o, Vec(2), |a, p| vec![&a[0] * &p[0] - &a[1] * &p[1], &a[1] * &p[0] + &a[0] * &p[1]]),
+            (SE2, Vec(2)) => self.zip(o, Vec(2), |a, p| {
+                vec![&a[2] + &a[0] * &p[0] - &a[1] * &p[1], &a[3] + &a[1] * &p[0] + &a[0] * &p[1]]
+            }),
+            (SO3, SO3) | (Mat(3), Mat(3)) | (Mat(2), Mat(2)) | (Mat(4), Mat(4)) => {
+                let n = if self.kind == SO3 { 3 } else if let Mat(n) = self.kind { n } else { 3 };
+                self.zip(o, self.kind, |a, b| (&mat(n, a) * &mat(n, b)).entries().to_vec())
+            }
+            (SO3, Vec(3)) | (Mat(3), Vec(3)) => self.zip(o, Vec(3), |a, p| (&mat(3, a) * &Matrix::column(p.to_vec())).entries().to_vec()),
+            (SE3, SE3) => self.zip(o, SE3, |a, b| {
+                let (ra, rb) = (mat(3, a), mat(3, b));
+                let mut v = (&ra * &rb).entries().to_vec();
+                let t = &ra * &Matrix::column(b[9..12].to_vec());
+                v.extend((0..3).map(|i| &a[9 + i] + t.entry(i, 0)));
+                v
+            }),
+            (SE3, Vec(3)) => self.zip(o, Vec(3), |a, p| {
+                let t = &mat(3, a) * &Matrix::column(p.to_vec());
+                (0..3).map(|i| &a[9 + i] + t.entry(i, 0)).collect()
+            }),
+            (UnitQuaternion, UnitQuaternion) => self.zip(o, UnitQuaternion, |a, b| quat(a).mul(&quat(b)).to_vec()),
+            (UnitQuaternion, Vec(3)) => {
+                let (q, p) = (self.single()?, o.single()?);
+                Value {
+                    kind: Vec(3),
+                    body: rotate_cross(fresh, &q, &p, Body::Leaf),
+                }
+            }
+            (VQPose, VQPose) => {
+                let (a, b) = (self.single()?, o.single()?);
+                let q = quat(&a[3..7]).mul(&quat(&b[3..7])).to_vec();
+                let body = rotate_cross(fresh, &a[3..7], &b[0..3], |r| {
+                    let mut v: std::vec::Vec<Expr> = (0..3).map(|i| &a[i] + &r[i]).collect();
+                    v.extend(q);
+                    Body::Leaf(v)
+                });
+                Value { kind: VQPose, body }
+            }
+            (VQPose, Vec(3)) => {
+                let (a, p) = (self.single()?, o.single()?);
+                let body = rotate_cross(fresh, &a[3..7], &p, |r| Body::Leaf((0..3).map(|i| &a[i] + &r[i]).collect()));
+                Value { kind: Vec(3), body }
+            }
+            (UnitDualQuaternion, UnitDualQuaternion) => self.zip(o, UnitDualQuaternion, |a, b| {
+                let (r1, d1, r2, d2) = (quat(&a[..4]), quat(&a[4..]), quat(&b[..4]), quat(&b[4..]));
+                let mut v = r1.mul(&r2).to_vec();
+                v.extend(r1.mul(&d2).add(&d1.mul(&r2)).to_vec());
+                v
+            }),
+            (a, b) => return Err(format!("'*' is not defined for {} and {}", a.name(), b.name())),
+        })
+    }
+
+    fn single(&self) -> Result<Vec<Expr>, OpError> {
+        match &self.body {
+            Body::Leaf(v) => Ok(v.clone()),
+            _ => Err("this operation needs an operand without branches".into()),
+        }
+    }
+
+    /// The group inverse.
+    pub fn inverse(&self, fresh: &mut Fresh) -> Result<Value, OpError> {
+        use Kind::*;
+        Ok(match self.kind {
+            SO2 => self.map(SO2, |a| vec![a[0].clone(), -&a[1]]),
+            SE2 => self.map(SE2, |a| {
+                vec![
+                    a[0].clone(),
+                    -&a[1],
+                    -(&a[0] * &a[2] + &a[1] * &a[3]),
+                    &a[1] * &a[2] - &a[0] * &a[3],
+                ]
+            }),
+            SO3 => self.map(SO3, |a| mat(3, a).transpose().entries().to_vec()),
+            SE3 => self.map(SE3, |a| {
+                let rt = mat(3, a).transpose();
+                let t = &rt * &Matrix::column(a[9..12].to_vec());
+                let mut v = rt.entries().to_vec();
+                v.extend((0..3).map(|i| -t.entry(i, 0)));
+                v
+            }),
+            UnitQuaternion => self.map(UnitQuaternion, |a| quat(a).conj().to_vec()),
+            VQPose => {
+                let a = self.single()?;
+                let qc = quat(&a[3..7]).conj().to_vec();
+                let body = rotate_cross(fresh, &qc, &a[0..3], |r| {
+                    let mut v: std::vec::Vec<Expr> = r.iter().map(|x| -x).collect();
+                    v.extend(qc.clone());
+                    Body::Leaf(v)
+                });
+                Value { kind: VQPose, body }
+            }
+            UnitDualQuaternion => self.map(UnitDualQuaternion, |a| {
+                let mut v = quat(&a[..4]).conj().to_vec();
+                v.extend(quat(&a[4..]).conj().to_vec());
+                v
+            }),
+            Mat(n) => self.map(Mat(n), |a| mat(n, a).transpose().entries().to_vec()),
+            k => return Err(format!("inverse is not defined for {}", k.name())),
+        })
+    }
+
+    /// The exponential map into the group `target`.
+    pub fn exp(&self, target: Kind, fresh: &mut Fresh) -> Result<Value, OpError> {
+        use Kind::*;
+        let small = |t2: &Expr| Expr::call(Func::Lt, vec![t2.clone(), Expr::frac(1, 100_000_000)]);
+        Ok(match (self.kind, target) {
+            (Scalar, SO2) => self.map(SO2, |a| vec![a[0].cos(), a[0].sin()]),
+            (Vec(3), SO3) => {
+                let w = self.single()?;
+                let t2 = Expr::add(w.iter().map(|x| x.powi(2)).collect());
+                // Rodrigues with θ = |w|; near 0 the Taylor forms of sin θ/θ and (1 − cos θ)/θ².
+                let exact = construct::exp_so3(&[w[0].clone(), w[1].clone(), w[2].clone()]);
+                let k = construct::skew(&w).expect("3-vector");
+                let k2 = &k * &k;
+                let taylor = Matrix::identity(3)
+                    .try_add(&k.scale(&(Expr::one() - &t2 / Expr::int(6))))
+                    .and_then(|m| m.try_add(&k2.scale(&(Expr::frac(1, 2) - &t2 / Expr::int(24)))))
+                    .expect("3x3");
+                Value {
+                    kind: SO3,
+                    body: Body::Branch {
+                        cond: small(&t2),
+                        then: Box::new(Body::Leaf(taylor.entries().to_vec())),
+                        otherwise: Box::new(Body::Leaf(exact.entries().to_vec())),
+                    },
+                }
+            }
+            (Vec(3), UnitQuaternion) => {
+                let w = self.single()?;
+                let t2n = fresh.names(1);
+                let t2v = Expr::add(w.iter().map(|x| x.powi(2)).collect());
+                let t2 = Expr::symbol(&t2n[0]);
+                let t = t2.sqrt();
+                let h = &t / Expr::int(2);
+                // q = cos(θ/2) < sin(θ/2)/θ · w > (Eq. 2.22); near 0 the Taylor forms.
+                let k = h.sin() / &t;
+                let mut exact = vec![h.cos()];
+                exact.extend(w.iter().map(|x| &k * x));
+                let kt = Expr::frac(1, 2) - &t2 / Expr::int(48);
+                let mut taylor = vec![Expr::one() - &t2 / Expr::int(8)];
+                taylor.extend(w.iter().map(|x| &kt * x));
+                Value {
+                    kind: UnitQuaternion,
+                    body: lets(
+                        t2n,
+                        vec![t2v],
+                        Body::Branch {
+                            cond: small(&t2),
+                            then: Box::new(Body::Leaf(taylor)),
+                            otherwise: Box::new(Body::Leaf(exact)),
+                        },
+                    ),
+                }
+            }
+            (Twist2, SE2) => {
+                let a = self.single()?;
+                let w = &a[2];
+                let exact = construct::exp_se2(&[a[0].clone(), a[1].clone()], w);
+                // Near ω = 0: V ≈ [1, −ω/2; ω/2, 1].
+                let half = w / Expr::int(2);
+                let taylor = vec![
+                    w.cos(),
+                    w.sin(),
+                    &a[0] - &half * &a[1],
+                    &half * &a[0] + &a[1],
+                ];
+                let e = exact.entries();
+                Value {
+                    kind: SE2,
+                    body: Body::Branch {
+                        cond: small(&w.powi(2)),
+                        then: Box::new(Body::Leaf(taylor)),
+                        otherwise: Box::new(Body::Leaf(vec![e[0].clone(), e[3].clone(), e[2].clone(), e[5].clone()])),
+                    },
+                }
+            }
+            (k, t) => return Err(format!("exp from {} to {} is not defined", k.name(), t.name())),
+        })
+    }
+
+    /// The principal logarithm.
+    pub fn log(&self) -> Result<Value, OpError> {
+        use Kind::*;
+        Ok(match self.kind {
+            SO2 => self.map(Scalar, |a| vec![a[1].atan2(&a[0])]),
+            UnitQuaternion => {
+                let q = self.single()?;
+                let v = &q[1..4];
+                let n2 = Expr::add(v.iter().map(|x| x.powi(2)).collect());
+                let n = n2.sqrt();
+                // θ = 2·atan2(|v|, |s|) is accurate at every angle; the sign of s picks the
+                // representative with s ≥ 0 so the angle is in [0, π].
+                let arm = |sign: i64| {
+                    let s = &q[0] * Expr::int(sign);
+                    let f = Expr::int(2 * sign) * n.atan2(&s) / &n;
+                    let small = Expr::int(2 * sign) / &s;
+                    Body::Branch {
+                        cond: Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]),
+                        then: Box::new(Body::Leaf(v.iter().map(|x| &small * x).collect())),
+                        otherwise: Box::new(Body::Leaf(v.iter().map(|x| &f * x).collect())),
+                    }
+                };
+                Value {
+                    kind: Vec(3),
+                    body: Body::Branch {
+                        cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
+                        then: Box::new(arm(-1)),
+                        otherwise: Box::new(arm(1)),
+                    },
+                }
+            }
+            k => return Err(format!("log is not defined for {}", k.name())),
+        })
+    }
+
+    /// The matrix of a group element (rotation matrix of a quaternion, homogeneous matrix of
+    /// a pose).
+    pub fn to_matrix(&self) -> Result<Value, OpError> {
+        use Kind::*;
+        Ok(match self.kind {
+            SO2 => self.map(Mat(2), |a| vec![a[0].clone(), -&a[1], a[1].clone(), a[0].clone()]),
+            SE2 => self.map(Mat(3), |a| {
+                let z = Expr::zero();
+                vec![a[0].clone(), -&a[1], a[2].clone(), a[1].clone(), a[0].clone(), a[3].clone(), z.clone(), z, Expr::one()]
+            }),
+            UnitQuaternion => self.map(SO3, |a| quat_to_matrix(a)),
+            SE3 => self.map(Mat(4), |a| {
+                Matrix::homogeneous(&mat(3, a), &Matrix::column(a[9..12].to_vec())).entries().to_vec()
+            }),
+            k => return Err(format!("to_matrix is not defined for {}", k.name())),
+        })
+    }
+
+    /// `rpy2r(v, order)`: roll, pitch, yaw to a rotation matrix.
+    pub fn rpy2r(&self, order: &str) -> Result<Value, OpError> {
+        let order: RpyOrder = order.parse().map_err(|e: construct::ArgError| e.0)?;
+        if self.kind != Kind::Vec(3) {
+            return Err(format!("rpy2r needs a Vec3, got {}", self.kind.name()));
+        }
+        Ok(self.map(Kind::SO3, |a| construct::rpy2r(&a[0], &a[1], &a[2], order).entries().to_vec()))
+    }
+
+    /// `eul2r(v)`: ZYZ Euler angles to a rotation matrix.
+    pub fn eul2r(&self) -> Result<Value, OpError> {
+        if self.kind != Kind::Vec(3) {
+            return Err(format!("eul2r needs a Vec3, got {}", self.kind.name()));
+        }
+        Ok(self.map(Kind::SO3, |a| construct::eul2r(&a[0], &a[1], &a[2]).entries().to_vec()))
+    }
+
+    /// `tr2rpy(R, order)` / `tr2eul(R)`: the derived extraction formulas of pose-sym, with the
+    /// Toolbox's convention at the singularity (conventions.md): for RPY roll = 0 and yaw takes
+    /// the combination, for ZYZ φ = 0 and ψ takes the sum.
+    pub fn extract_angles(&self, seq: Sequence, rpy: bool) -> Result<Value, OpError> {
+        if self.kind != Kind::SO3 {
+            return Err(format!("angle extraction needs an SO3, got {}", self.kind.name()));
+        }
+        let x = crate::derive::derive(seq).ok_or("no extraction formulas for this sequence")?;
+        let single = crate::derive::derive_singular(seq).ok_or("no singular-case formula for this sequence")?;
+        let r = self.single()?;
+        let bind = |f: &Expr| {
+            let m: std::collections::BTreeMap<Symbol, Expr> = (0..9)
+                .map(|k| (Symbol::new(&format!("R{}{}", k / 3 + 1, k % 3 + 1)), r[k].clone()))
+                .collect();
+            f.subs(&m)
+        };
+        let [f1, f2, f3] = x.formulas.clone().map(|f| bind(&f));
+        // Singular when the middle angle's entry is ±1 to within 2 ulp, as the Toolbox tests
+        // `abs(abs(R(3,1)) - 1) < eps`.
+        let mid = bind(&single.mid);
+        let sing = bind(&single.combined);
+        let order = |a: Expr, b: Expr, c: Expr| if rpy { vec![c, b, a] } else { vec![a, b, c] };
+        let regular = order(f1, f2.clone(), f3);
+        let singular = if single.zero_first {
+            order(Expr::zero(), f2, sing)
+        } else {
+            order(sing, f2, Expr::zero())
+        };
+        Ok(Value {
+            kind: Kind::Vec(3),
+            body: Body::Branch {
+                cond: Expr::call(Func::Ge, vec![mid.abs(), Expr::frac((1 << 51) - 1, 1 << 51)]),
+                then: Box::new(Body::Leaf(singular)),
+                otherwise: Box::new(Body::Leaf(regular)),
+            },
+        })
+    }
+}
+
+/// The rotation matrix of a unit quaternion in the shared-doubling form
+/// (t = 2v; R = I + s[t]× + [v]×[t]×), whose products share `2x`, `2y`, `2z`.
+pub fn quat_to_matrix(a: &[Expr]) -> Vec<Expr> {
+    let (s, x, y, z) = (&a[0], &a[1], &a[2], &a[3]);
+    let two = Expr::int(2);
+    let (tx, ty, tz) = (&two * x, &two * y, &two * z);
+    let one = Expr::one();
+    vec![
+        &one - (&ty * y + &tz * z),
+        &tx * y - &tz * s,
+        &tx * z + &ty * s,
+        &tx * y + &tz * s,
+        &one - (&tx * x + &tz * z),
+        &ty * z - &tx * s,
+        &tx * z - &ty * s,
+        &ty * z + &tx * s,
+        &one - (&tx * x + &ty * y),
+    ]
+}
