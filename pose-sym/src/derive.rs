@@ -182,7 +182,11 @@ pub fn derive_singular(seq: Sequence) -> Option<Singular> {
                     let crate::Node::Call(crate::Func::Atan2, a) = x.formulas[1].node() else {
                         return None;
                     };
-                    let mid = if zero_first { a[1].clone() } else { a[0].clone() };
+                    let mid = if zero_first {
+                        a[1].clone()
+                    } else {
+                        a[0].clone()
+                    };
                     return Some(Singular {
                         mid,
                         combined: e(i, ni).atan2(&e(j, nj)),

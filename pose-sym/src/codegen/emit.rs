@@ -107,12 +107,41 @@ impl Body {
         }
     }
 
+    /// Evaluates numerically at a binding of the parameters' symbols, following branches.
+    pub fn eval(
+        &self,
+        env: &std::collections::BTreeMap<crate::expr::Symbol, f64>,
+    ) -> Result<Vec<f64>, crate::eval::EvalError> {
+        match self {
+            Body::Leaf(v) => v.iter().map(|e| crate::eval::eval(e, env)).collect(),
+            Body::Let { name, value, body } => {
+                let mut env = env.clone();
+                let x = crate::eval::eval(value, &env)?;
+                env.insert(name.clone(), x);
+                body.eval(&env)
+            }
+            Body::Branch {
+                cond,
+                then,
+                otherwise,
+            } => {
+                if crate::eval::eval(cond, env)? != 0.0 {
+                    then.eval(env)
+                } else {
+                    otherwise.eval(env)
+                }
+            }
+        }
+    }
+
     /// Every leaf, in order.
     pub fn leaves(&self) -> Vec<&[Expr]> {
         match self {
             Body::Leaf(v) => vec![v.as_slice()],
             Body::Let { body, .. } => body.leaves(),
-            Body::Branch { then, otherwise, .. } => {
+            Body::Branch {
+                then, otherwise, ..
+            } => {
                 let mut l = then.leaves();
                 l.extend(otherwise.leaves());
                 l
@@ -127,7 +156,11 @@ type Id = usize;
 enum Op {
     Load(String),
     Lit(String),
-    MulN { neg: bool, num: Vec<Id>, den: Vec<Id> },
+    MulN {
+        neg: bool,
+        num: Vec<Id>,
+        den: Vec<Id>,
+    },
     AddN(Vec<(bool, Id)>),
     Mul(Id, Id),
     Add(Id, Id),
@@ -181,7 +214,10 @@ impl Lowering<'_> {
         if let Some(id) = self.scope.memo.get(op) {
             return Some(*id);
         }
-        self.outer.iter().rev().find_map(|s| s.memo.get(op).copied())
+        self.outer
+            .iter()
+            .rev()
+            .find_map(|s| s.memo.get(op).copied())
     }
 
     fn push(&mut self, op: Op) -> Id {
@@ -319,10 +355,14 @@ fn share_pairs(scope: &mut Scope) {
         scope.ops.push(op);
         for op in scope.ops.iter_mut() {
             if let Op::MulN { num, .. } = op {
-                let Some(i) = num.iter().position(|x| *x == u) else { continue };
+                let Some(i) = num.iter().position(|x| *x == u) else {
+                    continue;
+                };
                 let mut rest = num.clone();
                 rest.remove(i);
-                let Some(j) = rest.iter().position(|x| *x == v) else { continue };
+                let Some(j) = rest.iter().position(|x| *x == v) else {
+                    continue;
+                };
                 rest.remove(j);
                 rest.push(id);
                 rest.sort_unstable();
@@ -337,9 +377,17 @@ fn share_pairs(scope: &mut Scope) {
                 let mut seen = Vec::new();
                 for i in 0..ts.len() {
                     for j in i + 1..ts.len() {
-                        let (a, b) = if ts[i].1 <= ts[j].1 { (ts[i], ts[j]) } else { (ts[j], ts[i]) };
+                        let (a, b) = if ts[i].1 <= ts[j].1 {
+                            (ts[i], ts[j])
+                        } else {
+                            (ts[j], ts[i])
+                        };
                         // Normalise the sign pattern so a - b and -a + b count together.
-                        let key = if a.0 { ((false, a.1), (!b.0, b.1)) } else { (a, b) };
+                        let key = if a.0 {
+                            ((false, a.1), (!b.0, b.1))
+                        } else {
+                            (a, b)
+                        };
                         if !seen.contains(&key) {
                             seen.push(key);
                             *count.entry(key).or_default() += 1;
@@ -353,14 +401,20 @@ fn share_pairs(scope: &mut Scope) {
             .filter(|(_, c)| **c >= 2)
             .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
             .map(|(p, _)| *p);
-        let Some(((_, u), (bneg, v))) = best else { break };
+        let Some(((_, u), (bneg, v))) = best else {
+            break;
+        };
         let id = scope.base + scope.ops.len();
-        scope.ops.push(if bneg { Op::Sub(u, v) } else { Op::Add(u, v) });
+        scope
+            .ops
+            .push(if bneg { Op::Sub(u, v) } else { Op::Add(u, v) });
         for op in scope.ops.iter_mut() {
             if let Op::AddN(ts) = op {
                 let iu = ts.iter().position(|t| t.1 == u);
                 let iv = ts.iter().position(|t| t.1 == v);
-                let (Some(iu), Some(iv)) = (iu, iv) else { continue };
+                let (Some(iu), Some(iv)) = (iu, iv) else {
+                    continue;
+                };
                 let (su, sv) = (ts[iu].0, ts[iv].0);
                 // Matches u ± v (sign +) or -(u ± v) (sign -).
                 let sign = if !su && sv == bneg {
@@ -400,12 +454,7 @@ fn binarize(scope: &Scope) -> Scope {
     }
     // Ops may refer to later ids (pairs created after the n-ary ops that use them), so
     // process in dependency order with an explicit stack.
-    fn get(
-        id: Id,
-        scope: &Scope,
-        out: &mut Scope,
-        map: &mut BTreeMap<Id, Id>,
-    ) -> Id {
+    fn get(id: Id, scope: &Scope, out: &mut Scope, map: &mut BTreeMap<Id, Id>) -> Id {
         if id < scope.base {
             return id;
         }
@@ -478,7 +527,10 @@ fn binarize(scope: &Scope) -> Scope {
                 }
             }
             Op::AddN(ts) => {
-                let ts: Vec<(bool, Id)> = ts.iter().map(|(s, x)| (*s, get(*x, scope, out, map))).collect();
+                let ts: Vec<(bool, Id)> = ts
+                    .iter()
+                    .map(|(s, x)| (*s, get(*x, scope, out, map)))
+                    .collect();
                 // Start from a positive term when there is one.
                 let start = ts.iter().position(|t| !t.0);
                 let (mut acc, rest): (Id, Vec<(bool, Id)>) = match start {
@@ -493,7 +545,14 @@ fn binarize(scope: &Scope) -> Scope {
                     }
                 };
                 for (neg, x) in rest {
-                    acc = emit(out, if neg { Op::Sub(acc, x) } else { Op::Add(acc, x) });
+                    acc = emit(
+                        out,
+                        if neg {
+                            Op::Sub(acc, x)
+                        } else {
+                            Op::Add(acc, x)
+                        },
+                    );
                 }
                 acc
             }
@@ -553,7 +612,12 @@ impl Emitter<'_> {
             exprs: outer_exprs.clone(),
         };
         let mut body = body;
-        while let Body::Let { name, value, body: rest } = body {
+        while let Body::Let {
+            name,
+            value,
+            body: rest,
+        } = body
+        {
             let id = low.lower(value);
             low.exprs.insert(Expr::symbol(name), id);
             body = rest;
@@ -584,7 +648,11 @@ impl Emitter<'_> {
                 scopes.push(&bin);
                 let (t_toks, t_ops) = self.block(then, &scopes, &inner_names, &exprs);
                 let (e_toks, e_ops) = self.block(otherwise, &scopes, &inner_names, &exprs);
-                let worst = if t_ops.total() >= e_ops.total() { t_ops } else { e_ops };
+                let worst = if t_ops.total() >= e_ops.total() {
+                    t_ops
+                } else {
+                    e_ops
+                };
                 let mut c = ops;
                 c += worst;
                 let cond = &inner_names[&roots[0]];
@@ -657,12 +725,7 @@ impl Emitter<'_> {
     }
 
     /// Emits a scope's live ops, inlining single-use values, then the output array.
-    fn emit_scope(
-        &self,
-        s: &Scope,
-        outs: &[Id],
-        names: &Names,
-    ) -> (TokenStream, OpCount) {
+    fn emit_scope(&self, s: &Scope, outs: &[Id], names: &Names) -> (TokenStream, OpCount) {
         let mut live = vec![false; s.ops.len()];
         let mut stack: Vec<Id> = outs.to_vec();
         while let Some(id) = stack.pop() {

@@ -19,6 +19,7 @@
 //! generic over a scalar `T` implementing the runtime's `Real` trait, on plain arrays, with no
 //! allocation; its doc comment carries the formula and the op count.
 
+pub mod catalog;
 pub mod emit;
 pub mod model;
 
@@ -42,6 +43,8 @@ pub struct Kernel {
     pub ret: Kind,
     /// The symbolic body that was emitted.
     pub body: Body,
+    /// The definition as written (before simplification), for reference evaluation.
+    pub definition: Body,
     /// Whether the simplified variant was chosen (otherwise the definition as written).
     pub simplified: bool,
     /// The op count of the emitted code (worst branch).
@@ -51,9 +54,12 @@ pub struct Kernel {
 }
 
 impl Kernel {
-    /// The expansion formatted with prettyplease-compatible layout (one item).
+    /// The expansion as formatted Rust source (prettyplease).
     pub fn source(&self) -> String {
-        self.tokens.to_string()
+        match syn::parse2::<syn::File>(self.tokens.clone()) {
+            Ok(f) => prettyplease::unparse(&f),
+            Err(_) => self.tokens.to_string(),
+        }
     }
 }
 
@@ -114,7 +120,10 @@ impl Eval<'_> {
             }
             syn::Expr::Lit(l) => match &l.lit {
                 syn::Lit::Float(f) => {
-                    let r: crate::Rat = f.base10_digits().parse().or_else(|_| err(sp, "not an exact number"))?;
+                    let r: crate::Rat = f
+                        .base10_digits()
+                        .parse()
+                        .or_else(|_| err(sp, "not an exact number"))?;
                     Ok(Value::scalar(crate::Expr::num(r)))
                 }
                 syn::Lit::Int(i) => {
@@ -127,13 +136,22 @@ impl Eval<'_> {
                 let (x, y) = (self.expr(&b.left, false)?, self.expr(&b.right, false)?);
                 match b.op {
                     syn::BinOp::Mul(_) => lift(x.mul(&y, &mut self.fresh)),
-                    _ => err(b.op.span(), "only `*` (compose, act, scale) is defined between kernel values"),
+                    _ => err(
+                        b.op.span(),
+                        "only `*` (compose, act, scale) is defined between kernel values",
+                    ),
                 }
             }
             syn::Expr::MethodCall(m) => {
                 let recv = self.expr(&m.receiver, false)?;
                 let args: Vec<&syn::Expr> = m.args.iter().collect();
-                self.call(&m.method.to_string(), m.method.span(), Some(recv), &args, top)
+                self.call(
+                    &m.method.to_string(),
+                    m.method.span(),
+                    Some(recv),
+                    &args,
+                    top,
+                )
             }
             syn::Expr::Call(c) => {
                 let syn::Expr::Path(p) = &*c.func else {
@@ -161,7 +179,13 @@ impl Eval<'_> {
         let mut vals: Vec<Value> = recv.into_iter().collect();
         let mut opts: Vec<String> = Vec::new();
         for a in args {
-            if matches!(a, syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(_), .. })) {
+            if matches!(
+                a,
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(_),
+                    ..
+                })
+            ) {
                 opts.push(str_arg(a)?);
             } else {
                 vals.push(self.expr(a, false)?);
@@ -171,7 +195,10 @@ impl Eval<'_> {
             if vals.len() == n {
                 Ok(())
             } else {
-                err(span, format!("`{name}` takes {n} value argument(s), got {}", vals.len()))
+                err(
+                    span,
+                    format!("`{name}` takes {n} value argument(s), got {}", vals.len()),
+                )
             }
         };
         let opt = |d: &str| opts.first().cloned().unwrap_or_else(|| d.to_string());
@@ -271,7 +298,10 @@ fn describe(body: &Body, depth: usize, out: &mut Vec<String>) {
 pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     let sig = &item.sig;
     if !sig.generics.params.is_empty() {
-        return err(sig.generics.span(), "a kernel spec takes no generics: it is made generic over the scalar");
+        return err(
+            sig.generics.span(),
+            "a kernel spec takes no generics: it is made generic over the scalar",
+        );
     }
     let mut params = Vec::new();
     for input in &sig.inputs {
@@ -303,7 +333,11 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     if value.kind != ret {
         return err(
             body_expr.span(),
-            format!("the body is a {} but the spec returns {}", value.kind.name(), ret.name()),
+            format!(
+                "the body is a {} but the spec returns {}",
+                value.kind.name(),
+                ret.name()
+            ),
         );
     }
     // The simplified variant, under the inputs' side relations.
@@ -315,6 +349,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     }
     let simp = Simplifier::with_assumptions(asm);
     let raw = value.body.clone();
+    let definition = raw.clone();
     let simplified = simplify_body(&raw, &simp);
     let t = quote! { T };
     let lr = emit::lower(&raw, &t);
@@ -331,7 +366,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         if k.is_scalar() {
             quote! { T }
         } else {
-            let n = k.len();
+            let n = proc_macro2::Literal::usize_unsuffixed(k.len());
             quote! { [T; #n] }
         }
     };
@@ -359,7 +394,11 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     } else {
         quote! { #inner }
     };
-    let user_docs: Vec<&syn::Attribute> = item.attrs.iter().filter(|a| a.path().is_ident("doc")).collect();
+    let user_docs: Vec<&syn::Attribute> = item
+        .attrs
+        .iter()
+        .filter(|a| a.path().is_ident("doc"))
+        .collect();
     let c = lowered.ops;
     let mut doc = vec![
         String::new(),
@@ -378,10 +417,17 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     ];
     describe(&body, 0, &mut doc);
     doc.push("```".to_string());
-    let doc_attrs: Vec<TokenStream> = doc.iter().map(|d| {
-        let d = if d.is_empty() { String::new() } else { format!(" {d}") };
-        quote! { #[doc = #d] }
-    }).collect();
+    let doc_attrs: Vec<TokenStream> = doc
+        .iter()
+        .map(|d| {
+            let d = if d.is_empty() {
+                String::new()
+            } else {
+                format!(" {d}")
+            };
+            quote! { #[doc = #d] }
+        })
+        .collect();
     let tokens = quote! {
         #(#user_docs)*
         #(#doc_attrs)*
@@ -397,6 +443,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         params,
         ret,
         body,
+        definition,
         simplified: is_simp,
         ops: c,
         tokens,
@@ -417,7 +464,10 @@ impl syn::parse::Parse for Specs {
         if input.peek(syn::Ident) && input.peek2(syn::Token![=]) {
             let kw: syn::Ident = input.parse()?;
             if kw != "real" {
-                return err(kw.span(), "expected `real = path::to::Real;` or a function spec");
+                return err(
+                    kw.span(),
+                    "expected `real = path::to::Real;` or a function spec",
+                );
             }
             input.parse::<syn::Token![=]>()?;
             real = input.parse()?;
@@ -441,11 +491,24 @@ pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
     Ok(out)
 }
 
+/// Expands every kernel of [`catalog::CATALOG`] with the given scalar trait path.
+pub fn expand_catalog(real: &syn::Path) -> syn::Result<TokenStream> {
+    let mut out = TokenStream::new();
+    for e in catalog::CATALOG {
+        let item: syn::ItemFn = syn::parse_str(e.spec)?;
+        out.extend(generate(&item, real)?.tokens);
+    }
+    Ok(out)
+}
+
 /// Generates one kernel from spec text (for `pose codegen` and tests).
 pub fn generate_str(spec: &str) -> syn::Result<Kernel> {
     let specs: Specs = syn::parse_str(spec)?;
     match specs.items.as_slice() {
         [item] => generate(item, &specs.real),
-        _ => err(proc_macro2::Span::call_site(), "give exactly one function spec"),
+        _ => err(
+            proc_macro2::Span::call_site(),
+            "give exactly one function spec",
+        ),
     }
 }

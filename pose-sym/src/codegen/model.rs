@@ -195,16 +195,25 @@ impl Fresh {
 
 /// Wraps `body` in `let`s binding `names` to `values`.
 fn lets(names: Vec<Symbol>, values: Vec<Expr>, body: Body) -> Body {
-    names.into_iter().zip(values).rev().fold(body, |b, (name, value)| Body::Let {
-        name,
-        value,
-        body: Box::new(b),
-    })
+    names
+        .into_iter()
+        .zip(values)
+        .rev()
+        .fold(body, |b, (name, value)| Body::Let {
+            name,
+            value,
+            body: Box::new(b),
+        })
 }
 
 /// `q · v · q⁻¹` in the cross-product form — w = u × v, h = s w + u × w, v' = v + 2h — which
 /// costs 30 ops where the expanded polynomial costs 43.
-fn rotate_cross(fresh: &mut Fresh, q: &[Expr], v: &[Expr], then: impl FnOnce(Vec<Expr>) -> Body) -> Body {
+fn rotate_cross(
+    fresh: &mut Fresh,
+    q: &[Expr],
+    v: &[Expr],
+    then: impl FnOnce(Vec<Expr>) -> Body,
+) -> Body {
     let (s, u) = (&q[0], &q[1..4]);
     let wn = fresh.names(3);
     let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
@@ -241,7 +250,12 @@ impl Value {
         }
     }
 
-    fn zip(&self, o: &Value, kind: Kind, mut f: impl FnMut(&[Expr], &[Expr]) -> Vec<Expr>) -> Value {
+    fn zip(
+        &self,
+        o: &Value,
+        kind: Kind,
+        mut f: impl FnMut(&[Expr], &[Expr]) -> Vec<Expr>,
+    ) -> Value {
         Value {
             kind,
             body: self.body.zip(&o.body, &mut f),
@@ -254,7 +268,9 @@ impl Value {
         use Kind::*;
         Ok(match (self.kind, o.kind) {
             (Scalar, k) => self.zip(o, k, |a, b| b.iter().map(|x| &a[0] * x).collect()),
-            (SO2, SO2) => self.zip(o, SO2, |a, b| vec![&a[0] * &b[0] - &a[1] * &b[1], &a[1] * &b[0] + &a[0] * &b[1]]),
+            (SO2, SO2) => self.zip(o, SO2, |a, b| {
+                vec![&a[0] * &b[0] - &a[1] * &b[1], &a[1] * &b[0] + &a[0] * &b[1]]
+            }),
             (SE2, SE2) => self.zip(o, SE2, |a, b| {
                 vec![
                     &a[0] * &b[0] - &a[1] * &b[1],
@@ -263,15 +279,32 @@ impl Value {
                     &a[3] + &a[1] * &b[2] + &a[0] * &b[3],
                 ]
             }),
-            (SO2, Vec(2)) => self.zip(o, Vec(2), |a, p| vec![&a[0] * &p[0] - &a[1] * &p[1], &a[1] * &p[0] + &a[0] * &p[1]]),
+            (SO2, Vec(2)) => self.zip(o, Vec(2), |a, p| {
+                vec![&a[0] * &p[0] - &a[1] * &p[1], &a[1] * &p[0] + &a[0] * &p[1]]
+            }),
             (SE2, Vec(2)) => self.zip(o, Vec(2), |a, p| {
-                vec![&a[2] + &a[0] * &p[0] - &a[1] * &p[1], &a[3] + &a[1] * &p[0] + &a[0] * &p[1]]
+                vec![
+                    &a[2] + &a[0] * &p[0] - &a[1] * &p[1],
+                    &a[3] + &a[1] * &p[0] + &a[0] * &p[1],
+                ]
             }),
             (SO3, SO3) | (Mat(3), Mat(3)) | (Mat(2), Mat(2)) | (Mat(4), Mat(4)) => {
-                let n = if self.kind == SO3 { 3 } else if let Mat(n) = self.kind { n } else { 3 };
-                self.zip(o, self.kind, |a, b| (&mat(n, a) * &mat(n, b)).entries().to_vec())
+                let n = if self.kind == SO3 {
+                    3
+                } else if let Mat(n) = self.kind {
+                    n
+                } else {
+                    3
+                };
+                self.zip(o, self.kind, |a, b| {
+                    (&mat(n, a) * &mat(n, b)).entries().to_vec()
+                })
             }
-            (SO3, Vec(3)) | (Mat(3), Vec(3)) => self.zip(o, Vec(3), |a, p| (&mat(3, a) * &Matrix::column(p.to_vec())).entries().to_vec()),
+            (SO3, Vec(3)) | (Mat(3), Vec(3)) => self.zip(o, Vec(3), |a, p| {
+                (&mat(3, a) * &Matrix::column(p.to_vec()))
+                    .entries()
+                    .to_vec()
+            }),
             (SE3, SE3) => self.zip(o, SE3, |a, b| {
                 let (ra, rb) = (mat(3, a), mat(3, b));
                 let mut v = (&ra * &rb).entries().to_vec();
@@ -283,7 +316,9 @@ impl Value {
                 let t = &mat(3, a) * &Matrix::column(p.to_vec());
                 (0..3).map(|i| &a[9 + i] + t.entry(i, 0)).collect()
             }),
-            (UnitQuaternion, UnitQuaternion) => self.zip(o, UnitQuaternion, |a, b| quat(a).mul(&quat(b)).to_vec()),
+            (UnitQuaternion, UnitQuaternion) => {
+                self.zip(o, UnitQuaternion, |a, b| quat(a).mul(&quat(b)).to_vec())
+            }
             (UnitQuaternion, Vec(3)) => {
                 let (q, p) = (self.single()?, o.single()?);
                 Value {
@@ -303,7 +338,9 @@ impl Value {
             }
             (VQPose, Vec(3)) => {
                 let (a, p) = (self.single()?, o.single()?);
-                let body = rotate_cross(fresh, &a[3..7], &p, |r| Body::Leaf((0..3).map(|i| &a[i] + &r[i]).collect()));
+                let body = rotate_cross(fresh, &a[3..7], &p, |r| {
+                    Body::Leaf((0..3).map(|i| &a[i] + &r[i]).collect())
+                });
                 Value { kind: Vec(3), body }
             }
             (UnitDualQuaternion, UnitDualQuaternion) => self.zip(o, UnitDualQuaternion, |a, b| {
@@ -312,7 +349,13 @@ impl Value {
                 v.extend(r1.mul(&d2).add(&d1.mul(&r2)).to_vec());
                 v
             }),
-            (a, b) => return Err(format!("'*' is not defined for {} and {}", a.name(), b.name())),
+            (a, b) => {
+                return Err(format!(
+                    "'*' is not defined for {} and {}",
+                    a.name(),
+                    b.name()
+                ))
+            }
         })
     }
 
@@ -436,11 +479,22 @@ impl Value {
                     body: Body::Branch {
                         cond: small(&w.powi(2)),
                         then: Box::new(Body::Leaf(taylor)),
-                        otherwise: Box::new(Body::Leaf(vec![e[0].clone(), e[3].clone(), e[2].clone(), e[5].clone()])),
+                        otherwise: Box::new(Body::Leaf(vec![
+                            e[0].clone(),
+                            e[3].clone(),
+                            e[2].clone(),
+                            e[5].clone(),
+                        ])),
                     },
                 }
             }
-            (k, t) => return Err(format!("exp from {} to {} is not defined", k.name(), t.name())),
+            (k, t) => {
+                return Err(format!(
+                    "exp from {} to {} is not defined",
+                    k.name(),
+                    t.name()
+                ))
+            }
         })
     }
 
@@ -484,14 +538,28 @@ impl Value {
     pub fn to_matrix(&self) -> Result<Value, OpError> {
         use Kind::*;
         Ok(match self.kind {
-            SO2 => self.map(Mat(2), |a| vec![a[0].clone(), -&a[1], a[1].clone(), a[0].clone()]),
+            SO2 => self.map(Mat(2), |a| {
+                vec![a[0].clone(), -&a[1], a[1].clone(), a[0].clone()]
+            }),
             SE2 => self.map(Mat(3), |a| {
                 let z = Expr::zero();
-                vec![a[0].clone(), -&a[1], a[2].clone(), a[1].clone(), a[0].clone(), a[3].clone(), z.clone(), z, Expr::one()]
+                vec![
+                    a[0].clone(),
+                    -&a[1],
+                    a[2].clone(),
+                    a[1].clone(),
+                    a[0].clone(),
+                    a[3].clone(),
+                    z.clone(),
+                    z,
+                    Expr::one(),
+                ]
             }),
             UnitQuaternion => self.map(SO3, |a| quat_to_matrix(a)),
             SE3 => self.map(Mat(4), |a| {
-                Matrix::homogeneous(&mat(3, a), &Matrix::column(a[9..12].to_vec())).entries().to_vec()
+                Matrix::homogeneous(&mat(3, a), &Matrix::column(a[9..12].to_vec()))
+                    .entries()
+                    .to_vec()
             }),
             k => return Err(format!("to_matrix is not defined for {}", k.name())),
         })
@@ -503,7 +571,11 @@ impl Value {
         if self.kind != Kind::Vec(3) {
             return Err(format!("rpy2r needs a Vec3, got {}", self.kind.name()));
         }
-        Ok(self.map(Kind::SO3, |a| construct::rpy2r(&a[0], &a[1], &a[2], order).entries().to_vec()))
+        Ok(self.map(Kind::SO3, |a| {
+            construct::rpy2r(&a[0], &a[1], &a[2], order)
+                .entries()
+                .to_vec()
+        }))
     }
 
     /// `eul2r(v)`: ZYZ Euler angles to a rotation matrix.
@@ -511,7 +583,9 @@ impl Value {
         if self.kind != Kind::Vec(3) {
             return Err(format!("eul2r needs a Vec3, got {}", self.kind.name()));
         }
-        Ok(self.map(Kind::SO3, |a| construct::eul2r(&a[0], &a[1], &a[2]).entries().to_vec()))
+        Ok(self.map(Kind::SO3, |a| {
+            construct::eul2r(&a[0], &a[1], &a[2]).entries().to_vec()
+        }))
     }
 
     /// `tr2rpy(R, order)` / `tr2eul(R)`: the derived extraction formulas of pose-sym, with the
@@ -519,14 +593,23 @@ impl Value {
     /// the combination, for ZYZ φ = 0 and ψ takes the sum.
     pub fn extract_angles(&self, seq: Sequence, rpy: bool) -> Result<Value, OpError> {
         if self.kind != Kind::SO3 {
-            return Err(format!("angle extraction needs an SO3, got {}", self.kind.name()));
+            return Err(format!(
+                "angle extraction needs an SO3, got {}",
+                self.kind.name()
+            ));
         }
         let x = crate::derive::derive(seq).ok_or("no extraction formulas for this sequence")?;
-        let single = crate::derive::derive_singular(seq).ok_or("no singular-case formula for this sequence")?;
+        let single = crate::derive::derive_singular(seq)
+            .ok_or("no singular-case formula for this sequence")?;
         let r = self.single()?;
         let bind = |f: &Expr| {
             let m: std::collections::BTreeMap<Symbol, Expr> = (0..9)
-                .map(|k| (Symbol::new(&format!("R{}{}", k / 3 + 1, k % 3 + 1)), r[k].clone()))
+                .map(|k| {
+                    (
+                        Symbol::new(&format!("R{}{}", k / 3 + 1, k % 3 + 1)),
+                        r[k].clone(),
+                    )
+                })
                 .collect();
             f.subs(&m)
         };
@@ -545,7 +628,10 @@ impl Value {
         Ok(Value {
             kind: Kind::Vec(3),
             body: Body::Branch {
-                cond: Expr::call(Func::Ge, vec![mid.abs(), Expr::frac((1 << 51) - 1, 1 << 51)]),
+                cond: Expr::call(
+                    Func::Ge,
+                    vec![mid.abs(), Expr::frac((1 << 51) - 1, 1 << 51)],
+                ),
                 then: Box::new(Body::Leaf(singular)),
                 otherwise: Box::new(Body::Leaf(regular)),
             },

@@ -1,0 +1,64 @@
+//! The kernel set pose-runtime is built from: one spec per (group, operation).
+//!
+//! `pose_codegen::catalog!()` expands every entry; `pose kernels --json` lists them with their
+//! op counts. The specs are the single source of these closed forms.
+
+/// One kernel of the runtime.
+#[derive(Clone, Copy, Debug)]
+pub struct Entry {
+    /// The runtime type it belongs to (`SO2`, `SE3`, `UnitQuaternion`, `VQPose`, …).
+    pub group: &'static str,
+    /// The operation: `compose`, `inverse`, `act`, `exp`, `log`, `to_matrix`, `from_matrix`,
+    /// or a conversion `to_X` / `from_X`.
+    pub op: &'static str,
+    /// The spec.
+    pub spec: &'static str,
+}
+
+macro_rules! entries {
+    ($($group:literal $op:literal $spec:literal;)*) => {
+        /// Every kernel, in a fixed order.
+        pub const CATALOG: &[Entry] = &[$(Entry { group: $group, op: $op, spec: $spec }),*];
+    };
+}
+
+entries! {
+    "SO2" "compose" "pub fn so2_compose(a: SO2, b: SO2) -> SO2 { a * b }";
+    "SO2" "inverse" "pub fn so2_inverse(a: SO2) -> SO2 { inverse(a) }";
+    "SO2" "act" "pub fn so2_act(a: SO2, p: Vec2) -> Vec2 { a * p }";
+    "SO2" "exp" "pub fn so2_exp(theta: Scalar) -> SO2 { exp(theta) }";
+    "SO2" "log" "pub fn so2_log(a: SO2) -> Scalar { log(a) }";
+    "SO2" "to_matrix" "pub fn so2_to_matrix(a: SO2) -> Mat2 { to_matrix(a) }";
+    "SE2" "compose" "pub fn se2_compose(a: SE2, b: SE2) -> SE2 { a * b }";
+    "SE2" "inverse" "pub fn se2_inverse(a: SE2) -> SE2 { inverse(a) }";
+    "SE2" "act" "pub fn se2_act(a: SE2, p: Vec2) -> Vec2 { a * p }";
+    "SE2" "exp" "pub fn se2_exp(s: Twist2) -> SE2 { exp(s) }";
+    "SE2" "to_matrix" "pub fn se2_to_matrix(a: SE2) -> Mat3 { to_matrix(a) }";
+    "SO3" "compose" "pub fn so3_compose(a: SO3, b: SO3) -> SO3 { a * b }";
+    "SO3" "inverse" "pub fn so3_inverse(a: SO3) -> SO3 { inverse(a) }";
+    "SO3" "act" "pub fn so3_act(a: SO3, p: Vec3) -> Vec3 { a * p }";
+    "SO3" "exp" "pub fn so3_exp(w: Vec3) -> SO3 { exp(w) }";
+    "SO3" "from_rpy_zyx" "pub fn so3_from_rpy_zyx(v: Vec3) -> SO3 { rpy2r(v, \"zyx\") }";
+    "SO3" "from_rpy_xyz" "pub fn so3_from_rpy_xyz(v: Vec3) -> SO3 { rpy2r(v, \"xyz\") }";
+    "SO3" "from_rpy_yxz" "pub fn so3_from_rpy_yxz(v: Vec3) -> SO3 { rpy2r(v, \"yxz\") }";
+    "SO3" "to_rpy_zyx" "pub fn so3_to_rpy_zyx(r: SO3) -> Vec3 { tr2rpy(r, \"zyx\") }";
+    "SO3" "to_rpy_xyz" "pub fn so3_to_rpy_xyz(r: SO3) -> Vec3 { tr2rpy(r, \"xyz\") }";
+    "SO3" "to_rpy_yxz" "pub fn so3_to_rpy_yxz(r: SO3) -> Vec3 { tr2rpy(r, \"yxz\") }";
+    "SO3" "from_eul" "pub fn so3_from_eul(v: Vec3) -> SO3 { eul2r(v) }";
+    "SO3" "to_eul" "pub fn so3_to_eul(r: SO3) -> Vec3 { tr2eul(r) }";
+    "SE3" "compose" "pub fn se3_compose(a: SE3, b: SE3) -> SE3 { a * b }";
+    "SE3" "inverse" "pub fn se3_inverse(a: SE3) -> SE3 { inverse(a) }";
+    "SE3" "act" "pub fn se3_act(a: SE3, p: Vec3) -> Vec3 { a * p }";
+    "SE3" "to_matrix" "pub fn se3_to_matrix(a: SE3) -> Mat4 { to_matrix(a) }";
+    "UnitQuaternion" "compose" "pub fn quat_compose(a: UnitQuaternion, b: UnitQuaternion) -> UnitQuaternion { a * b }";
+    "UnitQuaternion" "inverse" "pub fn quat_inverse(a: UnitQuaternion) -> UnitQuaternion { inverse(a) }";
+    "UnitQuaternion" "act" "pub fn quat_act(a: UnitQuaternion, p: Vec3) -> Vec3 { a * p }";
+    "UnitQuaternion" "exp" "pub fn quat_exp(w: Vec3) -> UnitQuaternion { exp(w) }";
+    "UnitQuaternion" "log" "pub fn quat_log(a: UnitQuaternion) -> Vec3 { log(a) }";
+    "UnitQuaternion" "to_matrix" "pub fn quat_to_matrix(a: UnitQuaternion) -> SO3 { to_matrix(a) }";
+    "VQPose" "compose" "pub fn vq_compose(a: VQPose, b: VQPose) -> VQPose { a * b }";
+    "VQPose" "inverse" "pub fn vq_inverse(a: VQPose) -> VQPose { inverse(a) }";
+    "VQPose" "act" "pub fn vq_act(a: VQPose, p: Vec3) -> Vec3 { a * p }";
+    "UnitDualQuaternion" "compose" "pub fn udq_compose(a: UnitDualQuaternion, b: UnitDualQuaternion) -> UnitDualQuaternion { a * b }";
+    "UnitDualQuaternion" "inverse" "pub fn udq_inverse(a: UnitDualQuaternion) -> UnitDualQuaternion { inverse(a) }";
+}
