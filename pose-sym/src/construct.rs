@@ -462,10 +462,11 @@ pub fn exp_so3(w: &[Expr; 3]) -> Matrix {
 }
 
 /// The exponential of se(2) for a twist (v₁, v₂, ω) with ω ≠ 0: rotation rot2(ω) and
-/// translation V·v with V = [sin ω, −(1 − cos ω); 1 − cos ω, sin ω]/ω.
+/// translation V·v with V = [sin ω, −(1 − cos ω); 1 − cos ω, sin ω]/ω, where 1 − cos ω is
+/// written 2 sin²(ω/2), which does not cancel for small ω.
 pub fn exp_se2(v: &[Expr; 2], w: &Expr) -> Matrix {
-    let (s, c) = (w.sin(), w.cos());
-    let omc = Expr::one() - c;
+    let s = w.sin();
+    let omc = Expr::int(2) * (w / Expr::int(2)).sin().powi(2);
     let t = vec![
         (&s * &v[0] - &omc * &v[1]) / w,
         (&omc * &v[0] + &s * &v[1]) / w,

@@ -1,0 +1,519 @@
+//! Every generated kernel against (a) pose-sym's numeric evaluation of its definition as
+//! written (before simplification) and (b) an independent reference — nalgebra's general
+//! matrix product, `Matrix::exp`, its quaternions and isometries, or a round trip — at
+//! 10,000 random inputs plus the singular points.
+
+use nalgebra as na;
+use pose_runtime::kernels as k;
+use pose_sym::codegen::catalog::CATALOG;
+use pose_sym::codegen::model::Kind;
+use pose_sym::codegen::{generate_str, Kernel};
+use pose_sym::Symbol;
+use std::collections::BTreeMap;
+use std::f64::consts::{FRAC_PI_2, PI};
+
+const N: usize = 10_000;
+
+struct Rng(u64);
+impl Rng {
+    fn f(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    fn quat(&mut self) -> [f64; 4] {
+        loop {
+            let v = [
+                self.f(-1.0, 1.0),
+                self.f(-1.0, 1.0),
+                self.f(-1.0, 1.0),
+                self.f(-1.0, 1.0),
+            ];
+            let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if n > 0.1 && n <= 1.0 {
+                return v.map(|x| x / n);
+            }
+        }
+    }
+}
+
+fn nq(q: &[f64]) -> na::UnitQuaternion<f64> {
+    na::UnitQuaternion::new_unchecked(na::Quaternion::new(q[0], q[1], q[2], q[3]))
+}
+
+fn qv(q: &na::UnitQuaternion<f64>) -> Vec<f64> {
+    vec![q.w, q.i, q.j, q.k]
+}
+
+fn m3(v: &[f64]) -> na::Matrix3<f64> {
+    na::Matrix3::from_row_slice(&v[..9])
+}
+
+fn rows(m: &na::Matrix3<f64>) -> Vec<f64> {
+    (0..3)
+        .flat_map(|i| (0..3).map(move |j| m[(i, j)]))
+        .collect()
+}
+
+/// A random value of a kind; `sing` selects one of the singular points where relevant.
+fn sample(kind: Kind, r: &mut Rng, sing: Option<f64>) -> Vec<f64> {
+    match kind {
+        Kind::Scalar => vec![sing.unwrap_or_else(|| r.f(-PI, PI))],
+        Kind::Vec(3) => match sing {
+            Some(t) => {
+                let a = na::Vector3::new(r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0))
+                    .normalize()
+                    * t;
+                a.as_slice().to_vec()
+            }
+            None => (0..3).map(|_| r.f(-2.0, 2.0)).collect(),
+        },
+        Kind::Vec(n) => (0..n).map(|_| r.f(-2.0, 2.0)).collect(),
+        Kind::SO2 => {
+            let t = sing.unwrap_or_else(|| r.f(-PI, PI));
+            vec![t.cos(), t.sin()]
+        }
+        Kind::SE2 => {
+            let t = r.f(-PI, PI);
+            vec![t.cos(), t.sin(), r.f(-2.0, 2.0), r.f(-2.0, 2.0)]
+        }
+        Kind::Twist2 => vec![
+            r.f(-2.0, 2.0),
+            r.f(-2.0, 2.0),
+            sing.unwrap_or_else(|| r.f(-3.0, 3.0)),
+        ],
+        Kind::UnitQuaternion => match sing {
+            // A rotation of angle t about a random axis.
+            Some(t) => {
+                let a = na::Unit::new_normalize(na::Vector3::new(
+                    r.f(-1.0, 1.0),
+                    r.f(-1.0, 1.0),
+                    r.f(-1.0, 1.0),
+                ));
+                qv(&na::UnitQuaternion::from_axis_angle(&a, t))
+            }
+            None => r.quat().to_vec(),
+        },
+        Kind::SO3 => rows(nq(&r.quat()).to_rotation_matrix().matrix()),
+        Kind::SE3 => {
+            let mut v = rows(nq(&r.quat()).to_rotation_matrix().matrix());
+            v.extend((0..3).map(|_| r.f(-2.0, 2.0)));
+            v
+        }
+        Kind::VQPose => {
+            let mut v: Vec<f64> = (0..3).map(|_| r.f(-2.0, 2.0)).collect();
+            v.extend(r.quat());
+            v
+        }
+        Kind::UnitDualQuaternion => {
+            let q = nq(&r.quat());
+            let t = na::Quaternion::new(0.0, r.f(-2.0, 2.0), r.f(-2.0, 2.0), r.f(-2.0, 2.0));
+            let d = t * *q.quaternion() * 0.5;
+            vec![q.w, q.i, q.j, q.k, d.w, d.i, d.j, d.k]
+        }
+        other => panic!("no sampler for {other:?}"),
+    }
+}
+
+fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
+    fn arr<const N: usize>(v: &[f64]) -> [f64; N] {
+        v.try_into().expect("length")
+    }
+    let x = |i: usize| &a[i];
+    match name {
+        "so2_compose" => k::so2_compose(&arr(x(0)), &arr(x(1))).to_vec(),
+        "so2_inverse" => k::so2_inverse(&arr(x(0))).to_vec(),
+        "so2_act" => k::so2_act(&arr(x(0)), &arr(x(1))).to_vec(),
+        "so2_exp" => k::so2_exp(x(0)[0]).to_vec(),
+        "so2_log" => vec![k::so2_log(&arr(x(0)))],
+        "so2_to_matrix" => k::so2_to_matrix(&arr(x(0))).to_vec(),
+        "se2_compose" => k::se2_compose(&arr(x(0)), &arr(x(1))).to_vec(),
+        "se2_inverse" => k::se2_inverse(&arr(x(0))).to_vec(),
+        "se2_act" => k::se2_act(&arr(x(0)), &arr(x(1))).to_vec(),
+        "se2_exp" => k::se2_exp(&arr(x(0))).to_vec(),
+        "se2_to_matrix" => k::se2_to_matrix(&arr(x(0))).to_vec(),
+        "so3_compose" => k::so3_compose(&arr(x(0)), &arr(x(1))).to_vec(),
+        "so3_inverse" => k::so3_inverse(&arr(x(0))).to_vec(),
+        "so3_act" => k::so3_act(&arr(x(0)), &arr(x(1))).to_vec(),
+        "so3_exp" => k::so3_exp(&arr(x(0))).to_vec(),
+        "so3_from_rpy_zyx" => k::so3_from_rpy_zyx(&arr(x(0))).to_vec(),
+        "so3_from_rpy_xyz" => k::so3_from_rpy_xyz(&arr(x(0))).to_vec(),
+        "so3_from_rpy_yxz" => k::so3_from_rpy_yxz(&arr(x(0))).to_vec(),
+        "so3_to_rpy_zyx" => k::so3_to_rpy_zyx(&arr(x(0))).to_vec(),
+        "so3_to_rpy_xyz" => k::so3_to_rpy_xyz(&arr(x(0))).to_vec(),
+        "so3_to_rpy_yxz" => k::so3_to_rpy_yxz(&arr(x(0))).to_vec(),
+        "so3_from_eul" => k::so3_from_eul(&arr(x(0))).to_vec(),
+        "so3_to_eul" => k::so3_to_eul(&arr(x(0))).to_vec(),
+        "se3_compose" => k::se3_compose(&arr(x(0)), &arr(x(1))).to_vec(),
+        "se3_inverse" => k::se3_inverse(&arr(x(0))).to_vec(),
+        "se3_act" => k::se3_act(&arr(x(0)), &arr(x(1))).to_vec(),
+        "se3_to_matrix" => k::se3_to_matrix(&arr(x(0))).to_vec(),
+        "quat_compose" => k::quat_compose(&arr(x(0)), &arr(x(1))).to_vec(),
+        "quat_inverse" => k::quat_inverse(&arr(x(0))).to_vec(),
+        "quat_act" => k::quat_act(&arr(x(0)), &arr(x(1))).to_vec(),
+        "quat_exp" => k::quat_exp(&arr(x(0))).to_vec(),
+        "quat_log" => k::quat_log(&arr(x(0))).to_vec(),
+        "quat_to_matrix" => k::quat_to_matrix(&arr(x(0))).to_vec(),
+        "vq_compose" => k::vq_compose(&arr(x(0)), &arr(x(1))).to_vec(),
+        "vq_inverse" => k::vq_inverse(&arr(x(0))).to_vec(),
+        "vq_act" => k::vq_act(&arr(x(0)), &arr(x(1))).to_vec(),
+        "udq_compose" => k::udq_compose(&arr(x(0)), &arr(x(1))).to_vec(),
+        "udq_inverse" => k::udq_inverse(&arr(x(0))).to_vec(),
+        other => panic!("kernel {other} has no test binding"),
+    }
+}
+
+fn skew(w: &[f64]) -> na::Matrix3<f64> {
+    na::Matrix3::new(0.0, -w[2], w[1], w[2], 0.0, -w[0], -w[1], w[0], 0.0)
+}
+
+fn iso3(r: &[f64], t: &[f64]) -> na::Matrix4<f64> {
+    let mut m = na::Matrix4::identity();
+    m.fixed_view_mut::<3, 3>(0, 0).copy_from(&m3(r));
+    m[(0, 3)] = t[0];
+    m[(1, 3)] = t[1];
+    m[(2, 3)] = t[2];
+    m
+}
+
+fn se3_of(m: &na::Matrix4<f64>) -> Vec<f64> {
+    let mut v: Vec<f64> = (0..3)
+        .flat_map(|i| (0..3).map(move |j| m[(i, j)]))
+        .collect();
+    v.extend([m[(0, 3)], m[(1, 3)], m[(2, 3)]]);
+    v
+}
+
+fn vq_iso(v: &[f64]) -> na::Isometry3<f64> {
+    na::Isometry3::from_parts(na::Translation3::new(v[0], v[1], v[2]), nq(&v[3..7]))
+}
+
+fn vq_of(i: &na::Isometry3<f64>) -> Vec<f64> {
+    let mut v = i.translation.vector.as_slice().to_vec();
+    v.extend(qv(&i.rotation));
+    v
+}
+
+fn udq_iso(v: &[f64]) -> na::Isometry3<f64> {
+    let r = na::Quaternion::new(v[0], v[1], v[2], v[3]);
+    let d = na::Quaternion::new(v[4], v[5], v[6], v[7]);
+    let t = d * r.conjugate() * 2.0;
+    na::Isometry3::from_parts(
+        na::Translation3::new(t.i, t.j, t.k),
+        na::UnitQuaternion::new_unchecked(r),
+    )
+}
+
+fn rot_axis(axis: usize, t: f64) -> na::Matrix3<f64> {
+    let a = [
+        na::Vector3::x_axis(),
+        na::Vector3::y_axis(),
+        na::Vector3::z_axis(),
+    ][axis];
+    *na::Rotation3::from_axis_angle(&a, t).matrix()
+}
+
+fn rpy_matrix(order: &str, v: &[f64]) -> na::Matrix3<f64> {
+    let (roll, pitch, yaw) = (v[0], v[1], v[2]);
+    match order {
+        "zyx" => *na::Rotation3::from_euler_angles(roll, pitch, yaw).matrix(),
+        "xyz" => rot_axis(0, yaw) * rot_axis(1, pitch) * rot_axis(2, roll),
+        _ => rot_axis(1, yaw) * rot_axis(0, pitch) * rot_axis(2, roll),
+    }
+}
+
+/// The independent reference, or `None` where the check is a round trip done in `check`.
+fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
+    let x = |i: usize| &a[i];
+    Some(match name {
+        "so2_compose" | "so2_act" => {
+            let r = na::Matrix2::new(x(0)[0], -x(0)[1], x(0)[1], x(0)[0]);
+            let b = if name == "so2_act" {
+                na::Vector2::new(x(1)[0], x(1)[1])
+            } else {
+                na::Vector2::new(x(1)[0], x(1)[1])
+            };
+            let v = r * b;
+            vec![v[0], v[1]]
+        }
+        "so2_inverse" => {
+            let r = na::Matrix2::new(x(0)[0], -x(0)[1], x(0)[1], x(0)[0])
+                .try_inverse()
+                .unwrap();
+            vec![r[(0, 0)], r[(1, 0)]]
+        }
+        "so2_exp" => {
+            let m = na::Matrix2::new(0.0, -x(0)[0], x(0)[0], 0.0).exp();
+            vec![m[(0, 0)], m[(1, 0)]]
+        }
+        "so2_log" => vec![na::UnitComplex::from_cos_sin_unchecked(x(0)[0], x(0)[1]).angle()],
+        "so2_to_matrix" => vec![x(0)[0], -x(0)[1], x(0)[1], x(0)[0]],
+        "se2_compose" | "se2_inverse" | "se2_act" | "se2_to_matrix" => {
+            let m =
+                |v: &[f64]| na::Matrix3::new(v[0], -v[1], v[2], v[1], v[0], v[3], 0.0, 0.0, 1.0);
+            let a0 = m(x(0));
+            match name {
+                "se2_compose" => {
+                    let p = a0 * m(x(1));
+                    vec![p[(0, 0)], p[(1, 0)], p[(0, 2)], p[(1, 2)]]
+                }
+                "se2_inverse" => {
+                    let p = a0.try_inverse().unwrap();
+                    vec![p[(0, 0)], p[(1, 0)], p[(0, 2)], p[(1, 2)]]
+                }
+                "se2_act" => {
+                    let p = a0 * na::Vector3::new(x(1)[0], x(1)[1], 1.0);
+                    vec![p[0], p[1]]
+                }
+                _ => (0..3)
+                    .flat_map(|i| (0..3).map(move |j| a0[(i, j)]))
+                    .collect(),
+            }
+        }
+        "se2_exp" => {
+            let s = x(0);
+            let m = na::Matrix3::new(0.0, -s[2], s[0], s[2], 0.0, s[1], 0.0, 0.0, 0.0).exp();
+            vec![m[(0, 0)], m[(1, 0)], m[(0, 2)], m[(1, 2)]]
+        }
+        "so3_compose" => rows(&(m3(x(0)) * m3(x(1)))),
+        "so3_inverse" => rows(&m3(x(0)).try_inverse().unwrap()),
+        "so3_act" => (m3(x(0)) * na::Vector3::from_column_slice(x(1)))
+            .as_slice()
+            .to_vec(),
+        "so3_exp" => rows(&skew(x(0)).exp()),
+        "so3_from_rpy_zyx" => rows(&rpy_matrix("zyx", x(0))),
+        "so3_from_rpy_xyz" => rows(&rpy_matrix("xyz", x(0))),
+        "so3_from_rpy_yxz" => rows(&rpy_matrix("yxz", x(0))),
+        "so3_from_eul" => {
+            rows(&(rot_axis(2, x(0)[0]) * rot_axis(1, x(0)[1]) * rot_axis(2, x(0)[2])))
+        }
+        "se3_compose" => se3_of(&(iso3(x(0), &x(0)[9..]) * iso3(x(1), &x(1)[9..]))),
+        "se3_inverse" => se3_of(&iso3(x(0), &x(0)[9..]).try_inverse().unwrap()),
+        "se3_act" => {
+            let p = iso3(x(0), &x(0)[9..]) * na::Vector4::new(x(1)[0], x(1)[1], x(1)[2], 1.0);
+            vec![p[0], p[1], p[2]]
+        }
+        "se3_to_matrix" => {
+            let m = iso3(x(0), &x(0)[9..]);
+            (0..4)
+                .flat_map(|i| (0..4).map(move |j| m[(i, j)]))
+                .collect()
+        }
+        "quat_compose" => qv(&(nq(x(0)) * nq(x(1)))),
+        "quat_inverse" => qv(&nq(x(0)).inverse()),
+        "quat_act" => (nq(x(0)) * na::Vector3::from_column_slice(x(1)))
+            .as_slice()
+            .to_vec(),
+        "quat_exp" => qv(&na::UnitQuaternion::from_scaled_axis(
+            na::Vector3::from_column_slice(x(0)),
+        )),
+        "quat_to_matrix" => rows(nq(x(0)).to_rotation_matrix().matrix()),
+        "vq_compose" => vq_of(&(vq_iso(x(0)) * vq_iso(x(1)))),
+        "vq_inverse" => vq_of(&vq_iso(x(0)).inverse()),
+        "vq_act" => (vq_iso(x(0)) * na::Point3::new(x(1)[0], x(1)[1], x(1)[2]))
+            .coords
+            .as_slice()
+            .to_vec(),
+        _ => return None,
+    })
+}
+
+fn close(got: &[f64], want: &[f64], tol: f64) -> bool {
+    got.len() == want.len()
+        && got
+            .iter()
+            .zip(want)
+            .all(|(g, w)| (g - w).abs() <= tol * w.abs().max(1.0))
+}
+
+/// Round-trip checks for kernels whose reference is another kernel's inverse.
+fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
+    let x = |i: usize| &a[i];
+    Some(match name {
+        "so3_to_rpy_zyx" | "so3_to_rpy_xyz" | "so3_to_rpy_yxz" => {
+            let order = &name[11..];
+            // Rebuild the matrix from the angles (nalgebra) and compare; pitch in [-pi/2, pi/2].
+            close(&rows(&rpy_matrix(order, got)), x(0), 1e-12) && got[1].abs() <= FRAC_PI_2 + 1e-15
+        }
+        "so3_to_eul" => {
+            let m = rot_axis(2, got[0]) * rot_axis(1, got[1]) * rot_axis(2, got[2]);
+            close(&rows(&m), x(0), 1e-12) && got[1] >= 0.0 && got[1] <= PI
+        }
+        "quat_log" => {
+            // exp(log q) = ±q, and the angle is the principal one.
+            let back = qv(&na::UnitQuaternion::from_scaled_axis(
+                na::Vector3::from_column_slice(got),
+            ));
+            let neg: Vec<f64> = back.iter().map(|v| -v).collect();
+            let n = got.iter().map(|v| v * v).sum::<f64>().sqrt();
+            (close(&back, x(0), 1e-13) || close(&neg, x(0), 1e-13)) && n <= PI + 1e-15
+        }
+        "udq_compose" => {
+            let p = udq_iso(x(0)) * udq_iso(x(1));
+            let g = udq_iso(got);
+            close(&vq_of(&g)[..3], &vq_of(&p)[..3], 1e-13)
+                && close(
+                    &rows(g.rotation.to_rotation_matrix().matrix()),
+                    &rows(p.rotation.to_rotation_matrix().matrix()),
+                    1e-13,
+                )
+        }
+        "udq_inverse" => {
+            let p = udq_iso(x(0)).inverse();
+            let g = udq_iso(got);
+            close(&vq_of(&g)[..3], &vq_of(&p)[..3], 1e-13)
+        }
+        _ => return None,
+    })
+}
+
+fn singular_points(e: &pose_sym::codegen::catalog::Entry) -> Vec<f64> {
+    match (e.group, e.op) {
+        (_, "exp") | (_, "log") => vec![0.0, 1e-12, 1e-8, 1e-4, PI - 1e-10, PI],
+        _ => vec![],
+    }
+}
+
+fn env_for(kernel: &Kernel, inputs: &[Vec<f64>]) -> BTreeMap<Symbol, f64> {
+    let mut env = BTreeMap::new();
+    for ((p, kind), vals) in kernel.params.iter().zip(inputs) {
+        for (s, v) in kind.symbols(p).iter().zip(vals) {
+            env.insert(Symbol::new(&s.to_string()), *v);
+        }
+    }
+    env
+}
+
+#[test]
+fn every_kernel_matches_its_definition_and_an_independent_reference() {
+    let mut rng = Rng(2026);
+    let mut checked = 0;
+    for e in CATALOG {
+        let kernel = generate_str(e.spec).unwrap();
+        let sings = singular_points(e);
+        let cases = N + sings.len();
+        for case in 0..cases {
+            let sing = sings
+                .get(case.wrapping_sub(N))
+                .copied()
+                .filter(|_| case >= N);
+            let inputs: Vec<Vec<f64>> = kernel
+                .params
+                .iter()
+                .map(|(_, kd)| sample(*kd, &mut rng, sing))
+                .collect();
+            let got = call(&kernel.name, &inputs);
+            // (a) the definition as written, evaluated by pose-sym.
+            let def = kernel.definition.eval(&env_for(&kernel, &inputs)).unwrap();
+            assert!(
+                close(&got, &def, 1e-13),
+                "{}: {inputs:?}\n generated {got:?}\n definition {def:?}",
+                kernel.name
+            );
+            // (b) an independent reference.
+            if let Some(want) = reference(&kernel.name, &inputs) {
+                assert!(
+                    close(&got, &want, 1e-13),
+                    "{}: {inputs:?}\n generated {got:?}\n reference {want:?}",
+                    kernel.name
+                );
+            } else {
+                let ok = round_trip(&kernel.name, &inputs, &got)
+                    .unwrap_or_else(|| panic!("{} has no reference", kernel.name));
+                assert!(
+                    ok,
+                    "{}: round trip failed for {inputs:?} -> {got:?}",
+                    kernel.name
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= N * CATALOG.len());
+}
+
+#[test]
+fn angle_extraction_follows_the_toolbox_at_gimbal_lock() {
+    for (order, f) in [
+        ("zyx", k::so3_to_rpy_zyx as fn(&[f64; 9]) -> [f64; 3]),
+        ("xyz", k::so3_to_rpy_xyz),
+        ("yxz", k::so3_to_rpy_yxz),
+    ] {
+        for pitch in [FRAC_PI_2, -FRAC_PI_2] {
+            let m: [f64; 9] = rows(&rpy_matrix(order, &[0.3, pitch, 0.5]))
+                .try_into()
+                .unwrap();
+            let got = f(&m);
+            assert_eq!(got[0], 0.0, "{order}: roll is set to 0 at pitch {pitch}");
+            assert!((got[1] - pitch).abs() < 1e-15);
+            assert!(
+                close(&rows(&rpy_matrix(order, &got)), &m, 1e-15),
+                "{order} {pitch}: {got:?}"
+            );
+        }
+    }
+    // ZYZ at theta = 0: phi = 0 and psi takes the sum.
+    let m: [f64; 9] = rows(&(rot_axis(2, 0.1) * rot_axis(2, 0.3)))
+        .try_into()
+        .unwrap();
+    let got = k::so3_to_eul(&m);
+    assert_eq!(got[0], 0.0);
+    assert!(
+        (got[2] - 0.4).abs() < 1e-15 && got[1].abs() < 1e-15,
+        "{got:?}"
+    );
+    // The book: tr2eul(eul2r(0.1, 0.2, 0.3)) = (0.1, 0.2, 0.3).
+    let got = k::so3_to_eul(&k::so3_from_eul(&[0.1, 0.2, 0.3]));
+    assert!(close(&got, &[0.1, 0.2, 0.3], 1e-15), "{got:?}");
+}
+
+#[test]
+fn exp_and_log_are_accurate_near_zero_and_pi() {
+    for t in [0.0, 1e-12, 1e-8, 1e-4, 1.0, PI - 1e-10, PI] {
+        let w = [0.0, 0.0, t];
+        let q = k::quat_exp(&w);
+        assert!(
+            (q[0] - (t / 2.0).cos()).abs() < 1e-16 && (q[3] - (t / 2.0).sin()).abs() < 1e-16,
+            "{t}: {q:?}"
+        );
+        let back = k::quat_log(&q);
+        assert!(
+            (back[2] - t).abs() <= 1e-14 * t.max(1e-300),
+            "log at {t}: {back:?}"
+        );
+    }
+}
+
+#[test]
+fn op_counts_are_at_or_below_the_anchors() {
+    let bar = [
+        ("quat_compose", 28),
+        ("quat_to_matrix", 28),
+        ("quat_act", 30),
+        ("quat_exp", 15),
+        ("quat_log", 19),
+        ("vq_compose", 61),
+        ("vq_act", 33),
+        ("se3_compose", 63),
+        ("so3_from_rpy_zyx", 25),
+        ("so3_to_rpy_zyx", 33),
+        ("so2_compose", 6),
+        ("so2_act", 6),
+        ("so2_exp", 2),
+        ("so2_log", 3),
+        ("se2_compose", 14),
+        ("se2_inverse", 8),
+        ("se2_act", 8),
+        ("se2_exp", 18),
+    ];
+    for (name, max) in bar {
+        let e = CATALOG
+            .iter()
+            .find(|e| e.spec.contains(&format!("fn {name}(")))
+            .unwrap();
+        let ops = generate_str(e.spec).unwrap().ops.total();
+        assert!(ops <= max, "{name}: {ops} ops, the bar is {max}");
+    }
+}
