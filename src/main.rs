@@ -1,5 +1,6 @@
 //! The `pose` command: the chapter's MATLAB sessions, symbolically and (later) numerically.
 
+mod codegen_cmd;
 mod simplify_cmd;
 
 use std::process::ExitCode;
@@ -17,6 +18,11 @@ commands:
   derive [SEQ]...
         derive and prove the angle-extraction formulas of three-angle sequences
         (all twelve when none is named), e.g. 'pose derive ZYX ZYZ'.
+  codegen 'SPEC'
+        print the Rust that pose::kernel! expands SPEC into, e.g.
+        pose codegen 'pub fn f(a: UnitQuaternion, p: Vec3) -> Vec3 { a * p }'
+  kernels [--json]
+        list the kernels pose-runtime is built from, with their op counts.
   help  print this text.
 ";
 
@@ -30,6 +36,8 @@ fn main() -> ExitCode {
     match cmd.as_str() {
         "simplify" => simplify_cmd::simplify(rest),
         "derive" => simplify_cmd::derive(rest),
+        "codegen" => codegen_cmd::codegen(rest),
+        "kernels" => codegen_cmd::kernels(rest),
         "help" | "--help" | "-h" => {
             print!("{USAGE}");
             ExitCode::SUCCESS

@@ -230,11 +230,8 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
     Some(match name {
         "so2_compose" | "so2_act" => {
             let r = na::Matrix2::new(x(0)[0], -x(0)[1], x(0)[1], x(0)[0]);
-            let b = if name == "so2_act" {
-                na::Vector2::new(x(1)[0], x(1)[1])
-            } else {
-                na::Vector2::new(x(1)[0], x(1)[1])
-            };
+            // [c, s] of a composition is the first column of the product, as is R·p.
+            let b = na::Vector2::new(x(1)[0], x(1)[1]);
             let v = r * b;
             vec![v[0], v[1]]
         }

@@ -40,6 +40,32 @@ pub enum Body {
 }
 
 impl Body {
+    /// Replaces every leaf by the body `f` makes of it (which may add lets or branches).
+    pub fn flat_map(&self, f: &mut impl FnMut(&[Expr]) -> Body) -> Body {
+        match self {
+            Body::Leaf(v) => f(v),
+            Body::Let { name, value, body } => Body::Let {
+                name: name.clone(),
+                value: value.clone(),
+                body: Box::new(body.flat_map(f)),
+            },
+            Body::Branch {
+                cond,
+                then,
+                otherwise,
+            } => Body::Branch {
+                cond: cond.clone(),
+                then: Box::new(then.flat_map(f)),
+                otherwise: Box::new(otherwise.flat_map(f)),
+            },
+        }
+    }
+
+    /// Combines two bodies leaf by leaf into bodies.
+    pub fn flat_zip(&self, o: &Body, f: &mut impl FnMut(&[Expr], &[Expr]) -> Body) -> Body {
+        self.flat_map(&mut |a| o.flat_map(&mut |b| f(a, b)))
+    }
+
     /// Applies `f` to every leaf.
     pub fn map(&self, f: &mut impl FnMut(&[Expr]) -> Vec<Expr>) -> Body {
         match self {
@@ -151,6 +177,8 @@ impl Body {
 }
 
 type Id = usize;
+/// A signed operand of a sum: (negated, value).
+type Term = (bool, Id);
 
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
 enum Op {
@@ -371,7 +399,7 @@ fn share_pairs(scope: &mut Scope) {
         }
     }
     loop {
-        let mut count: BTreeMap<((bool, Id), (bool, Id)), usize> = BTreeMap::new();
+        let mut count: BTreeMap<(Term, Term), usize> = BTreeMap::new();
         for op in &scope.ops {
             if let Op::AddN(ts) = op {
                 let mut seen = Vec::new();

@@ -366,7 +366,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         if k.is_scalar() {
             quote! { T }
         } else {
-            let n = proc_macro2::Literal::usize_unsuffixed(k.len());
+            let n = proc_macro2::Literal::usize_unsuffixed(k.size());
             quote! { [T; #n] }
         }
     };

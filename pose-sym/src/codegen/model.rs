@@ -113,7 +113,7 @@ impl Kind {
     }
 
     /// The array length (1 for a scalar, passed by value).
-    pub fn len(self) -> usize {
+    pub fn size(self) -> usize {
         self.fields().len()
     }
 
@@ -319,30 +319,31 @@ impl Value {
             (UnitQuaternion, UnitQuaternion) => {
                 self.zip(o, UnitQuaternion, |a, b| quat(a).mul(&quat(b)).to_vec())
             }
-            (UnitQuaternion, Vec(3)) => {
-                let (q, p) = (self.single()?, o.single()?);
-                Value {
-                    kind: Vec(3),
-                    body: rotate_cross(fresh, &q, &p, Body::Leaf),
-                }
-            }
-            (VQPose, VQPose) => {
-                let (a, b) = (self.single()?, o.single()?);
-                let q = quat(&a[3..7]).mul(&quat(&b[3..7])).to_vec();
-                let body = rotate_cross(fresh, &a[3..7], &b[0..3], |r| {
-                    let mut v: std::vec::Vec<Expr> = (0..3).map(|i| &a[i] + &r[i]).collect();
-                    v.extend(q);
-                    Body::Leaf(v)
-                });
-                Value { kind: VQPose, body }
-            }
-            (VQPose, Vec(3)) => {
-                let (a, p) = (self.single()?, o.single()?);
-                let body = rotate_cross(fresh, &a[3..7], &p, |r| {
-                    Body::Leaf((0..3).map(|i| &a[i] + &r[i]).collect())
-                });
-                Value { kind: Vec(3), body }
-            }
+            (UnitQuaternion, Vec(3)) => Value {
+                kind: Vec(3),
+                body: self
+                    .body
+                    .flat_zip(&o.body, &mut |q, p| rotate_cross(fresh, q, p, Body::Leaf)),
+            },
+            (VQPose, VQPose) => Value {
+                kind: VQPose,
+                body: self.body.flat_zip(&o.body, &mut |a, b| {
+                    let q = quat(&a[3..7]).mul(&quat(&b[3..7])).to_vec();
+                    rotate_cross(fresh, &a[3..7], &b[0..3], |r| {
+                        let mut v: std::vec::Vec<Expr> = (0..3).map(|i| &a[i] + &r[i]).collect();
+                        v.extend(q);
+                        Body::Leaf(v)
+                    })
+                }),
+            },
+            (VQPose, Vec(3)) => Value {
+                kind: Vec(3),
+                body: self.body.flat_zip(&o.body, &mut |a, p| {
+                    rotate_cross(fresh, &a[3..7], p, |r| {
+                        Body::Leaf((0..3).map(|i| &a[i] + &r[i]).collect())
+                    })
+                }),
+            },
             (UnitDualQuaternion, UnitDualQuaternion) => self.zip(o, UnitDualQuaternion, |a, b| {
                 let (r1, d1, r2, d2) = (quat(&a[..4]), quat(&a[4..]), quat(&b[..4]), quat(&b[4..]));
                 let mut v = r1.mul(&r2).to_vec();
@@ -360,8 +361,8 @@ impl Value {
     }
 
     fn single(&self) -> Result<Vec<Expr>, OpError> {
-        match &self.body {
-            Body::Leaf(v) => Ok(v.clone()),
+        match self.body.inline_lets() {
+            Body::Leaf(v) => Ok(v),
             _ => Err("this operation needs an operand without branches".into()),
         }
     }
@@ -388,16 +389,17 @@ impl Value {
                 v
             }),
             UnitQuaternion => self.map(UnitQuaternion, |a| quat(a).conj().to_vec()),
-            VQPose => {
-                let a = self.single()?;
-                let qc = quat(&a[3..7]).conj().to_vec();
-                let body = rotate_cross(fresh, &qc, &a[0..3], |r| {
-                    let mut v: std::vec::Vec<Expr> = r.iter().map(|x| -x).collect();
-                    v.extend(qc.clone());
-                    Body::Leaf(v)
-                });
-                Value { kind: VQPose, body }
-            }
+            VQPose => Value {
+                kind: VQPose,
+                body: self.body.flat_map(&mut |a| {
+                    let qc = quat(&a[3..7]).conj().to_vec();
+                    rotate_cross(fresh, &qc, &a[0..3], |r| {
+                        let mut v: std::vec::Vec<Expr> = r.iter().map(|x| -x).collect();
+                        v.extend(qc.clone());
+                        Body::Leaf(v)
+                    })
+                }),
+            },
             UnitDualQuaternion => self.map(UnitDualQuaternion, |a| {
                 let mut v = quat(&a[..4]).conj().to_vec();
                 v.extend(quat(&a[4..]).conj().to_vec());
@@ -555,7 +557,7 @@ impl Value {
                     Expr::one(),
                 ]
             }),
-            UnitQuaternion => self.map(SO3, |a| quat_to_matrix(a)),
+            UnitQuaternion => self.map(SO3, quat_to_matrix),
             SE3 => self.map(Mat(4), |a| {
                 Matrix::homogeneous(&mat(3, a), &Matrix::column(a[9..12].to_vec()))
                     .entries()

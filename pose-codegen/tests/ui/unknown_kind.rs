@@ -1,0 +1,5 @@
+pose_codegen::kernel! {
+    real = pose_runtime::Real;
+    pub fn f(a: SO3, p: Vec4) -> Vec3 { a * p }
+}
+fn main() {}
