@@ -161,6 +161,30 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "vq_act" => k::vq_act(&arr(x(0)), &arr(x(1))).to_vec(),
         "udq_compose" => k::udq_compose(&arr(x(0)), &arr(x(1))).to_vec(),
         "udq_inverse" => k::udq_inverse(&arr(x(0))).to_vec(),
+        "so3_from_seq_xyx" => k::so3_from_seq_xyx(&arr(x(0))).to_vec(),
+        "so3_to_seq_xyx" => k::so3_to_seq_xyx(&arr(x(0))).to_vec(),
+        "so3_from_seq_xzx" => k::so3_from_seq_xzx(&arr(x(0))).to_vec(),
+        "so3_to_seq_xzx" => k::so3_to_seq_xzx(&arr(x(0))).to_vec(),
+        "so3_from_seq_yxy" => k::so3_from_seq_yxy(&arr(x(0))).to_vec(),
+        "so3_to_seq_yxy" => k::so3_to_seq_yxy(&arr(x(0))).to_vec(),
+        "so3_from_seq_yzy" => k::so3_from_seq_yzy(&arr(x(0))).to_vec(),
+        "so3_to_seq_yzy" => k::so3_to_seq_yzy(&arr(x(0))).to_vec(),
+        "so3_from_seq_zxz" => k::so3_from_seq_zxz(&arr(x(0))).to_vec(),
+        "so3_to_seq_zxz" => k::so3_to_seq_zxz(&arr(x(0))).to_vec(),
+        "so3_from_seq_zyz" => k::so3_from_seq_zyz(&arr(x(0))).to_vec(),
+        "so3_to_seq_zyz" => k::so3_to_seq_zyz(&arr(x(0))).to_vec(),
+        "so3_from_seq_xyz" => k::so3_from_seq_xyz(&arr(x(0))).to_vec(),
+        "so3_to_seq_xyz" => k::so3_to_seq_xyz(&arr(x(0))).to_vec(),
+        "so3_from_seq_xzy" => k::so3_from_seq_xzy(&arr(x(0))).to_vec(),
+        "so3_to_seq_xzy" => k::so3_to_seq_xzy(&arr(x(0))).to_vec(),
+        "so3_from_seq_yxz" => k::so3_from_seq_yxz(&arr(x(0))).to_vec(),
+        "so3_to_seq_yxz" => k::so3_to_seq_yxz(&arr(x(0))).to_vec(),
+        "so3_from_seq_yzx" => k::so3_from_seq_yzx(&arr(x(0))).to_vec(),
+        "so3_to_seq_yzx" => k::so3_to_seq_yzx(&arr(x(0))).to_vec(),
+        "so3_from_seq_zxy" => k::so3_from_seq_zxy(&arr(x(0))).to_vec(),
+        "so3_to_seq_zxy" => k::so3_to_seq_zxy(&arr(x(0))).to_vec(),
+        "so3_from_seq_zyx" => k::so3_from_seq_zyx(&arr(x(0))).to_vec(),
+        "so3_to_seq_zyx" => k::so3_to_seq_zyx(&arr(x(0))).to_vec(),
         other => panic!("kernel {other} has no test binding"),
     }
 }
@@ -213,6 +237,13 @@ fn rot_axis(axis: usize, t: f64) -> na::Matrix3<f64> {
         na::Vector3::z_axis(),
     ][axis];
     *na::Rotation3::from_axis_angle(&a, t).matrix()
+}
+
+/// R = R_a(v0) R_b(v1) R_c(v2) for a sequence such as "zxz", by nalgebra's axis rotations.
+fn seq_matrix(seq: &str, v: &[f64]) -> na::Matrix3<f64> {
+    let ax = |c: u8| (c - b'x') as usize;
+    let b = seq.as_bytes();
+    rot_axis(ax(b[0]), v[0]) * rot_axis(ax(b[1]), v[1]) * rot_axis(ax(b[2]), v[2])
 }
 
 fn rpy_matrix(order: &str, v: &[f64]) -> na::Matrix3<f64> {
@@ -283,6 +314,7 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
         "so3_from_rpy_zyx" => rows(&rpy_matrix("zyx", x(0))),
         "so3_from_rpy_xyz" => rows(&rpy_matrix("xyz", x(0))),
         "so3_from_rpy_yxz" => rows(&rpy_matrix("yxz", x(0))),
+        n if n.starts_with("so3_from_seq_") => rows(&seq_matrix(&n[13..], x(0))),
         "so3_from_eul" => {
             rows(&(rot_axis(2, x(0)[0]) * rot_axis(1, x(0)[1]) * rot_axis(2, x(0)[2])))
         }
@@ -337,6 +369,16 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
         "so3_to_eul" => {
             let m = rot_axis(2, got[0]) * rot_axis(1, got[1]) * rot_axis(2, got[2]);
             close(&rows(&m), x(0), 1e-12) && got[1] >= 0.0 && got[1] <= PI
+        }
+        n if n.starts_with("so3_to_seq_") => {
+            let seq = &n[11..];
+            let b = seq.as_bytes();
+            let mid_ok = if b[0] == b[2] {
+                got[1] >= 0.0 && got[1] <= PI
+            } else {
+                got[1].abs() <= FRAC_PI_2 + 1e-15
+            };
+            close(&rows(&seq_matrix(seq, got)), x(0), 1e-12) && mid_ok
         }
         "quat_log" => {
             // exp(log q) = ±q, and the angle is the principal one.
@@ -464,6 +506,34 @@ fn angle_extraction_follows_the_toolbox_at_gimbal_lock() {
     // The book: tr2eul(eul2r(0.1, 0.2, 0.3)) = (0.1, 0.2, 0.3).
     let got = k::so3_to_eul(&k::so3_from_eul(&[0.1, 0.2, 0.3]));
     assert!(close(&got, &[0.1, 0.2, 0.3], 1e-15), "{got:?}");
+}
+
+#[test]
+fn all_twelve_sequences_round_trip_at_their_singular_sets() {
+    let names = [
+        "xyx", "xzx", "yxy", "yzy", "zxz", "zyz", "xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+    ];
+    for seq in names {
+        let euler = seq.as_bytes()[0] == seq.as_bytes()[2];
+        let mids: &[f64] = if euler {
+            &[0.0, PI]
+        } else {
+            &[FRAC_PI_2, -FRAC_PI_2]
+        };
+        for &mid in mids {
+            let m: [f64; 9] = rows(&seq_matrix(seq, &[0.4, mid, -0.7]))
+                .try_into()
+                .unwrap();
+            let got = call(&format!("so3_to_seq_{seq}"), &[m.to_vec()]);
+            // The Toolbox convention: one outer angle is 0 and the other takes the combination.
+            let zero = if euler { got[0] } else { got[2] };
+            assert_eq!(zero, 0.0, "{seq} at {mid}: {got:?}");
+            assert!(
+                close(&rows(&seq_matrix(seq, &got)), &m, 1e-15),
+                "{seq} at {mid}: {got:?}"
+            );
+        }
+    }
 }
 
 #[test]

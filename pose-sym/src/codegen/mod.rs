@@ -234,6 +234,10 @@ impl Eval<'_> {
                 want(1)?;
                 lift(vals[0].eul2r())
             }
+            "seq2r" => {
+                want(1)?;
+                lift(vals[0].seq2r(&opt("zyz")))
+            }
             "tr2rpy" => {
                 want(1)?;
                 let order: crate::construct::RpyOrder =
@@ -247,7 +251,7 @@ impl Eval<'_> {
             }
             _ => err(
                 span,
-                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, rpy2r, eul2r, tr2rpy, tr2eul"),
+                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
             ),
         }
     }

@@ -580,6 +580,19 @@ impl Value {
         }))
     }
 
+    /// `seq2r(v, seq)`: angles of any of the twelve sequences to a rotation matrix.
+    pub fn seq2r(&self, seq: &str) -> Result<Value, OpError> {
+        let seq: Sequence = seq.parse().map_err(|e: construct::ArgError| e.0)?;
+        if self.kind != Kind::Vec(3) {
+            return Err(format!("seq2r needs a Vec3, got {}", self.kind.name()));
+        }
+        Ok(self.map(Kind::SO3, |a| {
+            seq.matrix(&[a[0].clone(), a[1].clone(), a[2].clone()])
+                .entries()
+                .to_vec()
+        }))
+    }
+
     /// `eul2r(v)`: ZYZ Euler angles to a rotation matrix.
     pub fn eul2r(&self) -> Result<Value, OpError> {
         if self.kind != Kind::Vec(3) {
