@@ -1,0 +1,275 @@
+//! Generated kernels against nalgebra and glam (f64), in one process, over 1024 independent
+//! inputs per iteration (as the anchors were measured). Run with
+//! `cargo bench -p pose-runtime --bench kernels`; quote ratios, not absolute times.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use nalgebra as na;
+use pose_runtime::kernels as k;
+use std::hint::black_box;
+
+const N: usize = 1024;
+
+struct Rng(u64);
+impl Rng {
+    fn f(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+    fn quat(&mut self) -> [f64; 4] {
+        let v = [self.f(), self.f(), self.f(), self.f()];
+        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        v.map(|x| x / n)
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let mut r = Rng(7);
+    let qs: Vec<[f64; 4]> = (0..N).map(|_| r.quat()).collect();
+    let qs2: Vec<[f64; 4]> = (0..N).map(|_| r.quat()).collect();
+    let ps: Vec<[f64; 3]> = (0..N).map(|_| [r.f(), r.f(), r.f()]).collect();
+    let ws: Vec<[f64; 3]> = (0..N).map(|_| [r.f(), r.f(), r.f()]).collect();
+    let nq = |q: &[f64; 4]| {
+        na::UnitQuaternion::new_unchecked(na::Quaternion::new(q[0], q[1], q[2], q[3]))
+    };
+    let gq = |q: &[f64; 4]| glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0]);
+    let na_q: Vec<_> = qs.iter().map(nq).collect();
+    let na_q2: Vec<_> = qs2.iter().map(nq).collect();
+    let gl_q: Vec<_> = qs.iter().map(gq).collect();
+    let gl_q2: Vec<_> = qs2.iter().map(gq).collect();
+    let na_p: Vec<_> = ps
+        .iter()
+        .map(|p| na::Vector3::new(p[0], p[1], p[2]))
+        .collect();
+    let gl_p: Vec<_> = ps
+        .iter()
+        .map(|p| glam::DVec3::new(p[0], p[1], p[2]))
+        .collect();
+    let se3: Vec<[f64; 12]> = (0..N)
+        .map(|i| {
+            let m = k::quat_to_matrix(&qs[i]);
+            let mut a = [0.0; 12];
+            a[..9].copy_from_slice(&m);
+            a[9..].copy_from_slice(&ps[i]);
+            a
+        })
+        .collect();
+    let se3b: Vec<[f64; 12]> = se3
+        .iter()
+        .rev()
+        .copied()
+        .map(|mut a| {
+            a[9] += 1.0;
+            a
+        })
+        .collect();
+    let to_iso = |a: &[f64; 12]| {
+        let m = na::Matrix3::from_row_slice(&a[..9]);
+        na::Isometry3::from_parts(
+            na::Translation3::new(a[9], a[10], a[11]),
+            na::UnitQuaternion::from_rotation_matrix(&na::Rotation3::from_matrix_unchecked(m)),
+        )
+    };
+    let na_iso: Vec<_> = se3.iter().map(to_iso).collect();
+    let na_iso2: Vec<_> = se3b.iter().map(to_iso).collect();
+    let to_aff = |a: &[f64; 12]| {
+        glam::DAffine3::from_cols_array(&[
+            a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8], a[9], a[10], a[11],
+        ])
+    };
+    let gl_aff: Vec<_> = se3.iter().map(to_aff).collect();
+    let gl_aff2: Vec<_> = se3b.iter().map(to_aff).collect();
+    let mats: Vec<[f64; 9]> = qs.iter().map(k::quat_to_matrix).collect();
+    let na_rot: Vec<_> = mats
+        .iter()
+        .map(|m| na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(m)))
+        .collect();
+
+    let mut g = c.benchmark_group("kernels");
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("quat_compose/pose", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(k::quat_compose(&qs[i], &qs2[i]));
+            }
+        })
+    });
+    g.bench_function("quat_compose/nalgebra", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(na_q[i] * na_q2[i]);
+            }
+        })
+    });
+    g.bench_function("quat_compose/glam", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(gl_q[i] * gl_q2[i]);
+            }
+        })
+    });
+    g.bench_function("quat_act/pose", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(k::quat_act(&qs[i], &ps[i]));
+            }
+        })
+    });
+    g.bench_function("quat_act/nalgebra", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(na_q[i] * na_p[i]);
+            }
+        })
+    });
+    g.bench_function("quat_act/glam", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(gl_q[i] * gl_p[i]);
+            }
+        })
+    });
+    g.bench_function("quat_exp/pose", |b| {
+        b.iter(|| {
+            for w in &ws {
+                black_box(k::quat_exp(w));
+            }
+        })
+    });
+    g.bench_function("quat_exp/nalgebra", |b| {
+        b.iter(|| {
+            for w in &ws {
+                black_box(na::UnitQuaternion::from_scaled_axis(na::Vector3::new(
+                    w[0], w[1], w[2],
+                )));
+            }
+        })
+    });
+    g.bench_function("quat_exp/glam", |b| {
+        b.iter(|| {
+            for w in &ws {
+                black_box(glam::DQuat::from_scaled_axis(glam::DVec3::new(
+                    w[0], w[1], w[2],
+                )));
+            }
+        })
+    });
+    g.bench_function("quat_log/pose", |b| {
+        b.iter(|| {
+            for q in &qs {
+                black_box(k::quat_log(q));
+            }
+        })
+    });
+    g.bench_function("quat_log/nalgebra", |b| {
+        b.iter(|| {
+            for q in &na_q {
+                black_box(q.scaled_axis());
+            }
+        })
+    });
+    g.bench_function("quat_log/glam", |b| {
+        b.iter(|| {
+            for q in &gl_q {
+                black_box(q.to_scaled_axis());
+            }
+        })
+    });
+    g.bench_function("se3_compose/pose", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(k::se3_compose(&se3[i], &se3b[i]));
+            }
+        })
+    });
+    g.bench_function("se3_compose/nalgebra", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(na_iso[i] * na_iso2[i]);
+            }
+        })
+    });
+    g.bench_function("se3_compose/glam", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(gl_aff[i] * gl_aff2[i]);
+            }
+        })
+    });
+    g.bench_function("se3_act/pose", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(k::se3_act(&se3[i], &ps[i]));
+            }
+        })
+    });
+    g.bench_function("se3_act/nalgebra", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(na_iso[i] * na::Point3::from(na_p[i]));
+            }
+        })
+    });
+    g.bench_function("se3_act/glam", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(gl_aff[i].transform_point3(gl_p[i]));
+            }
+        })
+    });
+    g.bench_function("vq_compose/pose", |b| {
+        let a: Vec<[f64; 7]> = (0..N)
+            .map(|i| {
+                [
+                    ps[i][0], ps[i][1], ps[i][2], qs[i][0], qs[i][1], qs[i][2], qs[i][3],
+                ]
+            })
+            .collect();
+        b.iter(|| {
+            for i in 0..N {
+                black_box(k::vq_compose(&a[i], &a[N - 1 - i]));
+            }
+        })
+    });
+    g.bench_function("quat_to_matrix/pose", |b| {
+        b.iter(|| {
+            for q in &qs {
+                black_box(k::quat_to_matrix(q));
+            }
+        })
+    });
+    g.bench_function("quat_to_matrix/nalgebra", |b| {
+        b.iter(|| {
+            for q in &na_q {
+                black_box(q.to_rotation_matrix());
+            }
+        })
+    });
+    g.bench_function("quat_to_matrix/glam", |b| {
+        b.iter(|| {
+            for q in &gl_q {
+                black_box(glam::DMat3::from_quat(*q));
+            }
+        })
+    });
+    g.bench_function("tr2rpy/pose", |b| {
+        b.iter(|| {
+            for m in &mats {
+                black_box(k::so3_to_rpy_zyx(m));
+            }
+        })
+    });
+    g.bench_function("tr2rpy/nalgebra", |b| {
+        b.iter(|| {
+            for r in &na_rot {
+                black_box(r.euler_angles());
+            }
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
