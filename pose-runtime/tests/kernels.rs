@@ -96,7 +96,17 @@ fn sample(kind: Kind, r: &mut Rng, sing: Option<f64>) -> Vec<f64> {
             }
             None => r.quat().to_vec(),
         },
-        Kind::SO3 => rows(nq(&r.quat()).to_rotation_matrix().matrix()),
+        Kind::SO3 => match sing {
+            Some(t) => {
+                let a = na::Unit::new_normalize(na::Vector3::new(
+                    r.f(-1.0, 1.0),
+                    r.f(-1.0, 1.0),
+                    r.f(-1.0, 1.0),
+                ));
+                rows(na::Rotation3::from_axis_angle(&a, t).matrix())
+            }
+            None => rows(nq(&r.quat()).to_rotation_matrix().matrix()),
+        },
         Kind::SE3 => {
             let mut v = rows(nq(&r.quat()).to_rotation_matrix().matrix());
             v.extend((0..3).map(|_| r.f(-2.0, 2.0)));
@@ -185,6 +195,9 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "so3_to_seq_zxy" => k::so3_to_seq_zxy(&arr(x(0))).to_vec(),
         "so3_from_seq_zyx" => k::so3_from_seq_zyx(&arr(x(0))).to_vec(),
         "so3_to_seq_zyx" => k::so3_to_seq_zyx(&arr(x(0))).to_vec(),
+        "se2_log" => k::se2_log(&arr(x(0))).to_vec(),
+        "so3_log" => k::so3_log(&arr(x(0))).to_vec(),
+        "quat_from_matrix" => k::quat_from_matrix(&arr(x(0))).to_vec(),
         other => panic!("kernel {other} has no test binding"),
     }
 }
@@ -339,6 +352,17 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             na::Vector3::from_column_slice(x(0)),
         )),
         "quat_to_matrix" => rows(nq(x(0)).to_rotation_matrix().matrix()),
+        "quat_from_matrix" => {
+            let q = na::UnitQuaternion::from_rotation_matrix(
+                &na::Rotation3::from_matrix_unchecked(m3(x(0))),
+            );
+            let v = qv(&q);
+            if v[0] < 0.0 {
+                v.iter().map(|c| -c).collect()
+            } else {
+                v
+            }
+        }
         "vq_compose" => vq_of(&(vq_iso(x(0)) * vq_iso(x(1)))),
         "vq_inverse" => vq_of(&vq_iso(x(0)).inverse()),
         "vq_act" => (vq_iso(x(0)) * na::Point3::new(x(1)[0], x(1)[1], x(1)[2]))
@@ -369,6 +393,17 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
         "so3_to_eul" => {
             let m = rot_axis(2, got[0]) * rot_axis(1, got[1]) * rot_axis(2, got[2]);
             close(&rows(&m), x(0), 1e-12) && got[1] >= 0.0 && got[1] <= PI
+        }
+        "se2_log" => {
+            let s = got;
+            let m = na::Matrix3::new(0.0, -s[2], s[0], s[2], 0.0, s[1], 0.0, 0.0, 0.0).exp();
+            let back = [m[(0, 0)], m[(1, 0)], m[(0, 2)], m[(1, 2)]];
+            close(&back, x(0), 1e-13) && s[2].abs() <= PI
+        }
+        "so3_log" => {
+            let back = rows(na::Rotation3::new(na::Vector3::from_column_slice(got)).matrix());
+            let n = got.iter().map(|v| v * v).sum::<f64>().sqrt();
+            close(&back, x(0), 1e-13) && n <= PI + 1e-15
         }
         n if n.starts_with("so3_to_seq_") => {
             let seq = &n[11..];
@@ -534,6 +569,35 @@ fn all_twelve_sequences_round_trip_at_their_singular_sets() {
             );
         }
     }
+}
+
+#[test]
+fn so3_log_is_accurate_near_zero_and_pi() {
+    // A rotation about a fixed axis: the log must return angle·axis to ~1e-14, where
+    // nalgebra's scaled_axis errs by 8e-7 at pi - 1e-10.
+    let axis = na::Unit::new_normalize(na::Vector3::new(0.3, -0.5, 0.8));
+    for t in [0.0, 1e-12, 1e-8, 1e-4, 1.0, 3.0, PI - 1e-10] {
+        let m: [f64; 9] = rows(na::Rotation3::from_axis_angle(&axis, t).matrix())
+            .try_into()
+            .unwrap();
+        let got = k::so3_log(&m);
+        let want = axis.into_inner() * t;
+        for i in 0..3 {
+            assert!(
+                (got[i] - want[i]).abs() <= 1e-14 * t.max(1.0),
+                "angle {t}: {got:?} vs {want:?}"
+            );
+        }
+    }
+    // At exactly pi the axis sign is a choice: the rotation must round-trip.
+    let m: [f64; 9] = rows(na::Rotation3::from_axis_angle(&axis, PI).matrix())
+        .try_into()
+        .unwrap();
+    let got = k::so3_log(&m);
+    let n = got.iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!((n - PI).abs() < 1e-14, "{got:?}");
+    let back = rows(na::Rotation3::new(na::Vector3::from_column_slice(&got)).matrix());
+    assert!(close(&back, &m, 1e-14));
 }
 
 #[test]

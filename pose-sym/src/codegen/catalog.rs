@@ -33,11 +33,13 @@ entries! {
     "SE2" "inverse" "pub fn se2_inverse(a: SE2) -> SE2 { inverse(a) }";
     "SE2" "act" "pub fn se2_act(a: SE2, p: Vec2) -> Vec2 { a * p }";
     "SE2" "exp" "pub fn se2_exp(s: Twist2) -> SE2 { exp(s) }";
+    "SE2" "log" "pub fn se2_log(a: SE2) -> Twist2 { log(a) }";
     "SE2" "to_matrix" "pub fn se2_to_matrix(a: SE2) -> Mat3 { to_matrix(a) }";
     "SO3" "compose" "pub fn so3_compose(a: SO3, b: SO3) -> SO3 { a * b }";
     "SO3" "inverse" "pub fn so3_inverse(a: SO3) -> SO3 { inverse(a) }";
     "SO3" "act" "pub fn so3_act(a: SO3, p: Vec3) -> Vec3 { a * p }";
     "SO3" "exp" "pub fn so3_exp(w: Vec3) -> SO3 { exp(w) }";
+    "SO3" "log" "pub fn so3_log(r: SO3) -> Vec3 { log(r) }";
     "SO3" "from_rpy_zyx" "pub fn so3_from_rpy_zyx(v: Vec3) -> SO3 { rpy2r(v, \"zyx\") }";
     "SO3" "from_rpy_xyz" "pub fn so3_from_rpy_xyz(v: Vec3) -> SO3 { rpy2r(v, \"xyz\") }";
     "SO3" "from_rpy_yxz" "pub fn so3_from_rpy_yxz(v: Vec3) -> SO3 { rpy2r(v, \"yxz\") }";
@@ -80,6 +82,7 @@ entries! {
     "UnitQuaternion" "exp" "pub fn quat_exp(w: Vec3) -> UnitQuaternion { exp(w) }";
     "UnitQuaternion" "log" "pub fn quat_log(a: UnitQuaternion) -> Vec3 { log(a) }";
     "UnitQuaternion" "to_matrix" "pub fn quat_to_matrix(a: UnitQuaternion) -> SO3 { to_matrix(a) }";
+    "UnitQuaternion" "from_matrix" "pub fn quat_from_matrix(r: SO3) -> UnitQuaternion { from_matrix(r) }";
     "VQPose" "compose" "pub fn vq_compose(a: VQPose, b: VQPose) -> VQPose { a * b }";
     "VQPose" "inverse" "pub fn vq_inverse(a: VQPose) -> VQPose { inverse(a) }";
     "VQPose" "act" "pub fn vq_act(a: VQPose, p: Vec3) -> Vec3 { a * p }";

@@ -226,6 +226,10 @@ impl Eval<'_> {
                 want(1)?;
                 lift(vals[0].to_matrix())
             }
+            "from_matrix" => {
+                want(1)?;
+                lift(vals[0].from_matrix())
+            }
             "rpy2r" => {
                 want(1)?;
                 lift(vals[0].rpy2r(&opt("zyx")))
@@ -251,7 +255,7 @@ impl Eval<'_> {
             }
             _ => err(
                 span,
-                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
+                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
             ),
         }
     }

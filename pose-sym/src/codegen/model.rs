@@ -505,33 +505,45 @@ impl Value {
         use Kind::*;
         Ok(match self.kind {
             SO2 => self.map(Scalar, |a| vec![a[1].atan2(&a[0])]),
-            UnitQuaternion => {
-                let q = self.single()?;
-                let v = &q[1..4];
-                let n2 = Expr::add(v.iter().map(|x| x.powi(2)).collect());
-                let n = n2.sqrt();
-                // θ = 2·atan2(|v|, |s|) is accurate at every angle; the sign of s picks the
-                // representative with s ≥ 0 so the angle is in [0, π].
-                let arm = |sign: i64| {
-                    let s = &q[0] * Expr::int(sign);
-                    let f = Expr::int(2 * sign) * n.atan2(&s) / &n;
-                    let small = Expr::int(2 * sign) / &s;
-                    Body::Branch {
-                        cond: Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]),
-                        then: Box::new(Body::Leaf(v.iter().map(|x| &small * x).collect())),
-                        otherwise: Box::new(Body::Leaf(v.iter().map(|x| &f * x).collect())),
-                    }
-                };
-                Value {
-                    kind: Vec(3),
-                    body: Body::Branch {
-                        cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
-                        then: Box::new(arm(-1)),
-                        otherwise: Box::new(arm(1)),
-                    },
-                }
-            }
+            UnitQuaternion => Value {
+                kind: Vec(3),
+                body: self.body.flat_map(&mut |q| quat_log(q)),
+            },
+            // Through the quaternion (Shepperd), whose atan2 log is accurate up to π.
+            SO3 => Value {
+                kind: Vec(3),
+                body: self
+                    .body
+                    .flat_map(&mut shepperd)
+                    .flat_map(&mut |q| quat_log(q)),
+            },
+            SE2 => Value {
+                kind: Twist2,
+                body: self.body.flat_map(&mut |a| se2_log(a)),
+            },
             k => return Err(format!("log is not defined for {}", k.name())),
+        })
+    }
+
+    /// The unit quaternion of a rotation matrix, scalar part made non-negative (the Toolbox's
+    /// convention at construction).
+    pub fn from_matrix(&self) -> Result<Value, OpError> {
+        if self.kind != Kind::SO3 {
+            return Err(format!(
+                "from_matrix needs an SO3, got {}",
+                self.kind.name()
+            ));
+        }
+        Ok(Value {
+            kind: Kind::UnitQuaternion,
+            body: self
+                .body
+                .flat_map(&mut shepperd)
+                .flat_map(&mut |q| Body::Branch {
+                    cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
+                    then: Box::new(Body::Leaf(q.iter().map(|x| -x).collect())),
+                    otherwise: Box::new(Body::Leaf(q.to_vec())),
+                }),
         })
     }
 
@@ -651,6 +663,106 @@ impl Value {
                 otherwise: Box::new(Body::Leaf(regular)),
             },
         })
+    }
+}
+
+/// The principal logarithm of a unit quaternion as a rotation vector: θ = 2·atan2(|v|, |s|)
+/// is accurate at every angle; the sign of s picks the representative with s ≥ 0, so the
+/// angle is in [0, π]; below |v|² = 1e-16 the first-order form 2v/s is exact to rounding.
+fn quat_log(q: &[Expr]) -> Body {
+    let v = &q[1..4];
+    let n2 = Expr::add(v.iter().map(|x| x.powi(2)).collect());
+    let n = n2.sqrt();
+    let arm = |sign: i64| {
+        let s = &q[0] * Expr::int(sign);
+        let f = Expr::int(2 * sign) * n.atan2(&s) / &n;
+        let small = Expr::int(2 * sign) / &s;
+        Body::Branch {
+            cond: Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]),
+            then: Box::new(Body::Leaf(v.iter().map(|x| &small * x).collect())),
+            otherwise: Box::new(Body::Leaf(v.iter().map(|x| &f * x).collect())),
+        }
+    };
+    Body::Branch {
+        cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
+        then: Box::new(arm(-1)),
+        otherwise: Box::new(arm(1)),
+    }
+}
+
+/// Shepperd's method: the quaternion of a rotation matrix from its largest of (trace,
+/// diagonal), so the square root is never of a small number.
+fn shepperd(r: &[Expr]) -> Body {
+    let e = |i: usize, j: usize| r[i * 3 + j].clone();
+    let one = Expr::one();
+    let quarter = Expr::frac(1, 4);
+    let trace = e(0, 0) + e(1, 1) + e(2, 2);
+    // Each case: (s², the four components as functions of S = 2·sqrt(·)).
+    let case = |arg: Expr, which: usize| {
+        let big = Expr::int(2) * arg.sqrt();
+        let inv = big.recip();
+        let mut q = vec![
+            (e(2, 1) - e(1, 2)) * &inv,
+            (e(0, 1) + e(1, 0)) * &inv,
+            (e(0, 2) + e(2, 0)) * &inv,
+            (e(1, 2) + e(2, 1)) * &inv,
+        ];
+        // Arrange [s, x, y, z] for the case: which = 0 (trace), 1 (x), 2 (y), 3 (z).
+        let sxyz = match which {
+            0 => vec![
+                &big * &quarter,
+                q[0].clone(),
+                (e(0, 2) - e(2, 0)) * &inv,
+                (e(1, 0) - e(0, 1)) * &inv,
+            ],
+            1 => vec![q.remove(0), &big * &quarter, q[0].clone(), q[1].clone()],
+            2 => vec![
+                (e(0, 2) - e(2, 0)) * &inv,
+                q[1].clone(),
+                &big * &quarter,
+                q[3].clone(),
+            ],
+            _ => vec![
+                (e(1, 0) - e(0, 1)) * &inv,
+                q[2].clone(),
+                q[3].clone(),
+                &big * &quarter,
+            ],
+        };
+        Body::Leaf(sxyz)
+    };
+    let ge = |a: Expr, b: Expr| Expr::call(Func::Ge, vec![a, b]);
+    let z_case = case(&one + e(2, 2) - e(0, 0) - e(1, 1), 3);
+    Body::Branch {
+        cond: Expr::call(Func::Gt, vec![trace.clone(), Expr::zero()]),
+        then: Box::new(case(&one + &trace, 0)),
+        otherwise: Box::new(Body::Branch {
+            cond: ge(e(0, 0), e(1, 1)),
+            then: Box::new(Body::Branch {
+                cond: ge(e(0, 0), e(2, 2)),
+                then: Box::new(case(&one + e(0, 0) - e(1, 1) - e(2, 2), 1)),
+                otherwise: Box::new(z_case.clone()),
+            }),
+            otherwise: Box::new(Body::Branch {
+                cond: ge(e(1, 1), e(2, 2)),
+                then: Box::new(case(&one + e(1, 1) - e(0, 0) - e(2, 2), 2)),
+                otherwise: Box::new(z_case),
+            }),
+        }),
+    }
+}
+
+/// The logarithm of an SE(2) element as a twist (v₁, v₂, ω): ω = atan2(s, c) and
+/// v = V⁻¹ t with V⁻¹ = [k, ω/2; −ω/2, k], k = (ω/2)·cot(ω/2); near ω = 0, k ≈ 1 − ω²/12.
+fn se2_log(a: &[Expr]) -> Body {
+    let w = a[1].atan2(&a[0]);
+    let half = &w / Expr::int(2);
+    let (x, y) = (&a[2], &a[3]);
+    let out = |k: Expr| Body::Leaf(vec![&k * x + &half * y, &k * y - &half * x, w.clone()]);
+    Body::Branch {
+        cond: Expr::call(Func::Lt, vec![w.powi(2), Expr::frac(1, 100_000_000)]),
+        then: Box::new(out(Expr::one() - w.powi(2) / Expr::int(12))),
+        otherwise: Box::new(out(&half * half.cos() / half.sin())),
     }
 }
 
