@@ -79,6 +79,11 @@ fn sample(kind: Kind, r: &mut Rng, sing: Option<f64>) -> Vec<f64> {
             let t = r.f(-PI, PI);
             vec![t.cos(), t.sin(), r.f(-2.0, 2.0), r.f(-2.0, 2.0)]
         }
+        Kind::Twist3 => {
+            let mut v: Vec<f64> = (0..3).map(|_| r.f(-2.0, 2.0)).collect();
+            v.extend(sample(Kind::Vec(3), r, sing));
+            v
+        }
         Kind::Twist2 => vec![
             r.f(-2.0, 2.0),
             r.f(-2.0, 2.0),
@@ -196,6 +201,7 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "so3_from_seq_zyx" => k::so3_from_seq_zyx(&arr(x(0))).to_vec(),
         "so3_to_seq_zyx" => k::so3_to_seq_zyx(&arr(x(0))).to_vec(),
         "se2_log" => k::se2_log(&arr(x(0))).to_vec(),
+        "se3_exp" => k::se3_exp(&arr(x(0))).to_vec(),
         "so3_log" => k::so3_log(&arr(x(0))).to_vec(),
         "quat_from_matrix" => k::quat_from_matrix(&arr(x(0))).to_vec(),
         other => panic!("kernel {other} has no test binding"),
@@ -336,6 +342,15 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
         "se3_act" => {
             let p = iso3(x(0), &x(0)[9..]) * na::Vector4::new(x(1)[0], x(1)[1], x(1)[2], 1.0);
             vec![p[0], p[1], p[2]]
+        }
+        "se3_exp" => {
+            let (v, w) = (&x(0)[..3], &x(0)[3..]);
+            let mut g = na::Matrix4::zeros();
+            g.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(w));
+            g[(0, 3)] = v[0];
+            g[(1, 3)] = v[1];
+            g[(2, 3)] = v[2];
+            se3_of(&g.exp())
         }
         "se3_to_matrix" => {
             let m = iso3(x(0), &x(0)[9..]);

@@ -75,6 +75,7 @@ entries! {
     "SE3" "compose" "pub fn se3_compose(a: SE3, b: SE3) -> SE3 { a * b }";
     "SE3" "inverse" "pub fn se3_inverse(a: SE3) -> SE3 { inverse(a) }";
     "SE3" "act" "pub fn se3_act(a: SE3, p: Vec3) -> Vec3 { a * p }";
+    "SE3" "exp" "pub fn se3_exp(s: Twist3) -> SE3 { exp(s) }";
     "SE3" "to_matrix" "pub fn se3_to_matrix(a: SE3) -> Mat4 { to_matrix(a) }";
     "UnitQuaternion" "compose" "pub fn quat_compose(a: UnitQuaternion, b: UnitQuaternion) -> UnitQuaternion { a * b }";
     "UnitQuaternion" "inverse" "pub fn quat_inverse(a: UnitQuaternion) -> UnitQuaternion { inverse(a) }";

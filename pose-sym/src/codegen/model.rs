@@ -463,6 +463,72 @@ impl Value {
                     ),
                 }
             }
+            (Twist3, SE3) => {
+                let a = self.single()?;
+                let (v, w) = (&a[..3], &a[3..]);
+                let t2n = fresh.names(1);
+                let t2 = Expr::symbol(&t2n[0]);
+                let t2v = Expr::add(w.iter().map(|x| x.powi(2)).collect());
+                // T = [R, V v] with R = I + A K + B K², V = I + B K + C K², K = [ω]×,
+                // A = sin θ/θ, B = (1 − cos θ)/θ² = 2 sin²(θ/2)/θ², C = (θ − sin θ)/θ³
+                // (Sect. 2.3.3 for a non-unit twist); near θ = 0 their Taylor forms.
+                let th = t2.sqrt();
+                let exact = [
+                    th.sin() / &th,
+                    Expr::int(2) * (&th / Expr::int(2)).sin().powi(2) / &t2,
+                    (&th - th.sin()) / (&t2 * &th),
+                ];
+                let taylor = [
+                    Expr::one() - &t2 / Expr::int(6),
+                    Expr::frac(1, 2) - &t2 / Expr::int(24),
+                    Expr::frac(1, 6) - &t2 / Expr::int(120),
+                ];
+                let mut arm = |coef: [Expr; 3]| {
+                    let cn = fresh.names(3);
+                    let c: std::vec::Vec<Expr> = cn.iter().map(Expr::symbol).collect();
+                    let k = construct::skew(w).expect("3-vector");
+                    // K² = ω ωᵀ − θ² I.
+                    let k2: std::vec::Vec<Expr> = (0..9)
+                        .map(|ij| {
+                            let (i, j) = (ij / 3, ij % 3);
+                            let p = &w[i] * &w[j];
+                            if i == j {
+                                p - &t2
+                            } else {
+                                p
+                            }
+                        })
+                        .collect();
+                    let mut out: std::vec::Vec<Expr> = (0..9)
+                        .map(|ij| {
+                            let id = if ij % 4 == 0 {
+                                Expr::one()
+                            } else {
+                                Expr::zero()
+                            };
+                            id + &c[0] * k.entries()[ij].clone() + &c[1] * &k2[ij]
+                        })
+                        .collect();
+                    let un = fresh.names(3);
+                    let u: std::vec::Vec<Expr> = un.iter().map(Expr::symbol).collect();
+                    let uu = cross(w, &u);
+                    out.extend((0..3).map(|i| &v[i] + &c[1] * &u[i] + &c[2] * &uu[i]));
+                    lets(cn, coef.to_vec(), lets(un, cross(w, v), Body::Leaf(out)))
+                };
+                let (te, ee) = (arm(taylor), arm(exact));
+                Value {
+                    kind: SE3,
+                    body: lets(
+                        t2n,
+                        vec![t2v],
+                        Body::Branch {
+                            cond: small(&t2),
+                            then: Box::new(te),
+                            otherwise: Box::new(ee),
+                        },
+                    ),
+                }
+            }
             (Twist2, SE2) => {
                 let a = self.single()?;
                 let w = &a[2];
