@@ -68,23 +68,7 @@ impl Body {
 
     /// Applies `f` to every leaf.
     pub fn map(&self, f: &mut impl FnMut(&[Expr]) -> Vec<Expr>) -> Body {
-        match self {
-            Body::Leaf(v) => Body::Leaf(f(v)),
-            Body::Let { name, value, body } => Body::Let {
-                name: name.clone(),
-                value: value.clone(),
-                body: Box::new(body.map(f)),
-            },
-            Body::Branch {
-                cond,
-                then,
-                otherwise,
-            } => Body::Branch {
-                cond: cond.clone(),
-                then: Box::new(then.map(f)),
-                otherwise: Box::new(otherwise.map(f)),
-            },
-        }
+        self.flat_map(&mut |v| Body::Leaf(f(v)))
     }
 
     /// The same body with every `Let` substituted into what follows it.
@@ -114,23 +98,7 @@ impl Body {
 
     /// Combines two bodies leaf by leaf (branches of both are nested).
     pub fn zip(&self, o: &Body, f: &mut impl FnMut(&[Expr], &[Expr]) -> Vec<Expr>) -> Body {
-        match self {
-            Body::Leaf(a) => o.map(&mut |b| f(a, b)),
-            Body::Let { name, value, body } => Body::Let {
-                name: name.clone(),
-                value: value.clone(),
-                body: Box::new(body.zip(o, f)),
-            },
-            Body::Branch {
-                cond,
-                then,
-                otherwise,
-            } => Body::Branch {
-                cond: cond.clone(),
-                then: Box::new(then.zip(o, f)),
-                otherwise: Box::new(otherwise.zip(o, f)),
-            },
-        }
+        self.flat_zip(o, &mut |a, b| Body::Leaf(f(a, b)))
     }
 
     /// Evaluates numerically at a binding of the parameters' symbols, following branches.
