@@ -202,6 +202,14 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "so3_to_seq_zyx" => k::so3_to_seq_zyx(&arr(x(0))).to_vec(),
         "se2_log" => k::se2_log(&arr(x(0))).to_vec(),
         "se3_exp" => k::se3_exp(&arr(x(0))).to_vec(),
+        "se3_log" => k::se3_log(&arr(x(0))).to_vec(),
+        "so3_from_angvec" => k::so3_from_angvec(x(0)[0], &arr(x(1))).to_vec(),
+        "so3_from_oa" => k::so3_from_oa(&arr(x(0)), &arr(x(1))).to_vec(),
+        "so3_trnorm" => k::so3_trnorm(&arr(x(0))).to_vec(),
+        "vq_to_se3" => k::vq_to_se3(&arr(x(0))).to_vec(),
+        "vq_from_se3" => k::vq_from_se3(&arr(x(0))).to_vec(),
+        "udq_to_se3" => k::udq_to_se3(&arr(x(0))).to_vec(),
+        "udq_from_se3" => k::udq_from_se3(&arr(x(0))).to_vec(),
         "so3_log" => k::so3_log(&arr(x(0))).to_vec(),
         "quat_from_matrix" => k::quat_from_matrix(&arr(x(0))).to_vec(),
         other => panic!("kernel {other} has no test binding"),
@@ -352,6 +360,36 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             g[(2, 3)] = v[2];
             se3_of(&g.exp())
         }
+        "so3_from_angvec" => {
+            let axis = na::Unit::new_normalize(na::Vector3::from_column_slice(x(1)));
+            rows(na::Rotation3::from_axis_angle(&axis, x(0)[0]).matrix())
+        }
+        "so3_from_oa" => {
+            let o = na::Vector3::from_column_slice(x(0));
+            let a = na::Vector3::from_column_slice(x(1)).normalize();
+            let n = o.cross(&a).normalize();
+            let o2 = a.cross(&n);
+            rows(&na::Matrix3::from_columns(&[n, o2, a]))
+        }
+        "so3_trnorm" => x(0).clone(),
+        "vq_to_se3" => se3_of(&vq_iso(x(0)).to_homogeneous()),
+        "vq_from_se3" | "udq_from_se3" => {
+            let rot = na::UnitQuaternion::from_rotation_matrix(
+                &na::Rotation3::from_matrix_unchecked(m3(x(0))),
+            );
+            let mut q = *rot.quaternion();
+            if q.w < 0.0 {
+                q = -q;
+            }
+            let t = &x(0)[9..12];
+            if name == "vq_from_se3" {
+                vec![t[0], t[1], t[2], q.w, q.i, q.j, q.k]
+            } else {
+                let d = na::Quaternion::new(0.0, t[0], t[1], t[2]) * q * 0.5;
+                vec![q.w, q.i, q.j, q.k, d.w, d.i, d.j, d.k]
+            }
+        }
+        "udq_to_se3" => se3_of(&udq_iso(x(0)).to_homogeneous()),
         "se3_to_matrix" => {
             let m = iso3(x(0), &x(0)[9..]);
             (0..4)
@@ -414,6 +452,16 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
             let m = na::Matrix3::new(0.0, -s[2], s[0], s[2], 0.0, s[1], 0.0, 0.0, 0.0).exp();
             let back = [m[(0, 0)], m[(1, 0)], m[(0, 2)], m[(1, 2)]];
             close(&back, x(0), 1e-13) && s[2].abs() <= PI
+        }
+        "se3_log" => {
+            let (v, w) = (&got[..3], &got[3..]);
+            let mut g = na::Matrix4::zeros();
+            g.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(w));
+            g[(0, 3)] = v[0];
+            g[(1, 3)] = v[1];
+            g[(2, 3)] = v[2];
+            let n = w.iter().map(|c| c * c).sum::<f64>().sqrt();
+            close(&se3_of(&g.exp()), x(0), 1e-12) && n <= PI + 1e-15
         }
         "so3_log" => {
             let back = rows(na::Rotation3::new(na::Vector3::from_column_slice(got)).matrix());
@@ -583,6 +631,20 @@ fn all_twelve_sequences_round_trip_at_their_singular_sets() {
                 "{seq} at {mid}: {got:?}"
             );
         }
+    }
+}
+
+#[test]
+fn trnorm_restores_orthonormality() {
+    let mut rng = Rng(5);
+    for _ in 0..1000 {
+        let mut m: [f64; 9] = sample(Kind::SO3, &mut rng, None).try_into().unwrap();
+        for v in m.iter_mut() {
+            *v += rng.f(-1e-3, 1e-3);
+        }
+        let r = m3(&k::so3_trnorm(&m));
+        assert!((r.transpose() * r - na::Matrix3::identity()).norm() < 1e-14);
+        assert!((r.determinant() - 1.0).abs() < 1e-14);
     }
 }
 

@@ -39,6 +39,9 @@ entries! {
     "SO3" "inverse" "pub fn so3_inverse(a: SO3) -> SO3 { inverse(a) }";
     "SO3" "act" "pub fn so3_act(a: SO3, p: Vec3) -> Vec3 { a * p }";
     "SO3" "exp" "pub fn so3_exp(w: Vec3) -> SO3 { exp(w) }";
+    "SO3" "from_angvec" "pub fn so3_from_angvec(theta: Scalar, v: Vec3) -> SO3 { angvec2r(theta, v) }";
+    "SO3" "from_oa" "pub fn so3_from_oa(o: Vec3, a: Vec3) -> SO3 { oa2r(o, a) }";
+    "SO3" "trnorm" "pub fn so3_trnorm(r: SO3) -> SO3 { trnorm(r) }";
     "SO3" "log" "pub fn so3_log(r: SO3) -> Vec3 { log(r) }";
     "SO3" "from_rpy_zyx" "pub fn so3_from_rpy_zyx(v: Vec3) -> SO3 { rpy2r(v, \"zyx\") }";
     "SO3" "from_rpy_xyz" "pub fn so3_from_rpy_xyz(v: Vec3) -> SO3 { rpy2r(v, \"xyz\") }";
@@ -76,6 +79,7 @@ entries! {
     "SE3" "inverse" "pub fn se3_inverse(a: SE3) -> SE3 { inverse(a) }";
     "SE3" "act" "pub fn se3_act(a: SE3, p: Vec3) -> Vec3 { a * p }";
     "SE3" "exp" "pub fn se3_exp(s: Twist3) -> SE3 { exp(s) }";
+    "SE3" "log" "pub fn se3_log(a: SE3) -> Twist3 { log(a) }";
     "SE3" "to_matrix" "pub fn se3_to_matrix(a: SE3) -> Mat4 { to_matrix(a) }";
     "UnitQuaternion" "compose" "pub fn quat_compose(a: UnitQuaternion, b: UnitQuaternion) -> UnitQuaternion { a * b }";
     "UnitQuaternion" "inverse" "pub fn quat_inverse(a: UnitQuaternion) -> UnitQuaternion { inverse(a) }";
@@ -87,6 +91,10 @@ entries! {
     "VQPose" "compose" "pub fn vq_compose(a: VQPose, b: VQPose) -> VQPose { a * b }";
     "VQPose" "inverse" "pub fn vq_inverse(a: VQPose) -> VQPose { inverse(a) }";
     "VQPose" "act" "pub fn vq_act(a: VQPose, p: Vec3) -> Vec3 { a * p }";
+    "VQPose" "to_se3" "pub fn vq_to_se3(a: VQPose) -> SE3 { convert(a) }";
+    "VQPose" "from_se3" "pub fn vq_from_se3(a: SE3) -> VQPose { convert(a) }";
     "UnitDualQuaternion" "compose" "pub fn udq_compose(a: UnitDualQuaternion, b: UnitDualQuaternion) -> UnitDualQuaternion { a * b }";
     "UnitDualQuaternion" "inverse" "pub fn udq_inverse(a: UnitDualQuaternion) -> UnitDualQuaternion { inverse(a) }";
+    "UnitDualQuaternion" "to_se3" "pub fn udq_to_se3(a: UnitDualQuaternion) -> SE3 { convert(a) }";
+    "UnitDualQuaternion" "from_se3" "pub fn udq_from_se3(a: SE3) -> UnitDualQuaternion { convert(a) }";
 }

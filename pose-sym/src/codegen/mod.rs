@@ -230,6 +230,25 @@ impl Eval<'_> {
                 want(1)?;
                 lift(vals[0].from_matrix())
             }
+            "convert" => {
+                want(1)?;
+                if !top {
+                    return err(span, "`convert` must be the whole body (its target is the return kind)");
+                }
+                lift(vals[0].convert(self.ret))
+            }
+            "angvec2r" => {
+                want(2)?;
+                lift(vals[0].angvec2r(&vals[1]))
+            }
+            "oa2r" => {
+                want(2)?;
+                lift(vals[0].oa2r(&vals[1]))
+            }
+            "trnorm" => {
+                want(1)?;
+                lift(vals[0].trnorm())
+            }
             "rpy2r" => {
                 want(1)?;
                 lift(vals[0].rpy2r(&opt("zyx")))
@@ -255,7 +274,7 @@ impl Eval<'_> {
             }
             _ => err(
                 span,
-                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
+                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
             ),
         }
     }

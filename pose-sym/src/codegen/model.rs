@@ -587,6 +587,18 @@ impl Value {
                 kind: Twist2,
                 body: self.body.flat_map(&mut |a| se2_log(a)),
             },
+            SE3 => {
+                let mut fresh = Fresh(1000);
+                Value {
+                    kind: Twist3,
+                    body: self.body.flat_map(&mut |a| {
+                        let t = a[9..12].to_vec();
+                        shepperd(&a[..9])
+                            .flat_map(&mut |q| quat_log(q))
+                            .flat_map(&mut |w| se3_log_translation(&mut fresh, w, &t))
+                    }),
+                }
+            }
             k => return Err(format!("log is not defined for {}", k.name())),
         })
     }
@@ -643,6 +655,118 @@ impl Value {
             }),
             k => return Err(format!("to_matrix is not defined for {}", k.name())),
         })
+    }
+
+    /// Conversion to another representation of the same group element: SE3 ↔ unit dual
+    /// quaternion (real part q, dual part ½ t q), SE3 ↔ vector–quaternion pose, SO3 ↔ unit
+    /// quaternion.
+    pub fn convert(&self, target: Kind) -> Result<Value, OpError> {
+        use Kind::*;
+        let se3_parts = |v: &Value| -> Result<(Body, std::vec::Vec<Expr>), OpError> {
+            let a = v.single()?;
+            Ok((shepperd(&a[..9]), a[9..12].to_vec()))
+        };
+        Ok(match (self.kind, target) {
+            (SO3, UnitQuaternion) => self.from_matrix()?,
+            (UnitQuaternion, SO3) => self.to_matrix()?,
+            (SE3, VQPose) => {
+                let (q, t) = se3_parts(self)?;
+                let q = Value {
+                    kind: UnitQuaternion,
+                    body: q,
+                };
+                let q = q.from_matrix_of_body();
+                Value {
+                    kind: VQPose,
+                    body: q.flat_map(&mut |q| {
+                        let mut v = t.clone();
+                        v.extend(q.iter().cloned());
+                        Body::Leaf(v)
+                    }),
+                }
+            }
+            (VQPose, SE3) => self.map(SE3, |a| {
+                let mut v = quat_to_matrix(&a[3..7]);
+                v.extend(a[..3].iter().cloned());
+                v
+            }),
+            (SE3, UnitDualQuaternion) => {
+                let (q, t) = se3_parts(self)?;
+                let q = Value {
+                    kind: UnitQuaternion,
+                    body: q,
+                }
+                .from_matrix_of_body();
+                Value {
+                    kind: UnitDualQuaternion,
+                    body: q.flat_map(&mut |q| {
+                        let r = quat(q);
+                        let d =
+                            Quaternion::new(Expr::zero(), t[0].clone(), t[1].clone(), t[2].clone())
+                                .mul(&r)
+                                .scale(&Expr::frac(1, 2));
+                        let mut v = r.to_vec();
+                        v.extend(d.to_vec());
+                        Body::Leaf(v)
+                    }),
+                }
+            }
+            (UnitDualQuaternion, SE3) => self.map(SE3, |a| {
+                let (r, d) = (quat(&a[..4]), quat(&a[4..]));
+                let t = d.mul(&r.conj()).scale(&Expr::int(2));
+                let mut v = quat_to_matrix(&a[..4]);
+                v.extend(t.v.iter().cloned());
+                v
+            }),
+            (a, b) => return Err(format!("no conversion from {} to {}", a.name(), b.name())),
+        })
+    }
+
+    /// The Shepperd body made scalar-non-negative (for conversions).
+    fn from_matrix_of_body(&self) -> Body {
+        self.body.flat_map(&mut |q| Body::Branch {
+            cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
+            then: Box::new(Body::Leaf(q.iter().map(|x| -x).collect())),
+            otherwise: Box::new(Body::Leaf(q.to_vec())),
+        })
+    }
+
+    /// `angvec2r(θ, v)`: Rodrigues' formula (Eq. 2.18) about `v` normalised.
+    pub fn angvec2r(&self, v: &Value) -> Result<Value, OpError> {
+        if self.kind != Kind::Scalar || v.kind != Kind::Vec(3) {
+            return Err("angvec2r takes a Scalar angle and a Vec3 axis".into());
+        }
+        Ok(self.zip(v, Kind::SO3, |t, a| {
+            construct::angvec2r(&t[0], a)
+                .map(|m| m.entries().to_vec())
+                .unwrap_or_default()
+        }))
+    }
+
+    /// `oa2r(o, a)`: the rotation with y-axis along `o` and z-axis along `a` (Eq. 2.17).
+    pub fn oa2r(&self, a: &Value) -> Result<Value, OpError> {
+        if self.kind != Kind::Vec(3) || a.kind != Kind::Vec(3) {
+            return Err("oa2r takes two Vec3".into());
+        }
+        Ok(self.zip(a, Kind::SO3, |o, a| {
+            construct::oa2r(o, a)
+                .map(|m| m.entries().to_vec())
+                .unwrap_or_default()
+        }))
+    }
+
+    /// `trnorm(R)` (Sect. 2.3.1): re-orthonormalise from the o (y) and a (z) columns.
+    pub fn trnorm(&self) -> Result<Value, OpError> {
+        if self.kind != Kind::SO3 {
+            return Err(format!("trnorm needs an SO3, got {}", self.kind.name()));
+        }
+        Ok(self.map(Kind::SO3, |r| {
+            let o = [r[1].clone(), r[4].clone(), r[7].clone()];
+            let a = [r[2].clone(), r[5].clone(), r[8].clone()];
+            construct::oa2r(&o, &a)
+                .map(|m| m.entries().to_vec())
+                .unwrap_or_default()
+        }))
     }
 
     /// `rpy2r(v, order)`: roll, pitch, yaw to a rotation matrix.
@@ -816,6 +940,40 @@ fn shepperd(r: &[Expr]) -> Body {
             }),
         }),
     }
+}
+
+/// The moment of the twist of an SE(3) element from its rotation vector ω and translation t:
+/// v = V⁻¹t = t − ½ ω×t + D ω×(ω×t), D = (1 − (θ/2)·cot(θ/2))/θ²; near θ = 0,
+/// D ≈ 1/12 + θ²/720.
+fn se3_log_translation(fresh: &mut Fresh, w: &[Expr], t: &[Expr]) -> Body {
+    let wn = fresh.names(3);
+    let ws: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
+    let t2n = fresh.names(1);
+    let t2 = Expr::symbol(&t2n[0]);
+    let un = fresh.names(3);
+    let u: Vec<Expr> = un.iter().map(Expr::symbol).collect();
+    let uu = cross(&ws, &u);
+    let half = t2.sqrt() / Expr::int(2);
+    let exact = (Expr::one() - &half * half.cos() / half.sin()) / &t2;
+    let taylor = Expr::frac(1, 12) + &t2 / Expr::int(720);
+    let arm = |d: Expr| {
+        let mut out: Vec<Expr> = (0..3)
+            .map(|i| &t[i] - Expr::frac(1, 2) * &u[i] + &d * &uu[i])
+            .collect();
+        out.extend(ws.iter().cloned());
+        Body::Leaf(out)
+    };
+    let body = Body::Branch {
+        cond: Expr::call(Func::Lt, vec![t2.clone(), Expr::frac(1, 100_000_000)]),
+        then: Box::new(arm(taylor)),
+        otherwise: Box::new(arm(exact)),
+    };
+    let t2v = Expr::add(ws.iter().map(|x| x.powi(2)).collect());
+    lets(
+        wn,
+        w.to_vec(),
+        lets(t2n, vec![t2v], lets(un, cross(&ws, t), body)),
+    )
 }
 
 /// The logarithm of an SE(2) element as a twist (v₁, v₂, ω): ω = atan2(s, c) and
