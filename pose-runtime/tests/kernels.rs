@@ -79,6 +79,21 @@ fn sample(kind: Kind, r: &mut Rng, sing: Option<f64>) -> Vec<f64> {
             let t = r.f(-PI, PI);
             vec![t.cos(), t.sin(), r.f(-2.0, 2.0), r.f(-2.0, 2.0)]
         }
+        Kind::Mat(2) => {
+            let t = r.f(-PI, PI);
+            vec![t.cos(), -t.sin(), t.sin(), t.cos()]
+        }
+        Kind::Mat(3) => {
+            let a = sample(Kind::SE2, r, None);
+            vec![a[0], -a[1], a[2], a[1], a[0], a[3], 0.0, 0.0, 1.0]
+        }
+        Kind::Mat(4) => {
+            let a = sample(Kind::SE3, r, None);
+            let m = iso3(&a, &a[9..]);
+            (0..4)
+                .flat_map(|i| (0..4).map(move |j| m[(i, j)]))
+                .collect()
+        }
         Kind::Twist3 => {
             let mut v: Vec<f64> = (0..3).map(|_| r.f(-2.0, 2.0)).collect();
             v.extend(sample(Kind::Vec(3), r, sing));
@@ -203,6 +218,14 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "se2_log" => k::se2_log(&arr(x(0))).to_vec(),
         "se3_exp" => k::se3_exp(&arr(x(0))).to_vec(),
         "se3_log" => k::se3_log(&arr(x(0))).to_vec(),
+        "so2_from_matrix" => k::so2_from_matrix(&arr(x(0))).to_vec(),
+        "se2_from_matrix" => k::se2_from_matrix(&arr(x(0))).to_vec(),
+        "se3_from_matrix" => k::se3_from_matrix(&arr(x(0))).to_vec(),
+        "vq_exp" => k::vq_exp(&arr(x(0))).to_vec(),
+        "vq_log" => k::vq_log(&arr(x(0))).to_vec(),
+        "udq_act" => k::udq_act(&arr(x(0)), &arr(x(1))).to_vec(),
+        "udq_exp" => k::udq_exp(&arr(x(0))).to_vec(),
+        "udq_log" => k::udq_log(&arr(x(0))).to_vec(),
         "so3_from_angvec" => k::so3_from_angvec(x(0)[0], &arr(x(1))).to_vec(),
         "so3_from_oa" => k::so3_from_oa(&arr(x(0)), &arr(x(1))).to_vec(),
         "so3_trnorm" => k::so3_trnorm(&arr(x(0))).to_vec(),
@@ -351,15 +374,7 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             let p = iso3(x(0), &x(0)[9..]) * na::Vector4::new(x(1)[0], x(1)[1], x(1)[2], 1.0);
             vec![p[0], p[1], p[2]]
         }
-        "se3_exp" => {
-            let (v, w) = (&x(0)[..3], &x(0)[3..]);
-            let mut g = na::Matrix4::zeros();
-            g.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(w));
-            g[(0, 3)] = v[0];
-            g[(1, 3)] = v[1];
-            g[(2, 3)] = v[2];
-            se3_of(&g.exp())
-        }
+        "se3_exp" => se3_exp_reference(x(0)),
         "so3_from_angvec" => {
             let axis = na::Unit::new_normalize(na::Vector3::from_column_slice(x(1)));
             rows(na::Rotation3::from_axis_angle(&axis, x(0)[0]).matrix())
@@ -390,6 +405,19 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             }
         }
         "udq_to_se3" => se3_of(&udq_iso(x(0)).to_homogeneous()),
+        "udq_act" => (udq_iso(x(0)) * na::Point3::new(x(1)[0], x(1)[1], x(1)[2]))
+            .coords
+            .as_slice()
+            .to_vec(),
+        "vq_exp" | "udq_exp" => {
+            let t = se3_exp_reference(x(0));
+            let via = if name == "vq_exp" {
+                "vq_from_se3"
+            } else {
+                "udq_from_se3"
+            };
+            reference(via, &[t])?
+        }
         "se3_to_matrix" => {
             let m = iso3(x(0), &x(0)[9..]);
             (0..4)
@@ -426,6 +454,17 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
     })
 }
 
+/// nalgebra's `Matrix::exp` of the se(3) generator of a twist (v, ω).
+fn se3_exp_reference(s: &[f64]) -> Vec<f64> {
+    let (v, w) = (&s[..3], &s[3..]);
+    let mut g = na::Matrix4::zeros();
+    g.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(w));
+    g[(0, 3)] = v[0];
+    g[(1, 3)] = v[1];
+    g[(2, 3)] = v[2];
+    se3_of(&g.exp())
+}
+
 fn close(got: &[f64], want: &[f64], tol: f64) -> bool {
     got.len() == want.len()
         && got
@@ -452,6 +491,19 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
             let m = na::Matrix3::new(0.0, -s[2], s[0], s[2], 0.0, s[1], 0.0, 0.0, 0.0).exp();
             let back = [m[(0, 0)], m[(1, 0)], m[(0, 2)], m[(1, 2)]];
             close(&back, x(0), 1e-13) && s[2].abs() <= PI
+        }
+        "so2_from_matrix" => close(&call("so2_to_matrix", &[got.to_vec()]), x(0), 0.0),
+        "se2_from_matrix" => close(&call("se2_to_matrix", &[got.to_vec()]), x(0), 0.0),
+        "se3_from_matrix" => close(&call("se3_to_matrix", &[got.to_vec()]), x(0), 0.0),
+        "vq_log" | "udq_log" => {
+            let back = se3_exp_reference(got);
+            let direct = if name == "vq_log" {
+                se3_of(&vq_iso(x(0)).to_homogeneous())
+            } else {
+                se3_of(&udq_iso(x(0)).to_homogeneous())
+            };
+            let n = got[3..].iter().map(|c| c * c).sum::<f64>().sqrt();
+            close(&back, &direct, 1e-12) && n <= PI + 1e-15
         }
         "se3_log" => {
             let (v, w) = (&got[..3], &got[3..]);

@@ -29,12 +29,14 @@ entries! {
     "SO2" "exp" "pub fn so2_exp(theta: Scalar) -> SO2 { exp(theta) }";
     "SO2" "log" "pub fn so2_log(a: SO2) -> Scalar { log(a) }";
     "SO2" "to_matrix" "pub fn so2_to_matrix(a: SO2) -> Mat2 { to_matrix(a) }";
+    "SO2" "from_matrix" "pub fn so2_from_matrix(m: Mat2) -> SO2 { from_matrix(m) }";
     "SE2" "compose" "pub fn se2_compose(a: SE2, b: SE2) -> SE2 { a * b }";
     "SE2" "inverse" "pub fn se2_inverse(a: SE2) -> SE2 { inverse(a) }";
     "SE2" "act" "pub fn se2_act(a: SE2, p: Vec2) -> Vec2 { a * p }";
     "SE2" "exp" "pub fn se2_exp(s: Twist2) -> SE2 { exp(s) }";
     "SE2" "log" "pub fn se2_log(a: SE2) -> Twist2 { log(a) }";
     "SE2" "to_matrix" "pub fn se2_to_matrix(a: SE2) -> Mat3 { to_matrix(a) }";
+    "SE2" "from_matrix" "pub fn se2_from_matrix(m: Mat3) -> SE2 { from_matrix(m) }";
     "SO3" "compose" "pub fn so3_compose(a: SO3, b: SO3) -> SO3 { a * b }";
     "SO3" "inverse" "pub fn so3_inverse(a: SO3) -> SO3 { inverse(a) }";
     "SO3" "act" "pub fn so3_act(a: SO3, p: Vec3) -> Vec3 { a * p }";
@@ -81,6 +83,7 @@ entries! {
     "SE3" "exp" "pub fn se3_exp(s: Twist3) -> SE3 { exp(s) }";
     "SE3" "log" "pub fn se3_log(a: SE3) -> Twist3 { log(a) }";
     "SE3" "to_matrix" "pub fn se3_to_matrix(a: SE3) -> Mat4 { to_matrix(a) }";
+    "SE3" "from_matrix" "pub fn se3_from_matrix(m: Mat4) -> SE3 { from_matrix(m) }";
     "UnitQuaternion" "compose" "pub fn quat_compose(a: UnitQuaternion, b: UnitQuaternion) -> UnitQuaternion { a * b }";
     "UnitQuaternion" "inverse" "pub fn quat_inverse(a: UnitQuaternion) -> UnitQuaternion { inverse(a) }";
     "UnitQuaternion" "act" "pub fn quat_act(a: UnitQuaternion, p: Vec3) -> Vec3 { a * p }";
@@ -91,10 +94,15 @@ entries! {
     "VQPose" "compose" "pub fn vq_compose(a: VQPose, b: VQPose) -> VQPose { a * b }";
     "VQPose" "inverse" "pub fn vq_inverse(a: VQPose) -> VQPose { inverse(a) }";
     "VQPose" "act" "pub fn vq_act(a: VQPose, p: Vec3) -> Vec3 { a * p }";
+    "VQPose" "exp" "pub fn vq_exp(s: Twist3) -> VQPose { exp(s) }";
+    "VQPose" "log" "pub fn vq_log(a: VQPose) -> Twist3 { log(a) }";
     "VQPose" "to_se3" "pub fn vq_to_se3(a: VQPose) -> SE3 { convert(a) }";
     "VQPose" "from_se3" "pub fn vq_from_se3(a: SE3) -> VQPose { convert(a) }";
     "UnitDualQuaternion" "compose" "pub fn udq_compose(a: UnitDualQuaternion, b: UnitDualQuaternion) -> UnitDualQuaternion { a * b }";
     "UnitDualQuaternion" "inverse" "pub fn udq_inverse(a: UnitDualQuaternion) -> UnitDualQuaternion { inverse(a) }";
+    "UnitDualQuaternion" "act" "pub fn udq_act(a: UnitDualQuaternion, p: Vec3) -> Vec3 { a * p }";
+    "UnitDualQuaternion" "exp" "pub fn udq_exp(s: Twist3) -> UnitDualQuaternion { exp(s) }";
+    "UnitDualQuaternion" "log" "pub fn udq_log(a: UnitDualQuaternion) -> Twist3 { log(a) }";
     "UnitDualQuaternion" "to_se3" "pub fn udq_to_se3(a: UnitDualQuaternion) -> SE3 { convert(a) }";
     "UnitDualQuaternion" "from_se3" "pub fn udq_from_se3(a: SE3) -> UnitDualQuaternion { convert(a) }";
 }

@@ -344,6 +344,18 @@ impl Value {
                     })
                 }),
             },
+            (UnitDualQuaternion, Vec(3)) => Value {
+                kind: Vec(3),
+                body: self.body.flat_zip(&o.body, &mut |a, p| {
+                    // t = 2 d r*, then the rotation of the real part and the shift.
+                    let t = quat(&a[4..])
+                        .mul(&quat(&a[..4]).conj())
+                        .scale(&Expr::int(2));
+                    rotate_cross(fresh, &a[..4], p, |r| {
+                        Body::Leaf((0..3).map(|i| &t.v[i] + &r[i]).collect())
+                    })
+                }),
+            },
             (UnitDualQuaternion, UnitDualQuaternion) => self.zip(o, UnitDualQuaternion, |a, b| {
                 let (r1, d1, r2, d2) = (quat(&a[..4]), quat(&a[4..]), quat(&b[..4]), quat(&b[4..]));
                 let mut v = r1.mul(&r2).to_vec();
@@ -556,6 +568,7 @@ impl Value {
                     },
                 }
             }
+            (Twist3, VQPose | UnitDualQuaternion) => self.exp(SE3, fresh)?.convert(target)?,
             (k, t) => {
                 return Err(format!(
                     "exp from {} to {} is not defined",
@@ -599,6 +612,7 @@ impl Value {
                     }),
                 }
             }
+            VQPose | UnitDualQuaternion => self.convert(SE3)?.log()?,
             k => return Err(format!("log is not defined for {}", k.name())),
         })
     }
@@ -606,6 +620,25 @@ impl Value {
     /// The unit quaternion of a rotation matrix, scalar part made non-negative (the Toolbox's
     /// convention at construction).
     pub fn from_matrix(&self) -> Result<Value, OpError> {
+        match self.kind {
+            Kind::Mat(2) => return Ok(self.map(Kind::SO2, |m| vec![m[0].clone(), m[2].clone()])),
+            Kind::Mat(3) => {
+                return Ok(self.map(Kind::SE2, |m| {
+                    vec![m[0].clone(), m[3].clone(), m[2].clone(), m[5].clone()]
+                }))
+            }
+            Kind::Mat(4) => {
+                return Ok(self.map(Kind::SE3, |m| {
+                    let mut v: Vec<Expr> = [0, 1, 2, 4, 5, 6, 8, 9, 10]
+                        .iter()
+                        .map(|i| m[*i].clone())
+                        .collect();
+                    v.extend([m[3].clone(), m[7].clone(), m[11].clone()]);
+                    v
+                }))
+            }
+            _ => {}
+        }
         if self.kind != Kind::SO3 {
             return Err(format!(
                 "from_matrix needs an SO3, got {}",
@@ -662,55 +695,47 @@ impl Value {
     /// quaternion.
     pub fn convert(&self, target: Kind) -> Result<Value, OpError> {
         use Kind::*;
-        let se3_parts = |v: &Value| -> Result<(Body, std::vec::Vec<Expr>), OpError> {
-            let a = v.single()?;
-            Ok((shepperd(&a[..9]), a[9..12].to_vec()))
+        // The unit quaternion (s ≥ 0) of an SE3 leaf's rotation, then `f` of (q, t).
+        let from_se3 = |f: &dyn Fn(&[Expr], &[Expr]) -> std::vec::Vec<Expr>| {
+            self.body.flat_map(&mut |a| {
+                let t = a[9..12].to_vec();
+                shepperd(&a[..9])
+                    .flat_map(&mut |q| Body::Branch {
+                        cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
+                        then: Box::new(Body::Leaf(q.iter().map(|x| -x).collect())),
+                        otherwise: Box::new(Body::Leaf(q.to_vec())),
+                    })
+                    .map(&mut |q| f(q, &t))
+            })
         };
         Ok(match (self.kind, target) {
             (SO3, UnitQuaternion) => self.from_matrix()?,
             (UnitQuaternion, SO3) => self.to_matrix()?,
-            (SE3, VQPose) => {
-                let (q, t) = se3_parts(self)?;
-                let q = Value {
-                    kind: UnitQuaternion,
-                    body: q,
-                };
-                let q = q.from_matrix_of_body();
-                Value {
-                    kind: VQPose,
-                    body: q.flat_map(&mut |q| {
-                        let mut v = t.clone();
-                        v.extend(q.iter().cloned());
-                        Body::Leaf(v)
-                    }),
-                }
-            }
+            (SE3, VQPose) => Value {
+                kind: VQPose,
+                body: from_se3(&|q, t| {
+                    let mut v = t.to_vec();
+                    v.extend(q.iter().cloned());
+                    v
+                }),
+            },
             (VQPose, SE3) => self.map(SE3, |a| {
                 let mut v = quat_to_matrix(&a[3..7]);
                 v.extend(a[..3].iter().cloned());
                 v
             }),
-            (SE3, UnitDualQuaternion) => {
-                let (q, t) = se3_parts(self)?;
-                let q = Value {
-                    kind: UnitQuaternion,
-                    body: q,
-                }
-                .from_matrix_of_body();
-                Value {
-                    kind: UnitDualQuaternion,
-                    body: q.flat_map(&mut |q| {
-                        let r = quat(q);
-                        let d =
-                            Quaternion::new(Expr::zero(), t[0].clone(), t[1].clone(), t[2].clone())
-                                .mul(&r)
-                                .scale(&Expr::frac(1, 2));
-                        let mut v = r.to_vec();
-                        v.extend(d.to_vec());
-                        Body::Leaf(v)
-                    }),
-                }
-            }
+            (SE3, UnitDualQuaternion) => Value {
+                kind: UnitDualQuaternion,
+                body: from_se3(&|q, t| {
+                    let r = quat(q);
+                    let d = Quaternion::new(Expr::zero(), t[0].clone(), t[1].clone(), t[2].clone())
+                        .mul(&r)
+                        .scale(&Expr::frac(1, 2));
+                    let mut v = r.to_vec();
+                    v.extend(d.to_vec());
+                    v
+                }),
+            },
             (UnitDualQuaternion, SE3) => self.map(SE3, |a| {
                 let (r, d) = (quat(&a[..4]), quat(&a[4..]));
                 let t = d.mul(&r.conj()).scale(&Expr::int(2));
@@ -719,15 +744,6 @@ impl Value {
                 v
             }),
             (a, b) => return Err(format!("no conversion from {} to {}", a.name(), b.name())),
-        })
-    }
-
-    /// The Shepperd body made scalar-non-negative (for conversions).
-    fn from_matrix_of_body(&self) -> Body {
-        self.body.flat_map(&mut |q| Body::Branch {
-            cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
-            then: Box::new(Body::Leaf(q.iter().map(|x| -x).collect())),
-            otherwise: Box::new(Body::Leaf(q.to_vec())),
         })
     }
 
