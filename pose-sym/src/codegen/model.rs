@@ -158,6 +158,9 @@ pub struct Value {
     pub body: Body,
 }
 
+/// A function of (quaternion, translation) leaves to output entries.
+type LeafFn = dyn Fn(&[Expr], &[Expr]) -> Vec<Expr>;
+
 /// An error in a kernel body, with what went wrong (the caller attaches the span).
 pub type OpError = String;
 
@@ -696,7 +699,7 @@ impl Value {
     pub fn convert(&self, target: Kind) -> Result<Value, OpError> {
         use Kind::*;
         // The unit quaternion (s ≥ 0) of an SE3 leaf's rotation, then `f` of (q, t).
-        let from_se3 = |f: &dyn Fn(&[Expr], &[Expr]) -> std::vec::Vec<Expr>| {
+        let from_se3 = |f: &LeafFn| {
             self.body.flat_map(&mut |a| {
                 let t = a[9..12].to_vec();
                 shepperd(&a[..9])
