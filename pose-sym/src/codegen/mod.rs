@@ -63,6 +63,10 @@ impl Kernel {
     }
 }
 
+/// Definitions whose inlined outputs have more distinct nodes than this are emitted as
+/// defined, without trying the simplified variant.
+const MAX_SIMPLIFY_NODES: usize = 400;
+
 fn err<T>(span: proc_macro2::Span, msg: impl std::fmt::Display) -> syn::Result<T> {
     Err(syn::Error::new(span, msg))
 }
@@ -377,14 +381,30 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     let simp = Simplifier::with_assumptions(asm);
     let raw = value.body.clone();
     let definition = raw.clone();
-    let simplified = simplify_body(&raw, &simp);
     let t = quote! { T };
     let lr = emit::lower(&raw, &t);
-    let ls = emit::lower(&simplified, &t);
-    let (body, lowered, is_simp) = if ls.ops.total() < lr.ops.total() {
-        (simplified, ls, true)
-    } else {
-        (raw, lr, false)
+    // The simplified variant is tried when the inlined definition is small enough to be
+    // worth it (large branchy bodies such as SE(3) log are emitted as defined).
+    let inlined = raw.inline_lets();
+    let size: usize = {
+        let mut seen = crate::fxhash::FxHashSet::default();
+        for leaf in inlined.leaves() {
+            for e in leaf {
+                e.visit(&mut |x| {
+                    seen.insert(x.clone());
+                });
+            }
+        }
+        seen.len()
+    };
+    let candidate = (size <= MAX_SIMPLIFY_NODES).then(|| {
+        let b = simplify_body(&inlined, &simp);
+        let l = emit::lower(&b, &t);
+        (b, l)
+    });
+    let (body, lowered, is_simp) = match candidate {
+        Some((b, l)) if l.ops.total() < lr.ops.total() => (b, l, true),
+        _ => (raw, lr, false),
     };
 
     let name = sig.ident.clone();
