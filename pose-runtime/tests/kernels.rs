@@ -218,6 +218,16 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "se2_log" => k::se2_log(&arr(x(0))).to_vec(),
         "se3_exp" => k::se3_exp(&arr(x(0))).to_vec(),
         "se3_log" => k::se3_log(&arr(x(0))).to_vec(),
+        "so3_rotx" => k::so3_rotx(x(0)[0]).to_vec(),
+        "so3_roty" => k::so3_roty(x(0)[0]).to_vec(),
+        "so3_rotz" => k::so3_rotz(x(0)[0]).to_vec(),
+        "so3_to_angvec" => k::so3_to_angvec(&arr(x(0))).to_vec(),
+        "so3_to_eul_flip" => k::so3_to_eul_flip(&arr(x(0))).to_vec(),
+        "twist2_theta" => vec![k::twist2_theta(&arr(x(0)))],
+        "twist2_pole" => k::twist2_pole(&arr(x(0))).to_vec(),
+        "twist3_theta" => vec![k::twist3_theta(&arr(x(0)))],
+        "twist3_pitch" => vec![k::twist3_pitch(&arr(x(0)))],
+        "twist3_pole" => k::twist3_pole(&arr(x(0))).to_vec(),
         "so2_from_matrix" => k::so2_from_matrix(&arr(x(0))).to_vec(),
         "se2_from_matrix" => k::se2_from_matrix(&arr(x(0))).to_vec(),
         "se3_from_matrix" => k::se3_from_matrix(&arr(x(0))).to_vec(),
@@ -375,6 +385,31 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             vec![p[0], p[1], p[2]]
         }
         "se3_exp" => se3_exp_reference(x(0)),
+        "so3_rotx" => rows(&rot_axis(0, x(0)[0])),
+        "so3_roty" => rows(&rot_axis(1, x(0)[0])),
+        "so3_rotz" => rows(&rot_axis(2, x(0)[0])),
+        "twist2_theta" => vec![x(0)[2].abs()],
+        "twist2_pole" => {
+            // ω × v / |ω|² with ω along z.
+            let w = na::Vector3::new(0.0, 0.0, x(0)[2]);
+            let p = w.cross(&na::Vector3::new(x(0)[0], x(0)[1], 0.0)) / w.norm_squared();
+            vec![p[0], p[1]]
+        }
+        "twist3_theta" => vec![na::Vector3::from_column_slice(&x(0)[3..]).norm()],
+        "twist3_pitch" => {
+            let (v, w) = (
+                na::Vector3::from_column_slice(&x(0)[..3]),
+                na::Vector3::from_column_slice(&x(0)[3..]),
+            );
+            vec![w.dot(&v) / w.norm_squared()]
+        }
+        "twist3_pole" => {
+            let (v, w) = (
+                na::Vector3::from_column_slice(&x(0)[..3]),
+                na::Vector3::from_column_slice(&x(0)[3..]),
+            );
+            (w.cross(&v) / w.norm_squared()).as_slice().to_vec()
+        }
         "so3_from_angvec" => {
             let axis = na::Unit::new_normalize(na::Vector3::from_column_slice(x(1)));
             rows(na::Rotation3::from_axis_angle(&axis, x(0)[0]).matrix())
@@ -491,6 +526,15 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
             let m = na::Matrix3::new(0.0, -s[2], s[0], s[2], 0.0, s[1], 0.0, 0.0, 0.0).exp();
             let back = [m[(0, 0)], m[(1, 0)], m[(0, 2)], m[(1, 2)]];
             close(&back, x(0), 1e-13) && s[2].abs() <= PI
+        }
+        "so3_to_angvec" => {
+            let axis = na::Unit::new_normalize(na::Vector3::from_column_slice(&got[1..]));
+            let back = rows(na::Rotation3::from_axis_angle(&axis, got[0]).matrix());
+            close(&back, x(0), 1e-13) && got[0] >= 0.0 && got[0] <= PI
+        }
+        "so3_to_eul_flip" => {
+            let m = rot_axis(2, got[0]) * rot_axis(1, got[1]) * rot_axis(2, got[2]);
+            close(&rows(&m), x(0), 1e-12) && got[1] <= 0.0 && got[1] >= -PI
         }
         "so2_from_matrix" => close(&call("so2_to_matrix", &[got.to_vec()]), x(0), 0.0),
         "se2_from_matrix" => close(&call("se2_to_matrix", &[got.to_vec()]), x(0), 0.0),

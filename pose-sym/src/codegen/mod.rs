@@ -234,6 +234,23 @@ impl Eval<'_> {
                 want(1)?;
                 lift(vals[0].from_matrix())
             }
+            "rotx" | "roty" | "rotz" => {
+                want(1)?;
+                let axis = match name {
+                    "rotx" => crate::construct::Axis::X,
+                    "roty" => crate::construct::Axis::Y,
+                    _ => crate::construct::Axis::Z,
+                };
+                lift(vals[0].rot_axis(axis))
+            }
+            "tr2angvec" => {
+                want(1)?;
+                lift(vals[0].to_angvec())
+            }
+            "theta" | "pitch" | "pole" => {
+                want(1)?;
+                lift(vals[0].twist_property(name))
+            }
             "convert" => {
                 want(1)?;
                 if !top {
@@ -269,16 +286,18 @@ impl Eval<'_> {
                 want(1)?;
                 let order: crate::construct::RpyOrder =
                     opt("zyx").parse().or_else(|e: crate::construct::ArgError| err(span, e.0))?;
-                lift(vals[0].extract_angles(order.sequence(), true))
+                lift(vals[0].extract_angles(order.sequence(), true, false))
             }
             "tr2eul" => {
                 want(1)?;
-                let seq: Sequence = opt("zyz").parse().or_else(|e: crate::construct::ArgError| err(span, e.0))?;
-                lift(vals[0].extract_angles(seq, false))
+                let flip = opts.iter().any(|o| o == "flip");
+                let seq_opt = opts.iter().find(|o| *o != "flip").cloned().unwrap_or_else(|| "zyz".into());
+                let seq: Sequence = seq_opt.parse().or_else(|e: crate::construct::ArgError| err(span, e.0))?;
+                lift(vals[0].extract_angles(seq, false, flip))
             }
             _ => err(
                 span,
-                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
+                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, rotx, roty, rotz, tr2angvec, theta, pitch, pole, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
             ),
         }
     }

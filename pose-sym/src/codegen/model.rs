@@ -59,6 +59,7 @@ impl Kind {
             "Scalar" => Kind::Scalar,
             "Vec2" => Kind::Vec(2),
             "Vec3" => Kind::Vec(3),
+            "Vec4" => Kind::Vec(4),
             "Vec6" => Kind::Vec(6),
             "Mat2" => Kind::Mat(2),
             "Mat3" => Kind::Mat(3),
@@ -77,7 +78,7 @@ impl Kind {
     }
 
     /// All names, for error messages.
-    pub const NAMES: &'static str = "Scalar, Vec2, Vec3, Vec6, Mat2, Mat3, Mat4, SO2, SE2, SO3, SE3, UnitQuaternion, VQPose, UnitDualQuaternion, Twist2, Twist3";
+    pub const NAMES: &'static str = "Scalar, Vec2, Vec3, Vec4, Vec6, Mat2, Mat3, Mat4, SO2, SE2, SO3, SE3, UnitQuaternion, VQPose, UnitDualQuaternion, Twist2, Twist3";
 
     /// The name.
     pub fn name(self) -> String {
@@ -801,6 +802,64 @@ impl Value {
         }))
     }
 
+    /// `rotx(θ)`, `roty(θ)`, `rotz(θ)`: an elementary rotation.
+    pub fn rot_axis(&self, axis: construct::Axis) -> Result<Value, OpError> {
+        if self.kind != Kind::Scalar {
+            return Err(format!(
+                "an elementary rotation takes a Scalar, got {}",
+                self.kind.name()
+            ));
+        }
+        Ok(self.map(Kind::SO3, |a| {
+            construct::rot_axis(axis, &a[0]).entries().to_vec()
+        }))
+    }
+
+    /// `tr2angvec(R)`: `[θ, v̂]` with θ in [0, π]; the axis is 0 for the identity.
+    pub fn to_angvec(&self) -> Result<Value, OpError> {
+        let w = self.log()?;
+        if w.kind != Kind::Vec(3) {
+            return Err(format!("tr2angvec needs an SO3, got {}", self.kind.name()));
+        }
+        Ok(Value {
+            kind: Kind::Vec(4),
+            body: w.body.flat_map(&mut |w| {
+                let t2 = Expr::add(w.iter().map(|x| x.powi(2)).collect());
+                let t = t2.sqrt();
+                let mut exact = vec![t.clone()];
+                exact.extend(w.iter().map(|x| x / &t));
+                Body::Branch {
+                    cond: Expr::call(Func::Eq, vec![t2, Expr::zero()]),
+                    then: Box::new(Body::Leaf(vec![Expr::zero(); 4])),
+                    otherwise: Box::new(Body::Leaf(exact)),
+                }
+            }),
+        })
+    }
+
+    /// A twist's `theta` (|ω|), `pitch` (ωᵀv/|ω|²) or `pole` (ω × v/|ω|², a point on the
+    /// axis; in 2D (−v₂, v₁)/ω) — conventions.md.
+    pub fn twist_property(&self, what: &str) -> Result<Value, OpError> {
+        match (self.kind, what) {
+            (Kind::Twist2, "theta") => Ok(self.map(Kind::Scalar, |s| vec![s[2].abs()])),
+            (Kind::Twist2, "pole") => {
+                Ok(self.map(Kind::Vec(2), |s| vec![-&s[1] / &s[2], &s[0] / &s[2]]))
+            }
+            (Kind::Twist3, "theta") => Ok(self.map(Kind::Scalar, |s| {
+                vec![Expr::add(s[3..].iter().map(|x| x.powi(2)).collect()).sqrt()]
+            })),
+            (Kind::Twist3, "pitch") => Ok(self.map(Kind::Scalar, |s| {
+                let w2 = Expr::add(s[3..].iter().map(|x| x.powi(2)).collect());
+                vec![Expr::add((0..3).map(|i| &s[3 + i] * &s[i]).collect()) / w2]
+            })),
+            (Kind::Twist3, "pole") => Ok(self.map(Kind::Vec(3), |s| {
+                let w2 = Expr::add(s[3..].iter().map(|x| x.powi(2)).collect());
+                cross(&s[3..], &s[..3]).iter().map(|c| c / &w2).collect()
+            })),
+            (k, w) => Err(format!("{w} is not a property of {}", k.name())),
+        }
+    }
+
     /// `seq2r(v, seq)`: angles of any of the twelve sequences to a rotation matrix.
     pub fn seq2r(&self, seq: &str) -> Result<Value, OpError> {
         let seq: Sequence = seq.parse().map_err(|e: construct::ArgError| e.0)?;
@@ -827,7 +886,7 @@ impl Value {
     /// `tr2rpy(R, order)` / `tr2eul(R)`: the derived extraction formulas of pose-sym, with the
     /// Toolbox's convention at the singularity (conventions.md): for RPY roll = 0 and yaw takes
     /// the combination, for ZYZ φ = 0 and ψ takes the sum.
-    pub fn extract_angles(&self, seq: Sequence, rpy: bool) -> Result<Value, OpError> {
+    pub fn extract_angles(&self, seq: Sequence, rpy: bool, flip: bool) -> Result<Value, OpError> {
         if self.kind != Kind::SO3 {
             return Err(format!(
                 "angle extraction needs an SO3, got {}",
@@ -849,7 +908,23 @@ impl Value {
                 .collect();
             f.subs(&m)
         };
-        let [f1, f2, f3] = x.formulas.clone().map(|f| bind(&f));
+        // `flip` takes the other solution: the middle angle's common factor negated.
+        let flipped = |f: &Expr| -> Expr {
+            match f.node() {
+                crate::Node::Call(Func::Atan2, a) if flip => {
+                    let is_sqrt = |e: &Expr| matches!(e.node(), crate::Node::Call(Func::Sqrt, _));
+                    if is_sqrt(&a[0]) {
+                        (-&a[0]).atan2(&a[1])
+                    } else if is_sqrt(&a[1]) {
+                        a[0].atan2(&-&a[1])
+                    } else {
+                        (-&a[0]).atan2(&-&a[1])
+                    }
+                }
+                _ => f.clone(),
+            }
+        };
+        let [f1, f2, f3] = x.formulas.clone().map(|f| bind(&flipped(&f)));
         // Singular when the middle angle's entry is ±1 to within 2 ulp, as the Toolbox tests
         // `abs(abs(R(3,1)) - 1) < eps`.
         let mid = bind(&single.mid);
