@@ -444,15 +444,17 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             .coords
             .as_slice()
             .to_vec(),
-        "vq_exp" | "udq_exp" => {
+        "vq_exp" => {
+            // q = exp(ω) as nalgebra's from_scaled_axis (s = cos(θ/2), negative beyond pi);
+            // t from nalgebra's Matrix::exp of the se(3) generator.
             let t = se3_exp_reference(x(0));
-            let via = if name == "vq_exp" {
-                "vq_from_se3"
-            } else {
-                "udq_from_se3"
-            };
-            reference(via, &[t])?
+            let q =
+                na::UnitQuaternion::from_scaled_axis(na::Vector3::from_column_slice(&x(0)[3..]));
+            let mut v = t[9..12].to_vec();
+            v.extend(qv(&q));
+            v
         }
+        "udq_exp" => reference("udq_from_se3", &[se3_exp_reference(x(0))])?,
         "se3_to_matrix" => {
             let m = iso3(x(0), &x(0)[9..]);
             (0..4)
@@ -811,6 +813,10 @@ fn op_counts_are_at_or_below_the_anchors() {
         ("se2_inverse", 8),
         ("se2_act", 8),
         ("se2_exp", 18),
+        // SymForce's Pose3 is a quaternion and a translation: its "true SE(3)" exp and log
+        // compare with the vector-quaternion pose.
+        ("vq_exp", 63),
+        ("vq_log", 81),
     ];
     for (name, max) in bar {
         let e = CATALOG

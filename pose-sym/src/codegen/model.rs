@@ -572,7 +572,11 @@ impl Value {
                     },
                 }
             }
-            (Twist3, VQPose | UnitDualQuaternion) => self.exp(SE3, fresh)?.convert(target)?,
+            (Twist3, VQPose) => Value {
+                kind: VQPose,
+                body: self.body.flat_map(&mut |a| vq_exp(fresh, a)),
+            },
+            (Twist3, UnitDualQuaternion) => self.exp(SE3, fresh)?.convert(target)?,
             (k, t) => {
                 return Err(format!(
                     "exp from {} to {} is not defined",
@@ -616,7 +620,14 @@ impl Value {
                     }),
                 }
             }
-            VQPose | UnitDualQuaternion => self.convert(SE3)?.log()?,
+            VQPose => {
+                let mut fresh = Fresh(2000);
+                Value {
+                    kind: Twist3,
+                    body: self.body.flat_map(&mut |a| vq_log(&mut fresh, a)),
+                }
+            }
+            UnitDualQuaternion => self.convert(SE3)?.log()?,
             k => return Err(format!("log is not defined for {}", k.name())),
         })
     }
@@ -1067,6 +1078,102 @@ fn se3_log_translation(fresh: &mut Fresh, w: &[Expr], t: &[Expr]) -> Body {
         wn,
         w.to_vec(),
         lets(t2n, vec![t2v], lets(un, cross(&ws, t), body)),
+    )
+}
+
+/// The exponential of a twist (v, ω) as a vector–quaternion pose: q = exp(ω) (Eq. 2.22) and
+/// t = V v = v + B ω×v + C ω×(ω×v), with the half-angle sine and cosine of the quaternion
+/// reused: B = 2 sin²(θ/2)/θ², C = (θ − 2 sin(θ/2) cos(θ/2))/θ³.
+fn vq_exp(fresh: &mut Fresh, a: &[Expr]) -> Body {
+    let (v, w) = (&a[..3], &a[3..6]);
+    let t2n = fresh.names(1);
+    let t2 = Expr::symbol(&t2n[0]);
+    let t2v = Expr::add(w.iter().map(|x| x.powi(2)).collect());
+    let mut arm = |q: Vec<Expr>, b: Expr, c: Expr| {
+        let un = fresh.names(3);
+        let u: Vec<Expr> = un.iter().map(Expr::symbol).collect();
+        let uu = cross(w, &u);
+        let mut out: Vec<Expr> = (0..3).map(|i| &v[i] + &b * &u[i] + &c * &uu[i]).collect();
+        out.extend(q);
+        lets(un, cross(w, v), Body::Leaf(out))
+    };
+    let th = t2.sqrt();
+    let h = &th / Expr::int(2);
+    let (sh, ch) = (h.sin(), h.cos());
+    let k = &sh / &th;
+    let mut qe = vec![ch.clone()];
+    qe.extend(w.iter().map(|x| &k * x));
+    let exact = arm(
+        qe,
+        Expr::int(2) * sh.powi(2) / &t2,
+        (&th - Expr::int(2) * &sh * &ch) / (&t2 * &th),
+    );
+    let kt = Expr::frac(1, 2) - &t2 / Expr::int(48);
+    let mut qt = vec![Expr::one() - &t2 / Expr::int(8)];
+    qt.extend(w.iter().map(|x| &kt * x));
+    let taylor = arm(
+        qt,
+        Expr::frac(1, 2) - &t2 / Expr::int(24),
+        Expr::frac(1, 6) - &t2 / Expr::int(120),
+    );
+    lets(
+        t2n,
+        vec![t2v],
+        Body::Branch {
+            cond: Expr::call(Func::Lt, vec![t2.clone(), Expr::frac(1, 100_000_000)]),
+            then: Box::new(taylor),
+            otherwise: Box::new(exact),
+        },
+    )
+}
+
+/// The logarithm of a vector–quaternion pose as a twist: ω from the atan2 quaternion log, and
+/// v = t − ½ ω×t + D ω×(ω×t) with D = (1 − (θ/2)·cot(θ/2))/θ², where θ/2 = atan2(|u|, s) and
+/// cot(θ/2) = s/|u| come from the quaternion itself.
+fn vq_log(fresh: &mut Fresh, a: &[Expr]) -> Body {
+    let t = &a[..3];
+    let (s0, u) = (&a[3], &a[4..7]);
+    let n2n = fresh.names(1);
+    let n2 = Expr::symbol(&n2n[0]);
+    let n2v = Expr::add(u.iter().map(|x| x.powi(2)).collect());
+    let n = n2.sqrt();
+    let mut arm = |sign: i64, small: bool| {
+        let s = s0 * Expr::int(sign);
+        let (f, d) = if small {
+            (Expr::int(2 * sign) / &s, Expr::frac(1, 12))
+        } else {
+            let at = n.atan2(&s);
+            let d = (Expr::one() - &at * &s / &n) / (Expr::int(4) * at.powi(2));
+            (Expr::int(2 * sign) * &at / &n, d)
+        };
+        let wn = fresh.names(3);
+        let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
+        let cn = fresh.names(3);
+        let c: Vec<Expr> = cn.iter().map(Expr::symbol).collect();
+        let cc = cross(&w, &c);
+        let mut out: Vec<Expr> = (0..3)
+            .map(|i| &t[i] - Expr::frac(1, 2) * &c[i] + &d * &cc[i])
+            .collect();
+        out.extend(w.iter().cloned());
+        let wv: Vec<Expr> = u.iter().map(|x| &f * x).collect();
+        lets(wn, wv, lets(cn, cross(&w, t), Body::Leaf(out)))
+    };
+    let tiny = Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]);
+    let by_sign = |sign: i64, arm: &mut dyn FnMut(i64, bool) -> Body| Body::Branch {
+        cond: tiny.clone(),
+        then: Box::new(arm(sign, true)),
+        otherwise: Box::new(arm(sign, false)),
+    };
+    let neg = by_sign(-1, &mut arm);
+    let pos = by_sign(1, &mut arm);
+    lets(
+        n2n,
+        vec![n2v],
+        Body::Branch {
+            cond: Expr::call(Func::Lt, vec![s0.clone(), Expr::zero()]),
+            then: Box::new(neg),
+            otherwise: Box::new(pos),
+        },
     )
 }
 
