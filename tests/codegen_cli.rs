@@ -33,10 +33,10 @@ fn codegen_prints_readable_rust_with_the_op_count() {
 
 #[test]
 fn codegen_errors_point_at_the_token() {
-    let (code, _, err) = pose(&["codegen", "pub fn f(a: SO3, p: Vec4) -> Vec3 { a * p }"]);
+    let (code, _, err) = pose(&["codegen", "pub fn f(a: SO3, p: Vec5) -> Vec3 { a * p }"]);
     assert_eq!(code, 1);
     assert!(
-        err.starts_with("Error: line 1, column 21: unknown kind `Vec4`"),
+        err.starts_with("Error: line 1, column 21: unknown kind `Vec5`"),
         "{err}"
     );
     let (code, _, err) = pose(&["codegen", "pub fn f(a: SO3, p: Vec3) -> Vec3 { a + p }"]);
@@ -60,7 +60,33 @@ fn kernels_json_lists_the_runtime_kernel_set() {
     assert_eq!(q["ops"], 28);
     assert_eq!(q["breakdown"]["mul"], 16);
     assert_eq!(q["breakdown"]["add"], 12);
+    let groups = [
+        "SO2",
+        "SE2",
+        "SO3",
+        "SE3",
+        "UnitQuaternion",
+        "VQPose",
+        "UnitDualQuaternion",
+        "Twist2",
+        "Twist3",
+    ];
+    let ops = [
+        "compose",
+        "inverse",
+        "act",
+        "exp",
+        "log",
+        "to_matrix",
+        "from_matrix",
+    ];
     for k in list {
+        assert!(groups.contains(&k["group"].as_str().unwrap()), "{k}");
+        let op = k["op"].as_str().unwrap();
+        assert!(
+            ops.contains(&op) || op.starts_with("to_") || op.starts_with("from_"),
+            "{k}"
+        );
         let b = &k["breakdown"];
         let sum: u64 = ["mul", "add", "neg", "div", "call"]
             .iter()

@@ -48,7 +48,7 @@ entries! {
     "SO3" "to_eul_flip" "pub fn so3_to_eul_flip(r: SO3) -> Vec3 { tr2eul(r, \"zyz\", \"flip\") }";
     "SO3" "from_angvec" "pub fn so3_from_angvec(theta: Scalar, v: Vec3) -> SO3 { angvec2r(theta, v) }";
     "SO3" "from_oa" "pub fn so3_from_oa(o: Vec3, a: Vec3) -> SO3 { oa2r(o, a) }";
-    "SO3" "trnorm" "pub fn so3_trnorm(r: SO3) -> SO3 { trnorm(r) }";
+    "SO3" "to_normalized" "pub fn so3_trnorm(r: SO3) -> SO3 { trnorm(r) }";
     "SO3" "log" "pub fn so3_log(r: SO3) -> Vec3 { log(r) }";
     "SO3" "from_rpy_zyx" "pub fn so3_from_rpy_zyx(v: Vec3) -> SO3 { rpy2r(v, \"zyx\") }";
     "SO3" "from_rpy_xyz" "pub fn so3_from_rpy_xyz(v: Vec3) -> SO3 { rpy2r(v, \"xyz\") }";
@@ -82,11 +82,11 @@ entries! {
     "SO3" "to_seq_zxy" "pub fn so3_to_seq_zxy(r: SO3) -> Vec3 { tr2eul(r, \"ZXY\") }";
     "SO3" "from_seq_zyx" "pub fn so3_from_seq_zyx(v: Vec3) -> SO3 { seq2r(v, \"ZYX\") }";
     "SO3" "to_seq_zyx" "pub fn so3_to_seq_zyx(r: SO3) -> Vec3 { tr2eul(r, \"ZYX\") }";
-    "Twist2" "theta" "pub fn twist2_theta(s: Twist2) -> Scalar { theta(s) }";
-    "Twist2" "pole" "pub fn twist2_pole(s: Twist2) -> Vec2 { pole(s) }";
-    "Twist3" "theta" "pub fn twist3_theta(s: Twist3) -> Scalar { theta(s) }";
-    "Twist3" "pitch" "pub fn twist3_pitch(s: Twist3) -> Scalar { pitch(s) }";
-    "Twist3" "pole" "pub fn twist3_pole(s: Twist3) -> Vec3 { pole(s) }";
+    "Twist2" "to_theta" "pub fn twist2_theta(s: Twist2) -> Scalar { theta(s) }";
+    "Twist2" "to_pole" "pub fn twist2_pole(s: Twist2) -> Vec2 { pole(s) }";
+    "Twist3" "to_theta" "pub fn twist3_theta(s: Twist3) -> Scalar { theta(s) }";
+    "Twist3" "to_pitch" "pub fn twist3_pitch(s: Twist3) -> Scalar { pitch(s) }";
+    "Twist3" "to_pole" "pub fn twist3_pole(s: Twist3) -> Vec3 { pole(s) }";
     "SE3" "compose" "pub fn se3_compose(a: SE3, b: SE3) -> SE3 { a * b }";
     "SE3" "inverse" "pub fn se3_inverse(a: SE3) -> SE3 { inverse(a) }";
     "SE3" "act" "pub fn se3_act(a: SE3, p: Vec3) -> Vec3 { a * p }";
