@@ -517,11 +517,11 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
         "so3_to_rpy_zyx" | "so3_to_rpy_xyz" | "so3_to_rpy_yxz" => {
             let order = &name[11..];
             // Rebuild the matrix from the angles (nalgebra) and compare; pitch in [-pi/2, pi/2].
-            close(&rows(&rpy_matrix(order, got)), x(0), 1e-12) && got[1].abs() <= FRAC_PI_2 + 1e-15
+            close(&rows(&rpy_matrix(order, got)), x(0), 1e-13) && got[1].abs() <= FRAC_PI_2 + 1e-15
         }
         "so3_to_eul" => {
             let m = rot_axis(2, got[0]) * rot_axis(1, got[1]) * rot_axis(2, got[2]);
-            close(&rows(&m), x(0), 1e-12) && got[1] >= 0.0 && got[1] <= PI
+            close(&rows(&m), x(0), 1e-13) && got[1] >= 0.0 && got[1] <= PI
         }
         "se2_log" => {
             let s = got;
@@ -536,7 +536,7 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
         }
         "so3_to_eul_flip" => {
             let m = rot_axis(2, got[0]) * rot_axis(1, got[1]) * rot_axis(2, got[2]);
-            close(&rows(&m), x(0), 1e-12) && got[1] <= 0.0 && got[1] >= -PI
+            close(&rows(&m), x(0), 1e-13) && got[1] <= 0.0 && got[1] >= -PI
         }
         "so2_from_matrix" => close(&call("so2_to_matrix", &[got.to_vec()]), x(0), 0.0),
         "se2_from_matrix" => close(&call("se2_to_matrix", &[got.to_vec()]), x(0), 0.0),
@@ -549,7 +549,7 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
                 se3_of(&udq_iso(x(0)).to_homogeneous())
             };
             let n = got[3..].iter().map(|c| c * c).sum::<f64>().sqrt();
-            close(&back, &direct, 1e-12) && n <= PI + 1e-15
+            close(&back, &direct, 1e-13) && n <= PI + 1e-15
         }
         "se3_log" => {
             let (v, w) = (&got[..3], &got[3..]);
@@ -559,7 +559,7 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
             g[(1, 3)] = v[1];
             g[(2, 3)] = v[2];
             let n = w.iter().map(|c| c * c).sum::<f64>().sqrt();
-            close(&se3_of(&g.exp()), x(0), 1e-12) && n <= PI + 1e-15
+            close(&se3_of(&g.exp()), x(0), 1e-13) && n <= PI + 1e-15
         }
         "so3_log" => {
             let back = rows(na::Rotation3::new(na::Vector3::from_column_slice(got)).matrix());
@@ -574,7 +574,7 @@ fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
             } else {
                 got[1].abs() <= FRAC_PI_2 + 1e-15
             };
-            close(&rows(&seq_matrix(seq, got)), x(0), 1e-12) && mid_ok
+            close(&rows(&seq_matrix(seq, got)), x(0), 1e-13) && mid_ok
         }
         "quat_log" => {
             // exp(log q) = ±q, and the angle is the principal one.
