@@ -6,16 +6,69 @@ use pose_sym::script::Session;
 struct Rng(u64);
 impl Rng {
     fn next(&mut self, n: usize) -> usize {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((self.0 >> 33) as usize) % n
     }
 }
 
 const TOKENS: &[&str] = &[
-    "rot2", "rotx", "transl", "rpy2r", "eul2r", "tr2rpy", "skew", "vex", "inv", "det", "Quaternion",
-    "conj", "simplify", "eye", "zeros", "theta", "x", "y", "pi", "1", "0", "2.5", "1e-3", "(", ")",
-    "[", "]", ";", ",", "\n", "'", "+", "-", "*", "/", "^", "=", "==", "<", ":", "end", "for",
-    "if", "syms", "'xyz'", "'deg'", " ", "R", "R(1,2)", "@(t)", ".", "~", "&&", "...",
+    "rot2",
+    "rotx",
+    "transl",
+    "rpy2r",
+    "eul2r",
+    "tr2rpy",
+    "skew",
+    "vex",
+    "inv",
+    "det",
+    "Quaternion",
+    "conj",
+    "simplify",
+    "eye",
+    "zeros",
+    "theta",
+    "x",
+    "y",
+    "pi",
+    "1",
+    "0",
+    "2.5",
+    "1e-3",
+    "(",
+    ")",
+    "[",
+    "]",
+    ";",
+    ",",
+    "\n",
+    "'",
+    "+",
+    "-",
+    "*",
+    "/",
+    "^",
+    "=",
+    "==",
+    "<",
+    ":",
+    "end",
+    "for",
+    "if",
+    "syms",
+    "'xyz'",
+    "'deg'",
+    " ",
+    "R",
+    "R(1,2)",
+    "@(t)",
+    ".",
+    "~",
+    "&&",
+    "...",
 ];
 
 const SEEDS: &[&str] = &[
@@ -31,7 +84,10 @@ fn random_scripts_never_panic() {
     let mut rng = Rng(99);
     for _ in 0..20000 {
         let n = 1 + rng.next(12);
-        let src: String = (0..n).map(|_| TOKENS[rng.next(TOKENS.len())]).collect::<Vec<_>>().join(" ");
+        let src: String = (0..n)
+            .map(|_| TOKENS[rng.next(TOKENS.len())])
+            .collect::<Vec<_>>()
+            .join(" ");
         let mut s = Session::new();
         if let Err(e) = s.run(&src) {
             assert!(e.line >= 1 && e.col >= 1, "{src:?}: {e}");
@@ -56,7 +112,9 @@ fn mutated_scripts_never_panic() {
                         chars.insert(at + k, c);
                     }
                 }
-                _ if at < chars.len() => chars[at] = "()[];,'*+-^ 0x".chars().nth(rng.next(14)).unwrap_or(' '),
+                _ if at < chars.len() => {
+                    chars[at] = "()[];,'*+-^ 0x".chars().nth(rng.next(14)).unwrap_or(' ')
+                }
                 _ => {}
             }
         }

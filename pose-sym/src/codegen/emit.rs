@@ -500,10 +500,22 @@ fn binarize(scope: &Scope) -> Scope {
                 }
                 let num: Vec<Id> = nums.iter().map(|x| get(*x, scope, out, map)).collect();
                 let den: Vec<Id> = dens.iter().map(|x| get(*x, scope, out, map)).collect();
+                // A balanced tree: the same count as a chain, a shorter dependency path.
                 let prod = |out: &mut Scope, v: &[Id]| -> Option<Id> {
-                    let mut it = v.iter();
-                    let first = *it.next()?;
-                    Some(it.fold(first, |acc, x| emit(out, Op::Mul(acc, *x))))
+                    let mut level: Vec<Id> = v.to_vec();
+                    while level.len() > 1 {
+                        level = level
+                            .chunks(2)
+                            .map(|c| {
+                                if c.len() == 2 {
+                                    emit(out, Op::Mul(c[0], c[1]))
+                                } else {
+                                    c[0]
+                                }
+                            })
+                            .collect();
+                    }
+                    level.first().copied()
                 };
                 let n = prod(out, &num);
                 let d = prod(out, &den);
@@ -527,30 +539,36 @@ fn binarize(scope: &Scope) -> Scope {
                     .iter()
                     .map(|(s, x)| (*s, get(*x, scope, out, map)))
                     .collect();
-                // Start from a positive term when there is one.
-                let start = ts.iter().position(|t| !t.0);
-                let (mut acc, rest): (Id, Vec<(bool, Id)>) = match start {
-                    Some(i) => {
-                        let mut r = ts.clone();
-                        let first = r.remove(i);
-                        (first.1, r)
+                // A balanced signed tree, positives interleaved with negatives so that every
+                // negative pairs into a subtraction: n − 1 ops, plus one negation only when
+                // every term is negative.
+                let (pos, neg): (Vec<(bool, Id)>, Vec<(bool, Id)>) = ts.iter().partition(|t| !t.0);
+                let mut level: Vec<(bool, Id)> = Vec::with_capacity(ts.len());
+                let (mut pi, mut ni) = (pos.iter(), neg.iter());
+                loop {
+                    match (pi.next(), ni.next()) {
+                        (None, None) => break,
+                        (p, n) => level.extend(p.into_iter().chain(n).copied()),
                     }
-                    None => {
-                        let n = emit(out, Op::Neg(ts[0].1));
-                        (n, ts[1..].to_vec())
-                    }
-                };
-                for (neg, x) in rest {
-                    acc = emit(
-                        out,
-                        if neg {
-                            Op::Sub(acc, x)
-                        } else {
-                            Op::Add(acc, x)
-                        },
-                    );
                 }
-                acc
+                while level.len() > 1 {
+                    level = level
+                        .chunks(2)
+                        .map(|c| match c {
+                            [(false, a), (false, b)] => (false, emit(out, Op::Add(*a, *b))),
+                            [(false, a), (true, b)] => (false, emit(out, Op::Sub(*a, *b))),
+                            [(true, a), (false, b)] => (false, emit(out, Op::Sub(*b, *a))),
+                            [(true, a), (true, b)] => (true, emit(out, Op::Add(*a, *b))),
+                            _ => c[0],
+                        })
+                        .collect();
+                }
+                let (negative, acc) = level[0];
+                if negative {
+                    emit(out, Op::Neg(acc))
+                } else {
+                    acc
+                }
             }
         };
         map.insert(id, r);

@@ -210,8 +210,9 @@ fn lets(names: Vec<Symbol>, values: Vec<Expr>, body: Body) -> Body {
         })
 }
 
-/// `q · v · q⁻¹` in the cross-product form — w = u × v, h = s w + u × w, v' = v + 2h — which
-/// costs 30 ops where the expanded polynomial costs 43.
+/// `q · v · q⁻¹` in the cross-product form — t = 2 u × v, v' = v + s t + u × t — which costs
+/// 30 ops where the expanded polynomial costs 43. (Doubling before the second cross product
+/// measured faster than h = s w + u × w, v' = v + 2h, at the same count.)
 fn rotate_cross(
     fresh: &mut Fresh,
     q: &[Expr],
@@ -221,12 +222,12 @@ fn rotate_cross(
     let (s, u) = (&q[0], &q[1..4]);
     let wn = fresh.names(3);
     let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
-    let uw = cross(u, &w);
-    let hv: Vec<Expr> = (0..3).map(|i| s * &w[i] + &uw[i]).collect();
-    let hn = fresh.names(3);
-    let h: Vec<Expr> = hn.iter().map(Expr::symbol).collect();
-    let inner = then((0..3).map(|i| &v[i] + &h[i] + &h[i]).collect());
-    lets(wn, cross(u, v), lets(hn, hv, inner))
+    let tn = fresh.names(3);
+    let t: Vec<Expr> = tn.iter().map(Expr::symbol).collect();
+    let ut = cross(u, &t);
+    let inner = then((0..3).map(|i| &v[i] + s * &t[i] + &ut[i]).collect());
+    let tv: Vec<Expr> = w.iter().map(|x| Expr::int(2) * x).collect();
+    lets(wn, cross(u, v), lets(tn, tv, inner))
 }
 
 impl Value {
