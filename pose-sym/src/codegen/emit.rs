@@ -542,7 +542,7 @@ fn binarize(scope: &Scope) -> Scope {
                 // A balanced signed tree, positives interleaved with negatives so that every
                 // negative pairs into a subtraction: n − 1 ops, plus one negation only when
                 // every term is negative.
-                let (pos, neg): (Vec<(bool, Id)>, Vec<(bool, Id)>) = ts.iter().partition(|t| !t.0);
+                let (pos, neg): (Vec<Term>, Vec<Term>) = ts.iter().partition(|t| !t.0);
                 let mut level: Vec<(bool, Id)> = Vec::with_capacity(ts.len());
                 let (mut pi, mut ni) = (pos.iter(), neg.iter());
                 loop {
