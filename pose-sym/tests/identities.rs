@@ -235,3 +235,24 @@ fn limits_are_reported_and_the_best_form_returned() {
     assert_eq!(out.report.limit, Some(pose_sym::simplify::Limit::Rounds(0)));
     assert_same_values(&m, &out.matrix);
 }
+
+#[test]
+fn polynomial_identities_in_independent_angles_are_decided() {
+    let (t, a, b) = (s("t"), s("a"), s("b"));
+    let three = Expr::int(3);
+    let zero_cases = [
+        (&three * &t).sin() - &three * t.sin() + Expr::int(4) * t.sin().powi(3),
+        (&t + half_pi()).cos() + t.sin(),
+        (&t - Expr::pi()).sin() + t.sin(),
+        (Expr::int(2) * &a + &b).cos()
+            - ((Expr::int(2) * &a).cos() * b.cos() - (Expr::int(2) * &a).sin() * b.sin()),
+        (&a - &b).sin().powi(2) + (&a - &b).cos().powi(2) - Expr::one(),
+        (&t / Expr::int(2)).sin().powi(2) * Expr::int(2) - Expr::one() + t.cos(),
+    ];
+    for e in zero_cases {
+        assert_eq!(Simplifier::new().simplify(&e), Expr::zero(), "{e}");
+    }
+    // A non-identity is not reduced to zero.
+    let e = (Expr::int(2) * &t).sin() - t.sin();
+    assert_ne!(Simplifier::new().simplify(&e), Expr::zero());
+}
