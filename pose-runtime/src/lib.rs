@@ -18,7 +18,9 @@
 #![warn(missing_docs)]
 
 pub mod classic;
+pub mod group;
 mod real;
+pub mod types;
 pub use real::Real;
 
 /// The generated kernels, one per (group, operation) of `pose_sym::codegen::catalog`.

@@ -21,6 +21,8 @@ pub trait Real:
 {
     /// A literal, rounded to this type.
     fn lit(v: f64) -> Self;
+    /// The value as an `f64` (for validation and display).
+    fn to_f64(self) -> f64;
     /// Square root.
     fn sqrt(self) -> Self;
     /// Sine.
@@ -51,6 +53,10 @@ macro_rules! real_impl {
             #[inline]
             fn lit(v: f64) -> Self {
                 v as $t
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self as f64
             }
             #[inline]
             fn sqrt(self) -> Self {

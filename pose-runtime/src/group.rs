@@ -1,0 +1,136 @@
+//! The uniform Lie-group interface of the typed API (Sophus's shape): every group composes,
+//! inverts, acts on points, and has exp/log and a matrix, all through generated kernels.
+
+use crate::Real;
+use core::fmt;
+
+/// A Lie group of poses or rotations.
+///
+/// ```
+/// use pose_runtime::group::LieGroup;
+/// use pose_runtime::types::SO3;
+/// let r = SO3::rz(0.3);
+/// let id = r.compose(&r.inverse());
+/// assert!(id.distance(&SO3::identity()) < 1e-15);
+/// assert!((SO3::exp(&r.log()).distance(&r)) < 1e-15);
+/// ```
+pub trait LieGroup: Sized + Copy {
+    /// The scalar.
+    type Scalar: Real;
+    /// A point the group acts on (`[T; 2]` or `[T; 3]`).
+    type Point;
+    /// The tangent vector (the twist or rotation vector).
+    type Tangent;
+    /// The identity.
+    fn identity() -> Self;
+    /// `self · o`.
+    fn compose(&self, o: &Self) -> Self;
+    /// `self⁻¹`.
+    fn inverse(&self) -> Self;
+    /// `self · p`.
+    fn act(&self, p: &Self::Point) -> Self::Point;
+    /// The exponential map.
+    fn exp(v: &Self::Tangent) -> Self;
+    /// The principal logarithm.
+    fn log(&self) -> Self::Tangent;
+    /// The largest absolute difference between the two elements' matrices.
+    fn distance(&self, o: &Self) -> Self::Scalar;
+}
+
+/// Why raw data is not a valid group element.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PoseError {
+    /// An entry is NaN or infinite.
+    NonFinite {
+        /// Which entry (0-based, row-major).
+        index: usize,
+    },
+    /// The columns are not orthonormal: the largest entry of |RᵀR − I|.
+    NotOrthonormal {
+        /// How far from orthonormal.
+        error: f64,
+        /// The tolerance it exceeded.
+        tolerance: f64,
+    },
+    /// The determinant is not +1 (a reflection has −1).
+    Determinant {
+        /// The determinant.
+        det: f64,
+    },
+    /// The bottom row of a homogeneous matrix is not `[0 … 0 1]`.
+    NotHomogeneous {
+        /// The largest deviation.
+        error: f64,
+    },
+    /// A quaternion or axis of zero length.
+    ZeroNorm,
+}
+
+impl fmt::Display for PoseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PoseError::NonFinite { index } => {
+                write!(f, "entry {index} (row-major) is not a finite number")
+            }
+            PoseError::NotOrthonormal { error, tolerance } => write!(
+                f,
+                "not a rotation: columns are {error:.3e} from orthonormal (tolerance {tolerance:.0e}); use trnorm to repair"
+            ),
+            PoseError::Determinant { det } => write!(
+                f,
+                "not a rotation: determinant is {det:.6} (a rotation has +1; -1 is a reflection)"
+            ),
+            PoseError::NotHomogeneous { error } => write!(
+                f,
+                "not a homogeneous transform: the bottom row is {error:.3e} from [0 ... 0 1]"
+            ),
+            PoseError::ZeroNorm => write!(f, "zero length: a rotation needs a non-zero quaternion or axis"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for PoseError {}
+
+/// The tolerance on |RᵀR − I| (largest entry) for a matrix to be accepted as a rotation.
+pub const ORTHONORMAL_TOLERANCE: f64 = 1e-9;
+
+/// Checks a row-major n×n matrix is finite, orthonormal within [`ORTHONORMAL_TOLERANCE`],
+/// and has determinant +1.
+pub fn check_rotation(r: &[f64], n: usize) -> Result<(), PoseError> {
+    if let Some(index) = r.iter().position(|v| !v.is_finite()) {
+        return Err(PoseError::NonFinite { index });
+    }
+    let mut error: f64 = 0.0;
+    for i in 0..n {
+        for j in 0..n {
+            let dot: f64 = (0..n).map(|k| r[k * n + i] * r[k * n + j]).sum();
+            let want = if i == j { 1.0 } else { 0.0 };
+            error = error.max((dot - want).abs());
+        }
+    }
+    if error > ORTHONORMAL_TOLERANCE {
+        let det = det(r, n);
+        if det < 0.0 && (det + 1.0).abs() < 1e-6 {
+            return Err(PoseError::Determinant { det });
+        }
+        return Err(PoseError::NotOrthonormal {
+            error,
+            tolerance: ORTHONORMAL_TOLERANCE,
+        });
+    }
+    let det = det(r, n);
+    if (det - 1.0).abs() > 1e-6 {
+        return Err(PoseError::Determinant { det });
+    }
+    Ok(())
+}
+
+fn det(r: &[f64], n: usize) -> f64 {
+    if n == 2 {
+        r[0] * r[3] - r[1] * r[2]
+    } else {
+        r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6])
+            + r[2] * (r[3] * r[7] - r[4] * r[6])
+    }
+}

@@ -1,0 +1,382 @@
+//! The typed API: SO2, SE2, SO3, SE3 and UnitQuaternion, generic over the scalar, each a
+//! plain array in the layout of `pose_sym::codegen::model`, with `*` for composition and for
+//! acting on points, and the [`LieGroup`] interface — all through generated kernels.
+//!
+//! Mapping to the Toolbox: `SO3.Rx(θ)` → [`SO3::rx`], `SO3.rpy(…)` → [`SO3::rpy`],
+//! `SO3.eul(…)` → [`SO3::eul`], `SO3.angvec(θ, v)` → [`SO3::angvec`], `R.torpy()` →
+//! [`SO3::to_rpy`], `R.toeul()` → [`SO3::to_eul`], `UnitQuaternion(R)` →
+//! [`UnitQuaternion::from_so3`], `q.R` → [`UnitQuaternion::to_so3`], `SE3(R, t)` →
+//! [`SE3::from_parts`].
+//!
+//! ```
+//! use pose_runtime::types::{SE3, SO3, UnitQuaternion};
+//! let a = SE3::from_parts(SO3::rz(0.5), [1.0, 2.0, 3.0]);
+//! let p = a * [1.0, 0.0, 0.0];
+//! assert!((p[0] - (1.0 + 0.5f64.cos())).abs() < 1e-15);
+//! // The book: q = UnitQuaternion(rpy2tr(0.1, 0.2, 0.3)) prints 0.98335 < 0.034271, 0.10602, 0.14357 >.
+//! let q = UnitQuaternion::from_so3(&SO3::rpy(0.1, 0.2, 0.3));
+//! assert_eq!(q.to_string(), "0.98335 < 0.034271, 0.10602, 0.14357 >");
+//! ```
+
+use crate::group::{check_rotation, LieGroup, PoseError};
+use crate::kernels as k;
+use crate::Real;
+#[cfg(feature = "std")]
+use core::fmt;
+use core::ops::Mul;
+
+fn max_abs_diff<T: Real>(a: &[T], b: &[T]) -> T {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (*x - *y).abs())
+        .fold(T::lit(0.0), |m, d| if d > m { d } else { m })
+}
+
+macro_rules! group_ops {
+    ($ty:ident, $n:literal, $pt:literal, $tan:ty, $compose:ident, $inverse:ident, $act:ident, $exp:expr, $log:expr, $mat:path) => {
+        impl<T: Real> LieGroup for $ty<T> {
+            type Scalar = T;
+            type Point = [T; $pt];
+            type Tangent = $tan;
+            fn identity() -> Self {
+                <$ty<T>>::identity()
+            }
+            fn compose(&self, o: &Self) -> Self {
+                $ty(k::$compose(&self.0, &o.0))
+            }
+            fn inverse(&self) -> Self {
+                $ty(k::$inverse(&self.0))
+            }
+            fn act(&self, p: &[T; $pt]) -> [T; $pt] {
+                k::$act(&self.0, p)
+            }
+            fn exp(v: &$tan) -> Self {
+                let f: fn(&$tan) -> [T; $n] = $exp;
+                $ty(f(v))
+            }
+            fn log(&self) -> $tan {
+                let f: fn(&[T; $n]) -> $tan = $log;
+                f(&self.0)
+            }
+            fn distance(&self, o: &Self) -> T {
+                max_abs_diff(&$mat(&self.0), &$mat(&o.0))
+            }
+        }
+
+        impl<T: Real> Mul for $ty<T> {
+            type Output = $ty<T>;
+            /// Composition.
+            fn mul(self, o: $ty<T>) -> $ty<T> {
+                self.compose(&o)
+            }
+        }
+
+        impl<T: Real> Mul<[T; $pt]> for $ty<T> {
+            type Output = [T; $pt];
+            /// Acting on a point.
+            fn mul(self, p: [T; $pt]) -> [T; $pt] {
+                self.act(&p)
+            }
+        }
+
+        impl<T: Real> $ty<T> {
+            /// The raw array, in the documented layout.
+            pub fn as_array(&self) -> &[T; $n] {
+                &self.0
+            }
+        }
+    };
+}
+
+/// A 2D rotation, stored `[cos θ, sin θ]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SO2<T = f64>([T; 2]);
+
+impl<T: Real> SO2<T> {
+    /// The identity.
+    pub fn identity() -> SO2<T> {
+        SO2([T::lit(1.0), T::lit(0.0)])
+    }
+    /// `SO2(θ)`.
+    pub fn new(theta: T) -> SO2<T> {
+        SO2(k::so2_exp(theta))
+    }
+    /// The angle in (−π, π].
+    pub fn angle(&self) -> T {
+        k::so2_log(&self.0)
+    }
+    /// The 2×2 matrix, row-major.
+    pub fn matrix(&self) -> [T; 4] {
+        k::so2_to_matrix(&self.0)
+    }
+}
+
+group_ops!(
+    SO2,
+    2,
+    2,
+    T,
+    so2_compose,
+    so2_inverse,
+    so2_act,
+    |t| k::so2_exp(*t),
+    |a| k::so2_log(a),
+    k::so2_to_matrix
+);
+
+/// A 2D rigid transform, stored `[cos θ, sin θ, x, y]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SE2<T = f64>([T; 4]);
+
+impl<T: Real> SE2<T> {
+    /// The identity.
+    pub fn identity() -> SE2<T> {
+        SE2([T::lit(1.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)])
+    }
+    /// `SE2(x, y, θ)`.
+    pub fn new(x: T, y: T, theta: T) -> SE2<T> {
+        let [c, s] = k::so2_exp(theta);
+        SE2([c, s, x, y])
+    }
+    /// The 3×3 homogeneous matrix, row-major.
+    pub fn matrix(&self) -> [T; 9] {
+        k::se2_to_matrix(&self.0)
+    }
+}
+
+group_ops!(
+    SE2,
+    4,
+    2,
+    [T; 3],
+    se2_compose,
+    se2_inverse,
+    se2_act,
+    |s| k::se2_exp(s),
+    |a| k::se2_log(a),
+    k::se2_to_matrix
+);
+
+/// A 3D rotation matrix, row-major.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SO3<T = f64>([T; 9]);
+
+impl<T: Real> SO3<T> {
+    /// The identity.
+    pub fn identity() -> SO3<T> {
+        SO3::rx(T::lit(0.0))
+    }
+    /// `SO3.Rx(θ)`.
+    pub fn rx(theta: T) -> SO3<T> {
+        SO3(k::so3_rotx(theta))
+    }
+    /// `SO3.Ry(θ)`.
+    pub fn ry(theta: T) -> SO3<T> {
+        SO3(k::so3_roty(theta))
+    }
+    /// `SO3.Rz(θ)`.
+    pub fn rz(theta: T) -> SO3<T> {
+        SO3(k::so3_rotz(theta))
+    }
+    /// `SO3.rpy(roll, pitch, yaw)` in the default `zyx` order (Eq. 2.15).
+    pub fn rpy(roll: T, pitch: T, yaw: T) -> SO3<T> {
+        SO3(k::so3_from_rpy_zyx(&[roll, pitch, yaw]))
+    }
+    /// `SO3.eul(φ, θ, ψ)` (ZYZ, Eq. 2.14).
+    pub fn eul(phi: T, theta: T, psi: T) -> SO3<T> {
+        SO3(k::so3_from_eul(&[phi, theta, psi]))
+    }
+    /// `SO3.angvec(θ, v)` (Eq. 2.18); `v` need not be unit.
+    pub fn angvec(theta: T, v: [T; 3]) -> Result<SO3<T>, PoseError> {
+        if v.iter().all(|x| x.to_f64() == 0.0) {
+            return Err(PoseError::ZeroNorm);
+        }
+        Ok(SO3(k::so3_from_angvec(theta, &v)))
+    }
+    /// From a row-major matrix, validated (finite, orthonormal within
+    /// [`crate::group::ORTHONORMAL_TOLERANCE`], determinant +1).
+    pub fn from_matrix(r: [T; 9]) -> Result<SO3<T>, PoseError> {
+        let f: [f64; 9] = r.map(Real::to_f64);
+        check_rotation(&f, 3)?;
+        Ok(SO3(r))
+    }
+    /// From a row-major matrix, trusted to be a rotation.
+    pub fn from_matrix_unchecked(r: [T; 9]) -> SO3<T> {
+        SO3(r)
+    }
+    /// `R.torpy()`: (roll, pitch, yaw), zyx.
+    pub fn to_rpy(&self) -> [T; 3] {
+        k::so3_to_rpy_zyx(&self.0)
+    }
+    /// `R.toeul()`: (φ, θ, ψ) with θ ∈ [0, π].
+    pub fn to_eul(&self) -> [T; 3] {
+        k::so3_to_eul(&self.0)
+    }
+    /// The matrix, row-major.
+    pub fn matrix(&self) -> [T; 9] {
+        self.0
+    }
+}
+
+group_ops!(
+    SO3,
+    9,
+    3,
+    [T; 3],
+    so3_compose,
+    so3_inverse,
+    so3_act,
+    |w| k::so3_exp(w),
+    |a| k::so3_log(a),
+    so3_identity_matrix
+);
+
+fn so3_identity_matrix<T: Real>(a: &[T; 9]) -> [T; 9] {
+    *a
+}
+
+/// A 3D rigid transform: `R` row-major, then `t`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SE3<T = f64>([T; 12]);
+
+impl<T: Real> SE3<T> {
+    /// The identity.
+    pub fn identity() -> SE3<T> {
+        SE3::from_parts(SO3::identity(), [T::lit(0.0); 3])
+    }
+    /// `SE3(R, t)`.
+    pub fn from_parts(r: SO3<T>, t: [T; 3]) -> SE3<T> {
+        let mut a = [T::lit(0.0); 12];
+        a[..9].copy_from_slice(&r.0);
+        a[9..].copy_from_slice(&t);
+        SE3(a)
+    }
+    /// `SE3(x, y, z)`: a pure translation.
+    pub fn transl(x: T, y: T, z: T) -> SE3<T> {
+        SE3::from_parts(SO3::identity(), [x, y, z])
+    }
+    /// `T.R`.
+    pub fn rotation(&self) -> SO3<T> {
+        let mut r = [T::lit(0.0); 9];
+        r.copy_from_slice(&self.0[..9]);
+        SO3(r)
+    }
+    /// `T.t`.
+    pub fn translation(&self) -> [T; 3] {
+        [self.0[9], self.0[10], self.0[11]]
+    }
+    /// From a row-major 4×4 homogeneous matrix, validated.
+    pub fn from_matrix(m: [T; 16]) -> Result<SE3<T>, PoseError> {
+        if let Some(index) = m.iter().position(|v| !v.to_f64().is_finite()) {
+            return Err(PoseError::NonFinite { index });
+        }
+        let bottom = [m[12], m[13], m[14], m[15]].map(Real::to_f64);
+        let error = bottom[0]
+            .abs()
+            .max(bottom[1].abs())
+            .max(bottom[2].abs())
+            .max((bottom[3] - 1.0).abs());
+        if error > 1e-12 {
+            return Err(PoseError::NotHomogeneous { error });
+        }
+        let a = k::se3_from_matrix(&m);
+        SO3::from_matrix([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]])?;
+        Ok(SE3(a))
+    }
+    /// The 4×4 homogeneous matrix, row-major.
+    pub fn matrix(&self) -> [T; 16] {
+        k::se3_to_matrix(&self.0)
+    }
+}
+
+group_ops!(
+    SE3,
+    12,
+    3,
+    [T; 6],
+    se3_compose,
+    se3_inverse,
+    se3_act,
+    |s| k::se3_exp(s),
+    |a| k::se3_log(a),
+    k::se3_to_matrix
+);
+
+/// A unit quaternion `[s, x, y, z]`, scalar part ≥ 0 at construction (the MATLAB Toolbox's
+/// convention), printed `s < x, y, z >`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnitQuaternion<T = f64>([T; 4]);
+
+impl<T: Real> UnitQuaternion<T> {
+    /// The identity `1 < 0, 0, 0 >`.
+    pub fn identity() -> UnitQuaternion<T> {
+        UnitQuaternion([T::lit(1.0), T::lit(0.0), T::lit(0.0), T::lit(0.0)])
+    }
+    /// From `[s, x, y, z]`, normalised, with s made non-negative; an error for a zero or
+    /// non-finite quaternion.
+    pub fn new(q: [T; 4]) -> Result<UnitQuaternion<T>, PoseError> {
+        if let Some(index) = q.iter().position(|v| !v.to_f64().is_finite()) {
+            return Err(PoseError::NonFinite { index });
+        }
+        let n2 = q.iter().fold(T::lit(0.0), |a, x| a + *x * *x);
+        if n2.to_f64() == 0.0 {
+            return Err(PoseError::ZeroNorm);
+        }
+        let n = n2.sqrt();
+        let n = if q[0].to_f64() < 0.0 { -n } else { n };
+        Ok(UnitQuaternion(q.map(|x| x / n)))
+    }
+    /// `UnitQuaternion(R)` (Shepperd's method, s ≥ 0).
+    pub fn from_so3(r: &SO3<T>) -> UnitQuaternion<T> {
+        UnitQuaternion(k::quat_from_matrix(&r.0))
+    }
+    /// `q.R`.
+    pub fn to_so3(&self) -> SO3<T> {
+        SO3(k::quat_to_matrix(&self.0))
+    }
+    /// The components `[s, x, y, z]`.
+    pub fn components(&self) -> [T; 4] {
+        self.0
+    }
+}
+
+group_ops!(
+    UnitQuaternion,
+    4,
+    3,
+    [T; 3],
+    quat_compose,
+    quat_inverse,
+    quat_act,
+    |w| k::quat_exp(w),
+    |a| k::quat_log(a),
+    k::quat_to_matrix
+);
+
+/// MATLAB's `%g` with 5 significant digits, as the chapter prints quaternions.
+#[cfg(feature = "std")]
+fn short_g(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let e = v.abs().log10().floor() as i32;
+    if !(-5..5).contains(&e) {
+        return format!("{v:.4e}");
+    }
+    let decimals = (4 - e).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+#[cfg(feature = "std")]
+impl<T: Real> fmt::Display for UnitQuaternion<T> {
+    /// `0.98335 < 0.034271, 0.10602, 0.14357 >`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [s, x, y, z] = self.0.map(|v| short_g(v.to_f64()));
+        write!(f, "{s} < {x}, {y}, {z} >")
+    }
+}
