@@ -134,3 +134,30 @@ fn bad_input_gets_a_typed_explained_error() {
     let q = UnitQuaternion::new([-2.0, 0.0, 0.0, 0.0]).unwrap();
     assert_eq!(q.components(), [1.0, 0.0, 0.0, 0.0]);
 }
+
+#[test]
+fn conversions_with_nalgebra_round_trip() {
+    let mut r = Rng(17);
+    for _ in 0..500 {
+        let w = r.v3();
+        let a = SE3::from_parts(<SO3 as LieGroup>::exp(&w), r.v3());
+        let iso: na::Isometry3<f64> = a.into();
+        let back: SE3 = iso.into();
+        assert!(back.distance(&a) < 1e-14);
+        let q: na::UnitQuaternion<f64> = UnitQuaternion::from_so3(&a.rotation()).into();
+        assert!(
+            (q.to_rotation_matrix().matrix() - na::Matrix3::from_row_slice(&a.rotation().matrix()))
+                .abs()
+                .max()
+                < 1e-14
+        );
+        let q2: UnitQuaternion = q.into();
+        assert!(q2.components()[0] >= 0.0);
+        let s = SE2::new(r.f(), r.f(), r.f() * 3.0);
+        let i2: na::Isometry2<f64> = s.into();
+        let back2: SE2 = i2.into();
+        assert!(back2.distance(&s) < 1e-15);
+        let c: na::UnitComplex<f64> = SO2::new(0.7).into();
+        assert!((c.angle() - 0.7).abs() < 1e-15);
+    }
+}
