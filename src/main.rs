@@ -1,6 +1,8 @@
 //! The `pose` command: the chapter's MATLAB sessions, symbolically and (later) numerically.
 
 mod codegen_cmd;
+mod eval_cmd;
+mod numeric;
 mod simplify_cmd;
 
 use std::process::ExitCode;
@@ -18,6 +20,10 @@ commands:
   derive [SEQ]...
         derive and prove the angle-extraction formulas of three-angle sequences
         (all twelve when none is named), e.g. 'pose derive ZYX ZYZ'.
+  eval [--json] 'SCRIPT'   |   eval --json -
+        evaluate SCRIPT numerically through pose-runtime (the Toolbox's classic
+        functions, 'deg', 'xyz', [th, v] = tr2angvec(R), Twist(T).pole ...);
+        with '-', one script a line from standard input, one JSON value a line.
   codegen 'SPEC'
         print the Rust that pose::kernel! expands SPEC into, e.g.
         pose codegen 'pub fn f(a: UnitQuaternion, p: Vec3) -> Vec3 { a * p }'
@@ -37,6 +43,7 @@ fn main() -> ExitCode {
         "simplify" => simplify_cmd::simplify(rest),
         "derive" => simplify_cmd::derive(rest),
         "codegen" => codegen_cmd::codegen(rest),
+        "eval" => eval_cmd::eval(rest),
         "kernels" => codegen_cmd::kernels(rest),
         "help" | "--help" | "-h" => {
             print!("{USAGE}");

@@ -1,0 +1,76 @@
+//! `pose eval [--json] 'SCRIPT'` and `pose eval --json -` (one script a line on standard input).
+
+use crate::numeric::{NVal, Session};
+use serde_json::json;
+use std::io::{BufRead, Write};
+use std::process::ExitCode;
+
+fn show(v: &NVal) -> String {
+    match v {
+        NVal::Mat(m) if m.len() == 1 => format!("    {}", m[(0, 0)]),
+        NVal::Mat(m) => {
+            let mut s = String::new();
+            for i in 0..m.nrows() {
+                for j in 0..m.ncols() {
+                    s.push_str(&format!("{:>10.4}", m[(i, j)]));
+                }
+                s.push('\n');
+            }
+            s.trim_end().to_string()
+        }
+        other => other.to_json().to_string(),
+    }
+}
+
+/// Runs `pose eval`.
+pub fn eval(args: &[String]) -> ExitCode {
+    let (json_out, script) = match args {
+        [s] => (false, s.as_str()),
+        [f, s] if f == "--json" => (true, s.as_str()),
+        _ => {
+            eprintln!(
+                "Error: usage: pose eval [--json] 'SCRIPT' (or --json - to read lines from stdin)"
+            );
+            return ExitCode::from(2);
+        }
+    };
+    let mut session = Session::default();
+    if script == "-" {
+        let stdin = std::io::stdin();
+        let mut out = std::io::stdout();
+        for line in stdin.lock().lines() {
+            let Ok(line) = line else { break };
+            let v = match session.run(&line) {
+                Ok(v) => v.to_json(),
+                Err(e) => {
+                    json!({"error": format!("line {}, column {}: {}", e.line, e.col, e.message)})
+                }
+            };
+            if writeln!(out, "{v}").and_then(|_| out.flush()).is_err() {
+                break;
+            }
+        }
+        return ExitCode::SUCCESS;
+    }
+    match session.run(script) {
+        Ok(v) => {
+            if json_out {
+                println!("{}", v.to_json());
+            } else {
+                println!("ans =\n{}", show(&v));
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            if json_out {
+                println!(
+                    "{}",
+                    json!({"error": e.message, "line": e.line, "col": e.col})
+                );
+            } else {
+                eprintln!("Error: line {}, column {}: {}", e.line, e.col, e.message);
+            }
+            ExitCode::from(1)
+        }
+    }
+}

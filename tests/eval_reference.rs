@@ -1,0 +1,145 @@
+//! Every row of the shared reference vectors through `pose eval --json -`, one script a line
+//! in one process, within 1e-12 (h2e rows: see pose-runtime/tests/reference.rs).
+
+use serde_json::Value;
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn lit(v: &Value) -> String {
+    match v {
+        Value::Number(n) => format!("{:?}", n.as_f64().expect("number")),
+        Value::Array(rows) if rows.first().is_some_and(Value::is_array) => {
+            let r: Vec<String> = rows
+                .iter()
+                .map(|row| {
+                    row.as_array()
+                        .unwrap()
+                        .iter()
+                        .map(lit)
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                })
+                .collect();
+            format!("[{}]", r.join("; "))
+        }
+        Value::Array(items) => format!("[{}]", items.iter().map(lit).collect::<Vec<_>>().join(" ")),
+        other => panic!("unexpected argument {other}"),
+    }
+}
+
+fn flat(v: &Value) -> Vec<f64> {
+    match v {
+        Value::Array(a) => a.iter().flat_map(flat).collect(),
+        Value::Number(n) => vec![n.as_f64().unwrap()],
+        Value::Object(o) => o.values().flat_map(flat).collect(),
+        _ => vec![],
+    }
+}
+
+#[test]
+fn every_reference_row_agrees_through_pose_eval() {
+    let text = include_str!("../pose-runtime/tests/data/spatialmath-1.1.18.jsonl");
+    let rows: Vec<Value> = text
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let mut script = String::new();
+    for row in &rows {
+        let f = row["fn"].as_str().unwrap();
+        let args: Vec<String> = row["args"].as_array().unwrap().iter().map(lit).collect();
+        let mut call_args = args.join(", ");
+        if let Some(o) = row["opts"]["order"].as_str() {
+            call_args.push_str(&format!(", '{o}'"));
+        }
+        if row["opts"]["flip"].as_bool() == Some(true) {
+            call_args.push_str(", 'flip'");
+        }
+        let line = match f {
+            "tr2angvec" => format!("[th, v] = tr2angvec({call_args})"),
+            "Twist2" | "Twist3" => format!("Twist({call_args})"),
+            _ => format!("{f}({call_args})"),
+        };
+        script.push_str(&line);
+        script.push('\n');
+    }
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
+        .args(["eval", "--json", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("pose runs");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let lines: Vec<&str> = std::str::from_utf8(&out.stdout).unwrap().lines().collect();
+    assert_eq!(lines.len(), rows.len(), "one JSON value per script line");
+    let mut bad = Vec::new();
+    for (row, line) in rows.iter().zip(&lines) {
+        let f = row["fn"].as_str().unwrap();
+        let got: Value = serde_json::from_str(line).unwrap();
+        assert!(got.get("error").is_none(), "{f}: {got}");
+        let (g, w) = match f {
+            "tr2angvec" => (
+                flat(&got),
+                [
+                    vec![row["out"]["theta"].as_f64().unwrap()],
+                    flat(&row["out"]["v"]),
+                ]
+                .concat(),
+            ),
+            "Twist2" | "Twist3" => {
+                let keys = ["S", "theta", "pitch", "pole"];
+                let pick = |v: &Value| keys.iter().flat_map(|k| flat(&v[*k])).collect::<Vec<_>>();
+                (pick(&got), pick(&row["out"]))
+            }
+            "h2e" => {
+                let a = flat(&row["args"][0]);
+                (flat(&got), a[..3].iter().map(|x| x / a[3]).collect())
+            }
+            _ => (flat(&got), flat(&row["out"])),
+        };
+        if g.len() != w.len() || g.iter().zip(&w).any(|(a, b)| (a - b).abs() > 1e-12) {
+            bad.push(format!("{f}: got {g:?} want {w:?}"));
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "{} rows disagree:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
+#[test]
+fn eval_keeps_the_session_after_an_error() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
+        .args(["eval", "--json", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"x = 3\nrotx(1, 2)\nrot2(90, 'deg') * [x; 0]\nq = UnitQuaternion([0 0 0 0])\n")
+        .unwrap();
+    let out = String::from_utf8(child.wait_with_output().unwrap().stdout).unwrap();
+    let l: Vec<Value> = out
+        .lines()
+        .map(|s| serde_json::from_str(s).unwrap())
+        .collect();
+    assert_eq!(l[0], serde_json::json!(3.0));
+    assert!(l[1]["error"]
+        .as_str()
+        .unwrap()
+        .contains("rotx takes 1 argument(s), got 2"));
+    let v = flat(&l[2]);
+    assert!(v[0].abs() < 1e-15 && (v[1] - 3.0).abs() < 1e-15, "{v:?}");
+    assert!(l[3]["error"].as_str().unwrap().contains("non-zero"));
+}
