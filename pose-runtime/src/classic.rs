@@ -372,6 +372,20 @@ pub struct Twist2 {
 }
 
 impl Twist2 {
+    /// `Twist('R', C)`: unit rotation about the point `C`.
+    pub fn revolute(c: &Vector2<f64>) -> Twist2 {
+        Twist2 {
+            s: k::twist2_revolute(&[c[0], c[1]]),
+        }
+    }
+
+    /// `Twist('T', d)`: unit translation along `d`.
+    pub fn prismatic(d: &Vector2<f64>) -> Twist2 {
+        Twist2 {
+            s: k::twist2_prismatic(&[d[0], d[1]]),
+        }
+    }
+
     /// `Twist(T)`: the twist of a 2D transform (its logarithm).
     pub fn from_matrix(t: &Matrix3<f64>) -> Twist2 {
         Twist2 {
@@ -403,6 +417,34 @@ pub struct Twist3 {
 }
 
 impl Twist3 {
+    /// `Twist('R', a, q, p)`: rotation about the axis along `a` through `q`, pitch `p`.
+    pub fn revolute(a: &Vector3<f64>, q: &Vector3<f64>, pitch: f64) -> Twist3 {
+        Twist3 {
+            s: k::twist3_revolute(&[a[0], a[1], a[2]], &[q[0], q[1], q[2]], pitch),
+        }
+    }
+
+    /// `Twist('T', d)`: unit translation along `d`.
+    pub fn prismatic(d: &Vector3<f64>) -> Twist3 {
+        Twist3 {
+            s: k::twist3_prismatic(&[d[0], d[1], d[2]]),
+        }
+    }
+
+    /// `tw.line`: the Plücker line of the screw axis as (moment, direction).
+    pub fn line(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let l = k::twist3_line(&self.s);
+        (
+            Vector3::new(l[0], l[1], l[2]),
+            Vector3::new(l[3], l[4], l[5]),
+        )
+    }
+
+    /// `tw1 * tw2` = log(exp(tw1)·exp(tw2)).
+    pub fn compose(&self, o: &Twist3) -> Twist3 {
+        Twist3::from_matrix(&(self.t(1.0) * o.t(1.0)))
+    }
+
     /// `Twist(T)`: the twist of a rigid transform (its logarithm).
     pub fn from_matrix(t: &Matrix4<f64>) -> Twist3 {
         Twist3 {

@@ -261,3 +261,59 @@ fn sect_2_3_1_normalization() {
     assert!((n.determinant() - 1.0).abs() < 1e-15);
     assert!((n.transpose() * n - Matrix3::identity()).abs().max() < 1e-15);
 }
+
+#[test]
+fn sect_2_1_2_3_and_2_2_2_3_twist_constructors() {
+    // tw = Twist('R', C) for C = (1, 2) is ( 2 -1; 1 ); tw.T(2) is RC; the pole is C.
+    let tw = Twist2::revolute(&nalgebra::Vector2::new(1.0, 2.0));
+    assert_eq!(tw.s, [2.0, -1.0, 1.0]);
+    book(
+        &tw.t(2.0),
+        &[
+            -0.4161, -0.9093, 3.2347, 0.9093, -0.4161, 1.9230, 0.0, 0.0, 1.0,
+        ],
+    );
+    book(&tw.pole(), &[1.0, 2.0]);
+    // tw = Twist('T', [1 1]) is ( 0.70711 0.70711; 0 ); tw.T(sqrt(2)) is transl2(1, 1).
+    let tw = Twist2::prismatic(&nalgebra::Vector2::new(1.0, 1.0));
+    book(&Vector3::from(tw.s), &[0.70711, 0.70711, 0.0]);
+    book(
+        &tw.t(2f64.sqrt()),
+        &[1.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0],
+    );
+    // 3D: Twist('R', [1 0 0], [0 0 0]) is (0 0 0; 1 0 0); tw.T(0.3) is trotx(0.3).
+    let tw = Twist3::revolute(&Vector3::x(), &Vector3::zeros(), 0.0);
+    assert_eq!(tw.s.map(|v| v.abs()), [0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+    book(
+        &tw.t(0.3),
+        &[
+            1.0, 0.0, 0.0, 0.0, 0.0, 0.9553, -0.2955, 0.0, 0.0, 0.2955, 0.9553, 0.0, 0.0, 0.0, 0.0,
+            1.0,
+        ],
+    );
+    let (m, d) = tw.line();
+    book(&m, &[0.0, 0.0, 0.0]);
+    book(&d, &[1.0, 0.0, 0.0]);
+    // t2 = tw * tw is (0 0 0; 2 0 0), and tr2angvec(t2.T) is 2 rad about x.
+    let t2 = tw.compose(&tw);
+    book(
+        &nalgebra::Vector6::from(t2.s),
+        &[0.0, 0.0, 0.0, 2.0, 0.0, 0.0],
+    );
+    let (th, v) = tr2angvec(&t2r(&t2.t(1.0)));
+    assert!((th - 2.0).abs() < 1e-15);
+    book(&v, &[1.0, 0.0, 0.0]);
+    // Twist('T', [0 1 0]).T(2) is transl(0, 2, 0).
+    let tw = Twist3::prismatic(&Vector3::y());
+    book(
+        &tw.t(2.0),
+        &[
+            1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ],
+    );
+    // Twist('R', [0 0 1], [2 3 2], 0.5).line is { 3 -2 0; 0 0 1 }.
+    let tw = Twist3::revolute(&Vector3::z(), &Vector3::new(2.0, 3.0, 2.0), 0.5);
+    let (m, d) = tw.line();
+    book(&m, &[3.0, -2.0, 0.0]);
+    book(&d, &[0.0, 0.0, 1.0]);
+}

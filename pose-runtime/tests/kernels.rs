@@ -224,6 +224,11 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "so3_to_angvec" => k::so3_to_angvec(&arr(x(0))).to_vec(),
         "so3_to_eul_flip" => k::so3_to_eul_flip(&arr(x(0))).to_vec(),
         "twist2_theta" => vec![k::twist2_theta(&arr(x(0)))],
+        "twist2_revolute" => k::twist2_revolute(&arr(x(0))).to_vec(),
+        "twist2_prismatic" => k::twist2_prismatic(&arr(x(0))).to_vec(),
+        "twist3_revolute" => k::twist3_revolute(&arr(x(0)), &arr(x(1)), x(2)[0]).to_vec(),
+        "twist3_prismatic" => k::twist3_prismatic(&arr(x(0))).to_vec(),
+        "twist3_line" => k::twist3_line(&arr(x(0))).to_vec(),
         "twist2_pole" => k::twist2_pole(&arr(x(0))).to_vec(),
         "twist3_theta" => vec![k::twist3_theta(&arr(x(0)))],
         "twist3_pitch" => vec![k::twist3_pitch(&arr(x(0)))],
@@ -389,6 +394,32 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
         "so3_roty" => rows(&rot_axis(1, x(0)[0])),
         "so3_rotz" => rows(&rot_axis(2, x(0)[0])),
         "twist2_theta" => vec![x(0)[2].abs()],
+        "twist2_revolute" => {
+            let v = na::Vector3::new(x(0)[0], x(0)[1], 0.0).cross(&na::Vector3::z());
+            vec![v[0], v[1], 1.0]
+        }
+        "twist2_prismatic" => {
+            let d = na::Vector2::new(x(0)[0], x(0)[1]).normalize();
+            vec![d[0], d[1], 0.0]
+        }
+        "twist3_revolute" => {
+            let u = na::Vector3::from_column_slice(x(0)).normalize();
+            let v = na::Vector3::from_column_slice(x(1)).cross(&u) + u * x(2)[0];
+            vec![v[0], v[1], v[2], u[0], u[1], u[2]]
+        }
+        "twist3_prismatic" => {
+            let d = na::Vector3::from_column_slice(x(0)).normalize();
+            vec![d[0], d[1], d[2], 0.0, 0.0, 0.0]
+        }
+        "twist3_line" => {
+            let (v, w) = (
+                na::Vector3::from_column_slice(&x(0)[..3]),
+                na::Vector3::from_column_slice(&x(0)[3..]),
+            );
+            let pole = w.cross(&v) / w.norm_squared();
+            let m = pole.cross(&w);
+            vec![m[0], m[1], m[2], w[0], w[1], w[2]]
+        }
         "twist2_pole" => {
             // ω × v / |ω|² with ω along z.
             let w = na::Vector3::new(0.0, 0.0, x(0)[2]);

@@ -82,6 +82,11 @@ entries! {
     "SO3" "to_seq_zxy" "pub fn so3_to_seq_zxy(r: SO3) -> Vec3 { tr2eul(r, \"ZXY\") }";
     "SO3" "from_seq_zyx" "pub fn so3_from_seq_zyx(v: Vec3) -> SO3 { seq2r(v, \"ZYX\") }";
     "SO3" "to_seq_zyx" "pub fn so3_to_seq_zyx(r: SO3) -> Vec3 { tr2eul(r, \"ZYX\") }";
+    "Twist2" "from_revolute" "pub fn twist2_revolute(c: Vec2) -> Twist2 { revolute(c) }";
+    "Twist2" "from_prismatic" "pub fn twist2_prismatic(d: Vec2) -> Twist2 { prismatic(d) }";
+    "Twist3" "from_revolute" "pub fn twist3_revolute(a: Vec3, q: Vec3, p: Scalar) -> Twist3 { revolute(a, q, p) }";
+    "Twist3" "from_prismatic" "pub fn twist3_prismatic(d: Vec3) -> Twist3 { prismatic(d) }";
+    "Twist3" "to_line" "pub fn twist3_line(s: Twist3) -> Vec6 { line(s) }";
     "Twist2" "to_theta" "pub fn twist2_theta(s: Twist2) -> Scalar { theta(s) }";
     "Twist2" "to_pole" "pub fn twist2_pole(s: Twist2) -> Vec2 { pole(s) }";
     "Twist3" "to_theta" "pub fn twist3_theta(s: Twist3) -> Scalar { theta(s) }";

@@ -247,6 +247,18 @@ impl Eval<'_> {
                 want(1)?;
                 lift(vals[0].to_angvec())
             }
+            "revolute" => {
+                let refs: Vec<&Value> = vals.iter().collect();
+                lift(Value::revolute(&refs))
+            }
+            "prismatic" => {
+                want(1)?;
+                lift(vals[0].prismatic())
+            }
+            "line" => {
+                want(1)?;
+                lift(vals[0].twist_line())
+            }
             "theta" | "pitch" | "pole" => {
                 want(1)?;
                 lift(vals[0].twist_property(name))
@@ -297,7 +309,7 @@ impl Eval<'_> {
             }
             _ => err(
                 span,
-                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, rotx, roty, rotz, tr2angvec, theta, pitch, pole, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
+                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, rotx, roty, rotz, tr2angvec, theta, pitch, pole, revolute, prismatic, line, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
             ),
         }
     }

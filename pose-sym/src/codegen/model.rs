@@ -872,6 +872,71 @@ impl Value {
         }
     }
 
+    /// `Twist('R', a, q, p)`: rotation about the axis along `a` through `q` with pitch `p`:
+    /// (q × â + p â, â) (Sect. 2.3.3). In 2D, `Twist('R', c)` about the point `c`: (c₂, −c₁; 1).
+    pub fn revolute(args: &[&Value]) -> Result<Value, OpError> {
+        match args {
+            [c] if c.kind == Kind::Vec(2) => {
+                Ok(c.map(Kind::Twist2, |c| vec![c[1].clone(), -&c[0], Expr::one()]))
+            }
+            [a, q, p]
+                if a.kind == Kind::Vec(3) && q.kind == Kind::Vec(3) && p.kind == Kind::Scalar =>
+            {
+                let aq = a.zip(q, Kind::Vec(6), |a, q| [a, q].concat());
+                Ok(aq.zip(p, Kind::Twist3, |aq, p| {
+                    let n = Expr::add(aq[..3].iter().map(|x| x.powi(2)).collect()).sqrt();
+                    let u: Vec<Expr> = aq[..3].iter().map(|x| x / &n).collect();
+                    let m = cross(&aq[3..], &u);
+                    let mut v: Vec<Expr> = (0..3).map(|i| &m[i] + &p[0] * &u[i]).collect();
+                    v.extend(u);
+                    v
+                }))
+            }
+            _ => Err(
+                "revolute takes a Vec2 point, or a Vec3 axis, a Vec3 point and a Scalar pitch"
+                    .into(),
+            ),
+        }
+    }
+
+    /// `Twist('T', a)`: translation along `a`: (â, 0).
+    pub fn prismatic(&self) -> Result<Value, OpError> {
+        let (kind, n) = match self.kind {
+            Kind::Vec(2) => (Kind::Twist2, 2),
+            Kind::Vec(3) => (Kind::Twist3, 3),
+            k => {
+                return Err(format!(
+                    "prismatic takes a Vec2 or Vec3 direction, got {}",
+                    k.name()
+                ))
+            }
+        };
+        Ok(self.map(kind, |a| {
+            let l = Expr::add(a.iter().map(|x| x.powi(2)).collect()).sqrt();
+            let mut v: Vec<Expr> = a.iter().map(|x| x / &l).collect();
+            v.extend(std::iter::repeat_n(
+                Expr::zero(),
+                if n == 2 { 1 } else { 3 },
+            ));
+            v
+        }))
+    }
+
+    /// `tw.line`: the Plücker line of a twist's screw axis, (moment, direction) =
+    /// (v − pitch·ω, ω), the moment being pole × ω.
+    pub fn twist_line(&self) -> Result<Value, OpError> {
+        if self.kind != Kind::Twist3 {
+            return Err(format!("line needs a Twist3, got {}", self.kind.name()));
+        }
+        Ok(self.map(Kind::Vec(6), |s| {
+            let w2 = Expr::add(s[3..].iter().map(|x| x.powi(2)).collect());
+            let pitch = Expr::add((0..3).map(|i| &s[3 + i] * &s[i]).collect()) / w2;
+            let mut v: Vec<Expr> = (0..3).map(|i| &s[i] - &pitch * &s[3 + i]).collect();
+            v.extend(s[3..].iter().cloned());
+            v
+        }))
+    }
+
     /// `seq2r(v, seq)`: angles of any of the twelve sequences to a rotation matrix.
     pub fn seq2r(&self, seq: &str) -> Result<Value, OpError> {
         let seq: Sequence = seq.parse().map_err(|e: construct::ArgError| e.0)?;
