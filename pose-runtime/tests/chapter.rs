@@ -263,6 +263,7 @@ fn sect_2_3_1_normalization() {
 }
 
 #[test]
+#[allow(clippy::approx_constant)] // 0.70711 is the book's printed value, checked as printed
 fn sect_2_1_2_3_and_2_2_2_3_twist_constructors() {
     // tw = Twist('R', C) for C = (1, 2) is ( 2 -1; 1 ); tw.T(2) is RC; the pole is C.
     let tw = Twist2::revolute(&nalgebra::Vector2::new(1.0, 2.0));
