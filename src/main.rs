@@ -3,6 +3,7 @@
 mod codegen_cmd;
 mod eval_cmd;
 mod numeric;
+mod report;
 mod simplify_cmd;
 
 use std::process::ExitCode;

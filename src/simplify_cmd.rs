@@ -133,17 +133,7 @@ pub fn simplify(args: &[String]) -> ExitCode {
             }
             ExitCode::SUCCESS
         }
-        Err(e) => {
-            if json_out {
-                println!(
-                    "{}",
-                    json!({"error": e.message, "line": e.line, "col": e.col})
-                );
-            } else {
-                eprintln!("Error: line {}, column {}: {}", e.line, e.col, e.message);
-            }
-            ExitCode::from(1)
-        }
+        Err(e) => crate::report::error(json_out, e.line, e.col, &e.message),
     }
 }
 
