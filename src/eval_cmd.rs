@@ -7,16 +7,11 @@ use std::process::ExitCode;
 
 fn show(v: &NVal) -> String {
     match v {
-        NVal::Mat(m) if m.len() == 1 => format!("    {}", m[(0, 0)]),
         NVal::Mat(m) => {
-            let mut s = String::new();
-            for i in 0..m.nrows() {
-                for j in 0..m.ncols() {
-                    s.push_str(&format!("{:>10.4}", m[(i, j)]));
-                }
-                s.push('\n');
-            }
-            s.trim_end().to_string()
+            let rows: Vec<Vec<f64>> = (0..m.nrows())
+                .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+                .collect();
+            pose_runtime::format::format_short(&rows)
         }
         other => other.to_json().to_string(),
     }
@@ -57,7 +52,7 @@ pub fn eval(args: &[String]) -> ExitCode {
             if json_out {
                 println!("{}", v.to_json());
             } else {
-                println!("ans =\n{}", show(&v));
+                println!("{} =\n{}", session.last_name, show(&v));
             }
             ExitCode::SUCCESS
         }

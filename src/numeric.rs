@@ -89,6 +89,8 @@ impl NVal {
 #[derive(Default)]
 pub struct Session {
     vars: BTreeMap<String, NVal>,
+    /// The name the last statement's value was given (`ans` for an expression).
+    pub last_name: String,
 }
 
 impl Session {
@@ -115,6 +117,7 @@ impl Session {
             StmtKind::Expr(e) => {
                 let v = self.eval(e)?;
                 self.vars.insert("ans".into(), v.clone());
+                self.last_name = "ans".into();
                 Ok(v)
             }
             StmtKind::Assign(targets, e) => {
@@ -133,6 +136,7 @@ impl Session {
                     match t {
                         Target::Name(n, _) => {
                             self.vars.insert(n.clone(), x);
+                            self.last_name = n.clone();
                         }
                         Target::Discard => {}
                         Target::Index(_, _, s) => {

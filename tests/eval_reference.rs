@@ -143,3 +143,23 @@ fn eval_keeps_the_session_after_an_error() {
     assert!(v[0].abs() < 1e-15 && (v[1] - 3.0).abs() < 1e-15, "{v:?}");
     assert!(l[3]["error"].as_str().unwrap().contains("non-zero"));
 }
+
+#[test]
+fn plain_output_is_matlab_short_format() {
+    let run = |s: &str| {
+        let o = Command::new(env!("CARGO_BIN_EXE_pose"))
+            .args(["eval", s])
+            .output()
+            .unwrap();
+        String::from_utf8(o.stdout).unwrap()
+    };
+    assert_eq!(
+        run("R = rot2(0.2)"),
+        "R =\n    0.9801   -0.1987\n    0.1987    0.9801\n"
+    );
+    assert_eq!(run("skew(2)"), "ans =\n     0    -2\n     2     0\n");
+    assert_eq!(
+        run("rotx(pi/2)"),
+        "ans =\n    1.0000         0         0\n         0    0.0000   -1.0000\n         0    1.0000    0.0000\n"
+    );
+}

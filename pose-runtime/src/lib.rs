@@ -18,6 +18,8 @@
 #![warn(missing_docs)]
 
 pub mod classic;
+#[cfg(feature = "std")]
+pub mod format;
 pub mod group;
 mod real;
 pub mod types;

@@ -464,3 +464,45 @@ mod nalgebra_interop {
         }
     }
 }
+
+#[cfg(feature = "std")]
+mod display {
+    //! Matrices print in MATLAB's short format, as the chapter prints `R =` values.
+    use super::*;
+    use crate::format::format_short;
+
+    fn rows<T: Real>(m: &[T], n: usize) -> Vec<Vec<f64>> {
+        m.chunks(n)
+            .map(|r| r.iter().map(|v| v.to_f64()).collect())
+            .collect()
+    }
+
+    impl<T: Real> fmt::Display for SO2<T> {
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str(&format_short(&rows(&self.matrix(), 2)))
+        }
+    }
+
+    impl<T: Real> fmt::Display for SE2<T> {
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str(&format_short(&rows(&self.matrix(), 3)))
+        }
+    }
+
+    impl<T: Real> fmt::Display for SO3<T> {
+        /// ```
+        /// use pose_runtime::types::SO3;
+        /// assert_eq!(SO3::<f64>::rx(std::f64::consts::FRAC_PI_2).to_string(),
+        ///     "    1.0000         0         0\n         0    0.0000   -1.0000\n         0    1.0000    0.0000");
+        /// ```
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str(&format_short(&rows(&self.0, 3)))
+        }
+    }
+
+    impl<T: Real> fmt::Display for SE3<T> {
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str(&format_short(&rows(&self.matrix(), 4)))
+        }
+    }
+}
