@@ -60,6 +60,29 @@ fn fixed<const N: usize, const M: usize>(m: &nalgebra::SMatrix<f64, N, M>) -> NV
     NVal::Mat(DMatrix::from_iterator(N, M, m.iter().copied()))
 }
 
+fn qinv(q: &[f64; 4]) -> [f64; 4] {
+    let v = c::qinv(&Vector4::from(*q));
+    [v[0], v[1], v[2], v[3]]
+}
+
+fn qmul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
+    let v = c::qqmul(&Vector4::from(*a), &Vector4::from(*b));
+    [v[0], v[1], v[2], v[3]]
+}
+
+/// `*` and `/` with a quaternion: composition, rotating a 3-vector, `q1 / q2 = q1 · q2⁻¹`.
+fn quat_binary(op: &str, x: &NVal, y: &NVal, s: Span) -> R<NVal> {
+    match (op, x, y) {
+        ("*", NVal::Quat(a), NVal::Quat(b)) => Ok(NVal::Quat(qmul(a, b))),
+        ("/", NVal::Quat(a), NVal::Quat(b)) => Ok(NVal::Quat(qmul(a, &qinv(b)))),
+        ("*", NVal::Quat(q), NVal::Mat(v)) if v.len() == 3 => {
+            let r = c::qvmul(&Vector4::from(*q), &Vector3::new(v[0], v[1], v[2]));
+            Ok(fixed(&r))
+        }
+        _ => err(s, format!("'{op}' is not defined for these operands")),
+    }
+}
+
 impl NVal {
     /// The value as JSON: numbers, lists of rows, `{"s", "v"}` for quaternions, `{"S", …}`
     /// for twists, lists for several outputs.
@@ -178,8 +201,11 @@ impl Session {
             ExKind::Unary(_, x) => self.eval(x),
             ExKind::Transpose(x) => Ok(NVal::Mat(self.mat(x)?.transpose())),
             ExKind::Binary(op, a, b) => {
-                let (x, y) = (self.mat(a)?, self.mat(b)?);
-                self.binary(op, x, y, e.span)
+                let (x, y) = (self.eval(a)?, self.eval(b)?);
+                match (x, y) {
+                    (NVal::Mat(x), NVal::Mat(y)) => self.binary(op, x, y, e.span),
+                    (x, y) => quat_binary(op, &x, &y, e.span),
+                }
             }
             ExKind::Matrix(rows) => {
                 let mut out: Option<DMatrix<f64>> = None;
@@ -222,6 +248,23 @@ impl Session {
                 Ok(NVal::Mat(out.unwrap_or_else(|| DMatrix::zeros(0, 0))))
             }
             ExKind::Call(f, args) => {
+                // A method with arguments: tw.T(theta).
+                if let ExKind::Field(obj, method) = &f.kind {
+                    let o = self.eval(obj)?;
+                    let a: Vec<f64> = args
+                        .iter()
+                        .map(|x| self.mat(x).map(|m| m.iter().copied().collect::<Vec<f64>>()))
+                        .collect::<R<Vec<_>>>()?
+                        .concat();
+                    return match (&o, method.as_str(), a.as_slice()) {
+                        (NVal::Twist2(t), "T", [th]) => Ok(fixed(&t.t(*th))),
+                        (NVal::Twist3(t), "T", [th]) => Ok(fixed(&t.t(*th))),
+                        _ => err(
+                            f.span,
+                            format!("no method '{method}' taking these arguments here"),
+                        ),
+                    };
+                }
                 let ExKind::Ident(name) = &f.kind else {
                     return err(f.span, "expected a function name");
                 };
@@ -241,6 +284,8 @@ impl Session {
                     (NVal::Twist2(t), "S") => Ok(from_rows(3, 1, &t.s)),
                     (NVal::Twist2(t), "theta") => Ok(scalar(t.theta())),
                     (NVal::Twist2(t), "pole") => Ok(fixed(&t.pole())),
+                    (NVal::Twist2(t), "T") => Ok(fixed(&t.t(1.0))),
+                    (NVal::Twist3(t), "T") => Ok(fixed(&t.t(1.0))),
                     (NVal::Twist3(t), "S") => Ok(from_rows(6, 1, &t.s)),
                     (NVal::Twist3(t), "theta") => Ok(scalar(t.theta())),
                     (NVal::Twist3(t), "pitch") => Ok(scalar(t.pitch())),
@@ -566,6 +611,45 @@ impl Session {
                     NVal::Quat([v[0] / n, v[1] / n, v[2] / n, v[3] / n])
                 }
             },
+            "Twist" if opts.iter().any(|o| o == "r" || o == "t") => {
+                let revolute = opts.iter().any(|o| o == "r");
+                let v: Vec<Vec<f64>> = vals
+                    .iter()
+                    .map(|(v, _)| match v {
+                        NVal::Mat(m) => m.iter().copied().collect(),
+                        _ => vec![],
+                    })
+                    .collect();
+                match (revolute, v.as_slice()) {
+                    (true, [c]) if c.len() == 2 => {
+                        NVal::Twist2(c::Twist2::revolute(&nalgebra::Vector2::new(c[0], c[1])))
+                    }
+                    (false, [d]) if d.len() == 2 => {
+                        NVal::Twist2(c::Twist2::prismatic(&nalgebra::Vector2::new(d[0], d[1])))
+                    }
+                    (false, [d]) if d.len() == 3 => {
+                        NVal::Twist3(c::Twist3::prismatic(&Vector3::from_vec(d.clone())))
+                    }
+                    (true, [a, q]) if a.len() == 3 && q.len() == 3 => {
+                        NVal::Twist3(c::Twist3::revolute(
+                            &Vector3::from_vec(a.clone()),
+                            &Vector3::from_vec(q.clone()),
+                            0.0,
+                        ))
+                    }
+                    (true, [a, q, p]) if a.len() == 3 && q.len() == 3 && p.len() == 1 => {
+                        NVal::Twist3(c::Twist3::revolute(
+                            &Vector3::from_vec(a.clone()),
+                            &Vector3::from_vec(q.clone()),
+                            p[0],
+                        ))
+                    }
+                    _ => return err(
+                        s,
+                        "use Twist('R', C), Twist('T', d), Twist('R', a, q[, pitch]) or Twist(T)",
+                    ),
+                }
+            }
             "Twist" => {
                 want(1)?;
                 let m = m_of(0)?;
@@ -588,6 +672,12 @@ impl Session {
                 scalar(v[0].atan2(v[1]))
             }
             "det" => scalar(m_of(0)?.determinant()),
+            "inv" if matches!(vals.first(), Some((NVal::Quat(_), _))) => {
+                let NVal::Quat(q) = &vals[0].0 else {
+                    unreachable!("matched above")
+                };
+                NVal::Quat(qinv(q))
+            }
             "inv" => match m_of(0)?.try_inverse() {
                 Some(i) => NVal::Mat(i),
                 None => return err(vals[0].1, "matrix is singular"),

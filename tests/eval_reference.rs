@@ -163,3 +163,60 @@ fn plain_output_is_matlab_short_format() {
         "ans =\n    1.0000         0         0\n         0    0.0000   -1.0000\n         0    1.0000    0.0000\n"
     );
 }
+
+#[test]
+#[allow(clippy::approx_constant)] // 0.70711 is the book's printed value
+fn objects_with_properties_and_methods() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
+        .args(["eval", "--json", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let script = "q = UnitQuaternion(rpy2tr(0.1, 0.2, 0.3)); q = q * q; inv(q)\n\
+                  q * [1 0 0]'\n\
+                  q / q\n\
+                  tw = Twist('R', [1 2]); tw.T(2)\n\
+                  tw.pole'\n\
+                  tw = Twist('T', [1 1])\n\
+                  tw = Twist('R', [1 0 0], [0 0 0]); tw.T(0.3)\n\
+                  q.nope(2)\n";
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let out = String::from_utf8(child.wait_with_output().unwrap().stdout).unwrap();
+    let l: Vec<Value> = out
+        .lines()
+        .map(|s| serde_json::from_str(s).unwrap())
+        .collect();
+    let near = |got: Vec<f64>, want: &[f64]| {
+        assert_eq!(got.len(), want.len(), "{got:?}");
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < 5e-5, "{got:?} vs {want:?}");
+        }
+    };
+    // The book: inv(q) = 0.93394 < -0.0674, -0.20851, -0.28236 >.
+    near(vec![l[0]["s"].as_f64().unwrap()], &[0.93394]);
+    near(flat(&l[0]["v"]), &[-0.0674, -0.20851, -0.28236]);
+    near(flat(&l[1]), &[0.7536, 0.5555, -0.3514]);
+    near(vec![l[2]["s"].as_f64().unwrap()], &[1.0]);
+    near(
+        flat(&l[3]),
+        &[
+            -0.4161, -0.9093, 3.2347, 0.9093, -0.4161, 1.9230, 0.0, 0.0, 1.0,
+        ],
+    );
+    near(flat(&l[4]), &[1.0, 2.0]);
+    near(flat(&l[5]["S"]), &[0.70711, 0.70711, 0.0]);
+    near(
+        flat(&l[6]),
+        &[
+            1.0, 0.0, 0.0, 0.0, 0.0, 0.9553, -0.2955, 0.0, 0.0, 0.2955, 0.9553, 0.0, 0.0, 0.0, 0.0,
+            1.0,
+        ],
+    );
+    assert!(l[7]["error"].as_str().unwrap().contains("no method 'nope'"));
+}
