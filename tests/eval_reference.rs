@@ -27,6 +27,28 @@ fn lit(v: &Value) -> String {
     }
 }
 
+/// Runs `pose eval --json -` on `script` and returns its output lines.
+fn eval_lines(script: &str) -> Vec<String> {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
+        .args(["eval", "--json", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("pose runs");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(String::from)
+        .collect()
+}
+
 fn flat(v: &Value) -> Vec<f64> {
     match v {
         Value::Array(a) => a.iter().flat_map(flat).collect(),
@@ -63,20 +85,7 @@ fn every_reference_row_agrees_through_pose_eval() {
         script.push_str(&line);
         script.push('\n');
     }
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
-        .args(["eval", "--json", "-"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .expect("pose runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(script.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    let lines: Vec<&str> = std::str::from_utf8(&out.stdout).unwrap().lines().collect();
+    let lines = eval_lines(&script);
     assert_eq!(lines.len(), rows.len(), "one JSON value per script line");
     let mut bad = Vec::new();
     for (row, line) in rows.iter().zip(&lines) {
@@ -117,23 +126,11 @@ fn every_reference_row_agrees_through_pose_eval() {
 
 #[test]
 fn eval_keeps_the_session_after_an_error() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
-        .args(["eval", "--json", "-"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(b"x = 3\nrotx(1, 2)\nrot2(90, 'deg') * [x; 0]\nq = UnitQuaternion([0 0 0 0])\n")
-        .unwrap();
-    let out = String::from_utf8(child.wait_with_output().unwrap().stdout).unwrap();
-    let l: Vec<Value> = out
-        .lines()
-        .map(|s| serde_json::from_str(s).unwrap())
-        .collect();
+    let l: Vec<Value> =
+        eval_lines("x = 3\nrotx(1, 2)\nrot2(90, 'deg') * [x; 0]\nq = UnitQuaternion([0 0 0 0])\n")
+            .iter()
+            .map(|s| serde_json::from_str(s).unwrap())
+            .collect();
     assert_eq!(l[0], serde_json::json!(3.0));
     assert!(l[1]["error"]
         .as_str()
@@ -167,12 +164,6 @@ fn plain_output_is_matlab_short_format() {
 #[test]
 #[allow(clippy::approx_constant)] // 0.70711 is the book's printed value
 fn objects_with_properties_and_methods() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
-        .args(["eval", "--json", "-"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
     let script = "q = UnitQuaternion(rpy2tr(0.1, 0.2, 0.3)); q = q * q; inv(q)\n\
                   q * [1 0 0]'\n\
                   q / q\n\
@@ -181,15 +172,8 @@ fn objects_with_properties_and_methods() {
                   tw = Twist('T', [1 1])\n\
                   tw = Twist('R', [1 0 0], [0 0 0]); tw.T(0.3)\n\
                   q.nope(2)\n";
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(script.as_bytes())
-        .unwrap();
-    let out = String::from_utf8(child.wait_with_output().unwrap().stdout).unwrap();
-    let l: Vec<Value> = out
-        .lines()
+    let l: Vec<Value> = eval_lines(script)
+        .iter()
         .map(|s| serde_json::from_str(s).unwrap())
         .collect();
     let near = |got: Vec<f64>, want: &[f64]| {
