@@ -315,22 +315,6 @@ impl Eval<'_> {
     }
 }
 
-fn simplify_body(body: &Body, simp: &Simplifier) -> Body {
-    match body {
-        Body::Leaf(v) => Body::Leaf(simp.simplify_all(v).exprs),
-        Body::Let { .. } => simplify_body(&body.inline_lets(), simp),
-        Body::Branch {
-            cond,
-            then,
-            otherwise,
-        } => Body::Branch {
-            cond: cond.clone(),
-            then: Box::new(simplify_body(then, simp)),
-            otherwise: Box::new(simplify_body(otherwise, simp)),
-        },
-    }
-}
-
 fn describe(body: &Body, depth: usize, out: &mut Vec<String>) {
     let pad = "    ".repeat(depth);
     match body {
@@ -429,7 +413,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         seen.len()
     };
     let candidate = (size <= MAX_SIMPLIFY_NODES).then(|| {
-        let b = simplify_body(&inlined, &simp);
+        let b = inlined.map(&mut |v| simp.simplify_all(v).exprs);
         let l = emit::lower(&b, &t);
         (b, l)
     });

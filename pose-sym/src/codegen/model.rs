@@ -211,8 +211,7 @@ fn lets(names: Vec<Symbol>, values: Vec<Expr>, body: Body) -> Body {
 }
 
 /// `q · v · q⁻¹` in the cross-product form — t = 2 u × v, v' = v + s t + u × t — which costs
-/// 30 ops where the expanded polynomial costs 43. (Doubling before the second cross product
-/// measured faster than h = s w + u × w, v' = v + 2h, at the same count.)
+/// 30 ops where the expanded polynomial costs 43.
 fn rotate_cross(
     fresh: &mut Fresh,
     q: &[Expr],
