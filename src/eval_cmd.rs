@@ -1,21 +1,9 @@
 //! `pose eval [--json] 'SCRIPT'` and `pose eval --json -` (one script a line on standard input).
 
-use crate::numeric::{NVal, Session};
+use pose::session::Session;
 use serde_json::json;
 use std::io::{BufRead, Write};
 use std::process::ExitCode;
-
-fn show(v: &NVal) -> String {
-    match v {
-        NVal::Mat(m) => {
-            let rows: Vec<Vec<f64>> = (0..m.nrows())
-                .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
-                .collect();
-            pose_runtime::format::format_short(&rows)
-        }
-        other => other.to_json().to_string(),
-    }
-}
 
 /// Runs `pose eval`.
 pub fn eval(args: &[String]) -> ExitCode {
@@ -29,17 +17,15 @@ pub fn eval(args: &[String]) -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let mut session = Session::default();
+    let mut session = Session::new();
     if script == "-" {
         let stdin = std::io::stdin();
         let mut out = std::io::stdout();
         for line in stdin.lock().lines() {
             let Ok(line) = line else { break };
-            let v = match session.run(&line) {
-                Ok(v) => v.to_json(),
-                Err(e) => {
-                    json!({"error": format!("line {}, column {}: {}", e.line, e.col, e.message)})
-                }
+            let v = match session.eval_last(&line) {
+                Ok((_, v)) => v.to_json(),
+                Err(e) => json!({"error": e.to_string()}),
             };
             if writeln!(out, "{v}").and_then(|_| out.flush()).is_err() {
                 break;
@@ -47,12 +33,12 @@ pub fn eval(args: &[String]) -> ExitCode {
         }
         return ExitCode::SUCCESS;
     }
-    match session.run(script) {
-        Ok(v) => {
+    match session.eval_last(script) {
+        Ok((name, v)) => {
             if json_out {
                 println!("{}", v.to_json());
             } else {
-                println!("{} =\n{}", session.last_name, show(&v));
+                println!("{name} =\n{}", v.display());
             }
             ExitCode::SUCCESS
         }

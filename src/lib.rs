@@ -24,3 +24,5 @@ pub use pose_codegen::kernel;
 pub use pose_runtime as runtime;
 pub use pose_runtime::Real;
 pub use pose_sym as sym;
+
+pub mod session;

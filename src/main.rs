@@ -1,17 +1,23 @@
-//! The `pose` command: the chapter's MATLAB sessions, symbolically and (later) numerically.
+//! The `pose` command: the chapter's MATLAB sessions, symbolically and numerically.
 
 mod codegen_cmd;
 mod eval_cmd;
-mod numeric;
 mod report;
+mod run_cmd;
 mod simplify_cmd;
 
 use std::process::ExitCode;
 
-const USAGE: &str = "\
-usage: pose <command> [options]
+pub(crate) const USAGE: &str = "\
+usage: pose [--plot-dir DIR]          the REPL: type the chapter's >> lines
+       pose <command> [options]
 
 commands:
+  run [--plot-dir DIR] FILE.m   |   run -
+        run a script of the chapter's language (numbers through pose-runtime,
+        syms/simplify through pose-sym), printing as MATLAB does; figures
+        (trplot, trplot2, tranimate, plot_point, plotvol, L.plot, q.plot) are
+        written as SVG into DIR (default ./pose-plots). Exit status 1 on an error.
   simplify [--json] [--assume A]... 'SCRIPT'
         evaluate SCRIPT symbolically and print its last value simplified.
         SCRIPT is the chapter's language: statements separated by ';' or newlines,
@@ -36,11 +42,12 @@ commands:
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(cmd) = args.first() else {
-        eprint!("{USAGE}");
-        return ExitCode::from(2);
+        return run_cmd::repl(&[]);
     };
     let rest = &args[1..];
     match cmd.as_str() {
+        "run" => run_cmd::run(rest),
+        s if s.starts_with("--plot-dir") => run_cmd::repl(&args),
         "simplify" => simplify_cmd::simplify(rest),
         "derive" => simplify_cmd::derive(rest),
         "codegen" => codegen_cmd::codegen(rest),

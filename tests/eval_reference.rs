@@ -135,7 +135,7 @@ fn eval_keeps_the_session_after_an_error() {
     assert!(l[1]["error"]
         .as_str()
         .unwrap()
-        .contains("rotx takes 1 argument(s), got 2"));
+        .contains("rotx takes 1 argument, got 2"));
     let v = flat(&l[2]);
     assert!(v[0].abs() < 1e-15 && (v[1] - 3.0).abs() < 1e-15, "{v:?}");
     assert!(l[3]["error"].as_str().unwrap().contains("non-zero"));
@@ -202,5 +202,8 @@ fn objects_with_properties_and_methods() {
             1.0,
         ],
     );
-    assert!(l[7]["error"].as_str().unwrap().contains("no method 'nope'"));
+    assert!(l[7]["error"]
+        .as_str()
+        .unwrap()
+        .contains("has no property or method 'nope'"));
 }

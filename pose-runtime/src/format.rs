@@ -51,3 +51,76 @@ pub fn format_short(rows: &[Vec<f64>]) -> String {
     }
     out
 }
+
+/// MATLAB's `%g` with 5 significant digits, as the chapter prints quaternions and twists
+/// (`0.98335`, `0.034271`, `2.7082`, `0.5`, `1`).
+///
+/// ```
+/// use pose_runtime::format::format_g;
+/// assert_eq!(format_g(0.034271234), "0.034271");
+/// assert_eq!(format_g(2.0), "2");
+/// assert_eq!(format_g(-0.0), "0");
+/// assert_eq!(format_g(4.4409e-15), "4.4409e-15");
+/// ```
+pub fn format_g(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let e = v.abs().log10().floor() as i32;
+    if !(-5..5).contains(&e) {
+        let s = format!("{v:.4e}");
+        // Rust writes 4.4409e-15; MATLAB's %g writes the same mantissa, two-digit exponent.
+        return match s.split_once('e') {
+            Some((m, x)) => {
+                let m = if m.contains('.') {
+                    m.trim_end_matches('0').trim_end_matches('.')
+                } else {
+                    m
+                };
+                let (sign, d) = x.strip_prefix('-').map_or(("+", x), |d| ("-", d));
+                format!("{m}e{sign}{d:0>2}")
+            }
+            None => s,
+        };
+    }
+    let decimals = (4 - e).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// A scalar in MATLAB's short format: an integer bare, `0.3000` with four decimals between
+/// 0.001 and 1000, `4.4409e-15` otherwise.
+///
+/// ```
+/// use pose_runtime::format::format_scalar;
+/// assert_eq!(format_scalar(1.0), "1");
+/// assert_eq!(format_scalar(0.3), "0.3000");
+/// assert_eq!(format_scalar(4.440892098500626e-15), "4.4409e-15");
+/// assert_eq!(format_scalar(-2.220446049250313e-16), "-2.2204e-16");
+/// ```
+pub fn format_scalar(v: f64) -> String {
+    if v.is_nan() {
+        return "NaN".into();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "Inf".into() } else { "-Inf".into() };
+    }
+    if v.fract() == 0.0 && v.abs() < 1e9 {
+        return format!("{}", v as i64);
+    }
+    if (1e-3..1e3).contains(&v.abs()) {
+        return format!("{v:.4}");
+    }
+    let s = format!("{v:.4e}");
+    match s.split_once('e') {
+        Some((m, x)) => {
+            let (sign, d) = x.strip_prefix('-').map_or(("+", x), |d| ("-", d));
+            format!("{m}e{sign}{d:0>2}")
+        }
+        None => s,
+    }
+}

@@ -353,30 +353,11 @@ group_ops!(
     k::quat_to_matrix
 );
 
-/// MATLAB's `%g` with 5 significant digits, as the chapter prints quaternions.
-#[cfg(feature = "std")]
-fn short_g(v: f64) -> String {
-    if v == 0.0 {
-        return "0".into();
-    }
-    let e = v.abs().log10().floor() as i32;
-    if !(-5..5).contains(&e) {
-        return format!("{v:.4e}");
-    }
-    let decimals = (4 - e).max(0) as usize;
-    let s = format!("{v:.decimals$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
-}
-
 #[cfg(feature = "std")]
 impl<T: Real> fmt::Display for UnitQuaternion<T> {
     /// `0.98335 < 0.034271, 0.10602, 0.14357 >`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let [s, x, y, z] = self.0.map(|v| short_g(v.to_f64()));
+        let [s, x, y, z] = self.0.map(|v| crate::format::format_g(v.to_f64()));
         write!(f, "{s} < {x}, {y}, {z} >")
     }
 }

@@ -146,6 +146,43 @@ impl Session {
         self.vars.get(name)
     }
 
+    /// Binds a variable (the interpreter hands numeric values over this way).
+    ///
+    /// ```
+    /// use pose_sym::script::{Session, Value};
+    /// use pose_sym::expr::Expr;
+    /// let mut s = Session::new();
+    /// s.set_var("k", Value::Scalar(Expr::int(2)));
+    /// assert_eq!(s.run("k*x").unwrap().value.to_string(), "    2*x\n");
+    /// ```
+    pub fn set_var(&mut self, name: &str, v: Value) {
+        self.vars.insert(name.to_string(), v);
+    }
+
+    /// Forgets a variable (after the interpreter rebinds the name to a number).
+    pub fn remove_var(&mut self, name: &str) {
+        self.vars.remove(name);
+    }
+
+    /// Runs one parsed statement as written, without simplifying its value, and returns the
+    /// name and value it displays (`None` for a command or a block that assigns nothing).
+    ///
+    /// ```
+    /// use pose_sym::script::Session;
+    /// use pose_sym::lang::parse;
+    /// let mut s = Session::new();
+    /// let prog = parse("syms theta\nR = rot2(theta)").unwrap();
+    /// assert!(s.exec(&prog[0]).unwrap().is_none());
+    /// let (name, v) = s.exec(&prog[1]).unwrap().unwrap();
+    /// assert_eq!(name, "R");
+    /// assert_eq!(v.to_string(), " [ cos(theta), -sin(theta)]\n [ sin(theta),  cos(theta)]\n");
+    /// ```
+    pub fn exec(&mut self, st: &Stmt) -> Result<Option<(String, Value)>, ScriptError> {
+        let mut last = None;
+        self.stmt(st, &mut last)?;
+        Ok(last)
+    }
+
     fn simplifier(&self) -> Simplifier {
         Simplifier::with_assumptions(self.assumptions.clone())
     }
@@ -365,9 +402,8 @@ impl Session {
                 }
                 Ok(())
             }
-            "format" | "clc" | "close" | "hold" | "figure" | "grid" | "axis" | "more" | "clf" => {
-                Ok(())
-            }
+            "format" | "clc" | "close" | "hold" | "figure" | "grid" | "axis" | "more" | "clf"
+            | "about" => Ok(()),
             _ => err(span, format!("unknown command '{name}'")),
         }
     }

@@ -1,0 +1,645 @@
+//! The `pose` interpreter: the chapter's MATLAB sessions, run as written.
+//!
+//! Numbers go through pose-runtime (the Toolbox's classic functions and the pose objects),
+//! symbols through pose-sym: a statement that mentions a symbolic variable (one made by `syms`
+//! or computed from one) is evaluated by [`pose_sym::script::Session`], any numbers it uses
+//! handed over exactly. Every statement without a `;` prints its value in MATLAB's short
+//! format, `name =` first. An error names its line and column, and the session — every
+//! variable — is as it was before the statement.
+//!
+//! ```
+//! use pose::session::Session;
+//! let mut s = Session::new();
+//! s.run("R = rot2(0.2)\ndet(R*R)").unwrap();
+//! assert_eq!(s.take_output(), "R =\n    0.9801   -0.1987\n    0.1987    0.9801\nans =\n    1\n");
+//! s.run("syms theta\nR = rot2(theta);\nsimplify(R*R)").unwrap();
+//! assert_eq!(s.take_output(), "ans =\n [ cos(2*theta), -sin(2*theta)]\n [ sin(2*theta),  cos(2*theta)]\n");
+//! let e = s.run("R = rot2(0.3) * [1 2 3]").unwrap_err();
+//! assert_eq!((e.line, e.col), (1, 15));
+//! assert!(s.var("R").is_some()); // still the symbolic R
+//! ```
+
+mod args;
+mod builtins;
+mod eval;
+mod objects;
+pub mod plot;
+mod printf;
+pub mod text;
+pub mod value;
+
+use pose_sym::lang::ast::{Ex, ExKind, Span, Stmt, StmtKind, Target};
+use pose_sym::lang::parse;
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt;
+use std::path::PathBuf;
+pub use value::Value;
+
+/// An error at a place in the script.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Error {
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column.
+    pub col: usize,
+    /// What is wrong, for a person to act on.
+    pub message: String,
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "line {}, column {}: {}",
+            self.line, self.col, self.message
+        )
+    }
+}
+
+impl std::error::Error for Error {}
+
+type R<T> = Result<T, Error>;
+
+fn err<T>(s: Span, m: impl Into<String>) -> R<T> {
+    Err(Error {
+        line: s.line,
+        col: s.col,
+        message: m.into(),
+    })
+}
+
+enum Flow {
+    Normal,
+    Break,
+    Continue,
+}
+
+/// An interpreter session: variables, the symbolic engine, the figures drawn so far and the
+/// text printed since the last [`Session::take_output`].
+pub struct Session {
+    vars: BTreeMap<String, Value>,
+    sym: pose_sym::script::Session,
+    out: String,
+    plots: plot::Plots,
+    depth: usize,
+}
+
+impl Default for Session {
+    fn default() -> Session {
+        Session::new()
+    }
+}
+
+/// Loops stop after this many iterations with an error (a runaway `while`).
+const MAX_ITERATIONS: usize = 1_000_000;
+
+impl Session {
+    /// A session whose figures are written to `./pose-plots`.
+    pub fn new() -> Session {
+        Session::with_plot_dir(PathBuf::from("pose-plots"))
+    }
+
+    /// A session whose figures are written as SVG files into `dir`.
+    pub fn with_plot_dir(dir: PathBuf) -> Session {
+        Session {
+            vars: BTreeMap::new(),
+            sym: pose_sym::script::Session::new(),
+            out: String::new(),
+            plots: plot::Plots::new(dir),
+            depth: 0,
+        }
+    }
+
+    /// A variable's value.
+    pub fn var(&self, name: &str) -> Option<&Value> {
+        self.vars.get(name)
+    }
+
+    /// The text printed since the last call.
+    pub fn take_output(&mut self) -> String {
+        std::mem::take(&mut self.out)
+    }
+
+    /// The SVG files written so far, in order.
+    pub fn figures(&self) -> Vec<PathBuf> {
+        self.plots.written()
+    }
+
+    /// Parses and runs a script, statement by statement. A parse error runs nothing; a
+    /// runtime error stops the script at that statement, whose effects are undone.
+    pub fn run(&mut self, src: &str) -> Result<(), Error> {
+        let prog = parse_script(src)?;
+        for st in &prog {
+            self.exec(st)?;
+        }
+        Ok(())
+    }
+
+    /// Runs one parsed statement. On error the variables are as they were before it.
+    pub fn exec(&mut self, st: &Stmt) -> Result<(), Error> {
+        let saved = self.vars.clone();
+        let r = self.stmt(st);
+        if r.is_err() {
+            self.vars = saved;
+        }
+        r.map(|_| ())
+    }
+
+    /// Runs a script and returns the name and value of its last statement (what `pose eval`
+    /// prints), without printing anything.
+    pub fn eval_last(&mut self, src: &str) -> Result<(String, Value), Error> {
+        let prog = parse_script(src)?;
+        let mut last = None;
+        for st in &prog {
+            let quiet = Stmt {
+                print: false,
+                ..st.clone()
+            };
+            self.exec(&quiet)?;
+            last = Some(match &st.kind {
+                StmtKind::Assign(t, _) => match t.iter().rev().find_map(|t| match t {
+                    Target::Name(n, _) | Target::Index(n, _, _) => Some(n.clone()),
+                    Target::Discard => None,
+                }) {
+                    Some(n) if t.len() > 1 => {
+                        let vals = t
+                            .iter()
+                            .filter_map(|t| match t {
+                                Target::Name(n, _) | Target::Index(n, _, _) => {
+                                    self.vars.get(n).cloned()
+                                }
+                                Target::Discard => None,
+                            })
+                            .collect();
+                        (n, Value::List(vals))
+                    }
+                    Some(n) => (n.clone(), self.vars[&n].clone()),
+                    None => continue,
+                },
+                StmtKind::Expr(e) => match &e.kind {
+                    ExKind::Ident(n) if self.vars.contains_key(n) && n != "ans" => {
+                        (n.clone(), self.vars[n].clone())
+                    }
+                    _ => match self.vars.get("ans") {
+                        Some(v) => ("ans".into(), v.clone()),
+                        None => continue,
+                    },
+                },
+                _ => continue,
+            });
+        }
+        self.out.clear();
+        last.ok_or(Error {
+            line: 1,
+            col: 1,
+            message: "the script has no value".into(),
+        })
+    }
+
+    fn show(&mut self, name: &str, v: &Value) {
+        if matches!(v, Value::Nothing) {
+            return;
+        }
+        self.out.push_str(name);
+        self.out.push_str(" =\n");
+        self.out.push_str(&v.display());
+        self.out.push('\n');
+    }
+
+    fn block(&mut self, body: &[Stmt]) -> R<Flow> {
+        for st in body {
+            match self.stmt(st)? {
+                Flow::Normal => {}
+                f => return Ok(f),
+            }
+        }
+        Ok(Flow::Normal)
+    }
+
+    fn is_symbolic(&self, st: &Stmt) -> bool {
+        let mut names = BTreeSet::new();
+        stmt_idents(st, &mut names);
+        names
+            .iter()
+            .any(|n| matches!(self.vars.get(n), Some(Value::Sym(_))))
+    }
+
+    fn stmt(&mut self, st: &Stmt) -> R<Flow> {
+        if let StmtKind::Command(name, words) = &st.kind {
+            self.command(name, words, st.span)?;
+            return Ok(Flow::Normal);
+        }
+        if self.is_symbolic(st) {
+            self.sym_stmt(st)?;
+            return Ok(Flow::Normal);
+        }
+        match &st.kind {
+            StmtKind::Expr(e) => {
+                let v = self.eval_n(e, 0)?;
+                let v = match v {
+                    Value::List(mut items) if !items.is_empty() => items.swap_remove(0),
+                    Value::List(_) => Value::Nothing,
+                    v => v,
+                };
+                if matches!(v, Value::Nothing) {
+                    return Ok(Flow::Normal);
+                }
+                let name = match &e.kind {
+                    ExKind::Ident(n) if self.vars.contains_key(n) => n.clone(),
+                    _ => {
+                        self.vars.insert("ans".into(), v.clone());
+                        "ans".into()
+                    }
+                };
+                if st.print {
+                    self.show(&name, &v);
+                }
+            }
+            StmtKind::Assign(targets, e) => {
+                let v = self.eval_n(e, targets.len())?;
+                let parts = match v {
+                    Value::Nothing => return err(e.span, "this call returns no value to assign"),
+                    Value::List(items) if items.len() >= targets.len() => items,
+                    Value::List(items) if targets.len() > 1 => {
+                        return err(
+                            e.span,
+                            format!(
+                                "{} outputs requested but this gives {}",
+                                targets.len(),
+                                items.len()
+                            ),
+                        )
+                    }
+                    v if targets.len() == 1 => vec![v],
+                    _ => {
+                        return err(
+                            e.span,
+                            format!("this value cannot be split into {} outputs", targets.len()),
+                        )
+                    }
+                };
+                for (t, x) in targets.iter().zip(parts) {
+                    if let Some(name) = self.assign(t, x)? {
+                        if st.print {
+                            let v = self.vars[&name].clone();
+                            self.show(&name, &v);
+                        }
+                    }
+                }
+            }
+            StmtKind::For(var, range, body) => {
+                let r = self.eval(range)?;
+                let cols: Vec<Value> = match &r {
+                    Value::Num(m) => (0..m.ncols())
+                        .map(|j| Value::Num(m.columns(j, 1).into_owned()))
+                        .collect(),
+                    Value::List(v) => v.clone(),
+                    other => {
+                        return err(
+                            range.span,
+                            format!(
+                                "a for loop needs a range or matrix, not a {}",
+                                other.type_name()
+                            ),
+                        )
+                    }
+                };
+                for c in cols {
+                    self.vars.insert(var.clone(), c);
+                    if let Flow::Break = self.block(body)? {
+                        break;
+                    }
+                }
+            }
+            StmtKind::While(cond, body) => {
+                let mut n = 0;
+                while self.truth(cond)? {
+                    n += 1;
+                    if n > MAX_ITERATIONS {
+                        return err(cond.span, "the while loop ran a million times: stopped");
+                    }
+                    if let Flow::Break = self.block(body)? {
+                        break;
+                    }
+                }
+            }
+            StmtKind::If(arms, otherwise) => {
+                for (c, b) in arms {
+                    if self.truth(c)? {
+                        return self.block(b);
+                    }
+                }
+                return self.block(otherwise);
+            }
+            StmtKind::Break => return Ok(Flow::Break),
+            StmtKind::Continue => return Ok(Flow::Continue),
+            StmtKind::Command(..) => unreachable!("handled above"),
+        }
+        Ok(Flow::Normal)
+    }
+
+    fn truth(&mut self, c: &Ex) -> R<bool> {
+        match self.eval(c)? {
+            Value::Num(m) => Ok(!m.is_empty() && m.iter().all(|x| *x != 0.0)),
+            Value::Str(s) => Ok(!s.is_empty()),
+            other => err(
+                c.span,
+                format!("a condition must be numeric, not a {}", other.type_name()),
+            ),
+        }
+    }
+
+    fn assign(&mut self, t: &Target, v: Value) -> R<Option<String>> {
+        match t {
+            Target::Discard => Ok(None),
+            Target::Name(n, s) => {
+                if matches!(v, Value::Nothing) {
+                    return err(*s, "nothing to assign");
+                }
+                self.vars.insert(n.clone(), v);
+                Ok(Some(n.clone()))
+            }
+            Target::Index(n, idx, s) => {
+                self.assign_index(n, idx, v, *s)?;
+                Ok(Some(n.clone()))
+            }
+        }
+    }
+
+    fn command(&mut self, name: &str, words: &[String], span: Span) -> R<()> {
+        match name {
+            "syms" => {
+                let src = format!("syms {}", words.join(" "));
+                let prog = parse(&src).map_err(|e| Error {
+                    line: span.line,
+                    col: span.col + e.col - 1,
+                    message: e.message,
+                })?;
+                self.sym.exec(&prog[0]).map_err(|e| Error {
+                    line: span.line,
+                    col: span.col,
+                    message: e.message,
+                })?;
+                for w in words {
+                    if w == "real" || w == "positive" {
+                        continue;
+                    }
+                    if let Some(v) = self.sym.var(w) {
+                        self.vars.insert(w.clone(), Value::Sym(v.clone()));
+                    }
+                }
+                Ok(())
+            }
+            "about" => {
+                if words.is_empty() {
+                    return err(span, "about needs a variable name: about T1");
+                }
+                for w in words {
+                    let Some(v) = self.vars.get(w) else {
+                        return err(span, format!("about: unknown variable '{w}'"));
+                    };
+                    let line = about(w, v);
+                    self.out.push_str(&line);
+                    self.out.push('\n');
+                }
+                Ok(())
+            }
+            "clear" => {
+                if words.is_empty() || words == ["all"] {
+                    self.vars.clear();
+                    self.sym = pose_sym::script::Session::new();
+                } else {
+                    for w in words {
+                        self.vars.remove(w);
+                        self.sym.remove_var(w);
+                    }
+                }
+                Ok(())
+            }
+            "figure" => {
+                self.plots.new_figure();
+                Ok(())
+            }
+            "clf" => {
+                self.plots.clear();
+                Ok(())
+            }
+            "format" | "clc" | "close" | "hold" | "grid" | "axis" | "more" => Ok(()),
+            _ => err(span, format!("unknown command '{name}'")),
+        }
+    }
+
+    /// A statement with symbolic values: the numbers it uses are handed to pose-sym exactly,
+    /// and the names it assigns become symbolic.
+    fn sym_stmt(&mut self, st: &Stmt) -> R<()> {
+        let mut names = BTreeSet::new();
+        stmt_idents(st, &mut names);
+        for n in &names {
+            match self.vars.get(n) {
+                Some(Value::Num(m)) => {
+                    let v = exact(m).ok_or_else(|| Error {
+                        line: st.span.line,
+                        col: st.span.col,
+                        message: format!(
+                            "'{n}' holds a number with no exact form for symbolic use"
+                        ),
+                    })?;
+                    self.sym.set_var(n, v);
+                }
+                Some(Value::Sym(v)) => self.sym.set_var(n, v.clone()),
+                Some(other) => {
+                    return err(
+                        st.span,
+                        format!(
+                            "'{n}' is a {}: symbolic statements take numbers and symbols only",
+                            other.type_name()
+                        ),
+                    )
+                }
+                None => {}
+            }
+        }
+        let quiet = Stmt {
+            print: false,
+            ..st.clone()
+        };
+        let shown = self.sym.exec(&quiet).map_err(|e| Error {
+            line: e.line,
+            col: e.col,
+            message: e.message,
+        })?;
+        let mut assigned = BTreeSet::new();
+        stmt_targets(st, &mut assigned);
+        if matches!(st.kind, StmtKind::Expr(_)) {
+            assigned.insert("ans".to_string());
+        }
+        for n in assigned {
+            if let Some(v) = self.sym.var(&n) {
+                self.vars.insert(n, Value::Sym(v.clone()));
+            }
+        }
+        if let (true, Some((name, v))) = (st.print, shown) {
+            self.show(&name, &Value::Sym(v));
+        }
+        Ok(())
+    }
+}
+
+/// Parses a script, errors as the session's.
+pub fn parse_script(src: &str) -> Result<Vec<Stmt>, Error> {
+    parse(src).map_err(|e| Error {
+        line: e.line,
+        col: e.col,
+        message: e.message,
+    })
+}
+
+/// Whether a parse error only means the input stops early (an open `for`, a `...`), so a
+/// REPL should read another line.
+pub fn is_incomplete(src: &str, e: &Error) -> bool {
+    let lines = src.lines().count().max(1);
+    let trimmed = src.trim_end();
+    trimmed.ends_with("...")
+        || (e.line >= lines
+            && (e.message.contains("expected 'end'") || e.message.contains("end of input")))
+}
+
+/// `about x`: the name, the Rust type behind it and its size.
+fn about(name: &str, v: &Value) -> String {
+    match v {
+        Value::Num(m) => format!(
+            "{name} [{}] : {}x{} ({} bytes)",
+            std::any::type_name::<nalgebra::DMatrix<f64>>(),
+            m.nrows(),
+            m.ncols(),
+            m.len() * 8
+        ),
+        Value::Pose(p) => {
+            let (t, size) = p.kind.rust_type();
+            format!("{name} [{t}] : 1x1 ({size} bytes)")
+        }
+        Value::Quat(_) => format!(
+            "{name} [{}] : 1x1 ({} bytes)",
+            std::any::type_name::<pose_runtime::types::UnitQuaternion<f64>>(),
+            std::mem::size_of::<pose_runtime::types::UnitQuaternion<f64>>()
+        ),
+        Value::Twist2(_) => format!(
+            "{name} [{}] : 1x1 ({} bytes)",
+            std::any::type_name::<pose_runtime::classic::Twist2>(),
+            std::mem::size_of::<pose_runtime::classic::Twist2>()
+        ),
+        Value::Twist3(_) => format!(
+            "{name} [{}] : 1x1 ({} bytes)",
+            std::any::type_name::<pose_runtime::classic::Twist3>(),
+            std::mem::size_of::<pose_runtime::classic::Twist3>()
+        ),
+        other => format!("{name} [{}] : 1x1", other.type_name()),
+    }
+}
+
+/// A numeric matrix as exact symbolic numbers (each double's shortest decimal).
+fn exact(m: &nalgebra::DMatrix<f64>) -> Option<pose_sym::script::Value> {
+    use pose_sym::expr::Expr;
+    use pose_sym::rational::Rat;
+    let entries: Option<Vec<Expr>> = (0..m.nrows())
+        .flat_map(|i| (0..m.ncols()).map(move |j| (i, j)))
+        .map(|(i, j)| {
+            let x = m[(i, j)];
+            x.is_finite()
+                .then(|| format!("{x}").parse::<Rat>().ok().map(Expr::num))
+                .flatten()
+        })
+        .collect();
+    let entries = entries?;
+    Some(if entries.len() == 1 {
+        pose_sym::script::Value::Scalar(entries[0].clone())
+    } else {
+        pose_sym::script::Value::Matrix(pose_sym::matrix::Matrix::new(
+            m.nrows(),
+            m.ncols(),
+            entries,
+        ))
+    })
+}
+
+/// Every name an expression mentions.
+pub(crate) fn idents(e: &Ex, out: &mut BTreeSet<String>) {
+    match &e.kind {
+        ExKind::Ident(n) => {
+            out.insert(n.clone());
+        }
+        ExKind::Num(_) | ExKind::Str(_) | ExKind::Colon | ExKind::End => {}
+        ExKind::Unary(_, x) | ExKind::Transpose(x) | ExKind::Field(x, _) => idents(x, out),
+        ExKind::Binary(_, a, b) => {
+            idents(a, out);
+            idents(b, out);
+        }
+        ExKind::Call(f, a) => {
+            idents(f, out);
+            a.iter().for_each(|x| idents(x, out));
+        }
+        ExKind::Matrix(rows) => rows.iter().flatten().for_each(|x| idents(x, out)),
+        ExKind::Range(a, s, b) => {
+            idents(a, out);
+            if let Some(s) = s {
+                idents(s, out);
+            }
+            idents(b, out);
+        }
+        ExKind::Lambda(params, body) => {
+            let mut inner = BTreeSet::new();
+            idents(body, &mut inner);
+            out.extend(inner.into_iter().filter(|n| !params.contains(n)));
+        }
+    }
+}
+
+fn stmt_idents(st: &Stmt, out: &mut BTreeSet<String>) {
+    match &st.kind {
+        StmtKind::Expr(e) => idents(e, out),
+        StmtKind::Assign(t, e) => {
+            idents(e, out);
+            for t in t {
+                if let Target::Index(_, ix, _) = t {
+                    ix.iter().for_each(|x| idents(x, out));
+                }
+            }
+        }
+        StmtKind::Command(..) | StmtKind::Break | StmtKind::Continue => {}
+        StmtKind::For(_, e, body) | StmtKind::While(e, body) => {
+            idents(e, out);
+            body.iter().for_each(|s| stmt_idents(s, out));
+        }
+        StmtKind::If(arms, other) => {
+            for (c, b) in arms {
+                idents(c, out);
+                b.iter().for_each(|s| stmt_idents(s, out));
+            }
+            other.iter().for_each(|s| stmt_idents(s, out));
+        }
+    }
+}
+
+fn stmt_targets(st: &Stmt, out: &mut BTreeSet<String>) {
+    match &st.kind {
+        StmtKind::Assign(t, _) => {
+            for t in t {
+                if let Target::Name(n, _) | Target::Index(n, _, _) = t {
+                    out.insert(n.clone());
+                }
+            }
+        }
+        StmtKind::For(v, _, body) => {
+            out.insert(v.clone());
+            body.iter().for_each(|s| stmt_targets(s, out));
+        }
+        StmtKind::While(_, body) => body.iter().for_each(|s| stmt_targets(s, out)),
+        StmtKind::If(arms, other) => {
+            arms.iter()
+                .flat_map(|(_, b)| b)
+                .chain(other)
+                .for_each(|s| stmt_targets(s, out));
+        }
+        _ => {}
+    }
+}

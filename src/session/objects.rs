@@ -1,0 +1,664 @@
+//! The Toolbox's objects: operators on them, their properties and methods, and the static
+//! constructors (`SO3.Rx(0.3)`, `SE3.exp(S)`, `UnitQuaternion.rpy(…)`).
+
+use super::args::Args;
+use super::value::{fixed, rows, scalar, Line, Pose, PoseKind, Value};
+use super::{err, Session, R};
+use nalgebra::{DMatrix, Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector4, Vector6};
+use pose_runtime::classic::{self as c, Twist2, Twist3};
+use pose_runtime::kernels as k;
+use pose_sym::lang::ast::Span;
+
+/// The classes with static constructors.
+pub(super) fn is_class(name: &str) -> bool {
+    matches!(
+        name,
+        "SO2" | "SE2" | "SO3" | "SE3" | "UnitQuaternion" | "Twist" | "Plucker"
+    )
+}
+
+pub(super) fn m3(m: &DMatrix<f64>) -> Matrix3<f64> {
+    Matrix3::from_fn(|i, j| m[(i, j)])
+}
+
+pub(super) fn m4(m: &DMatrix<f64>) -> Matrix4<f64> {
+    Matrix4::from_fn(|i, j| m[(i, j)])
+}
+
+pub(super) fn dm<const N: usize, const M: usize>(m: &nalgebra::SMatrix<f64, N, M>) -> DMatrix<f64> {
+    DMatrix::from_iterator(N, M, m.iter().copied())
+}
+
+pub(super) fn quat(v: &Vector4<f64>) -> [f64; 4] {
+    [v[0], v[1], v[2], v[3]]
+}
+
+fn qv(q: &[f64; 4]) -> Vector4<f64> {
+    Vector4::from(*q)
+}
+
+pub(super) fn pose(kind: PoseKind, m: DMatrix<f64>) -> Value {
+    Value::Pose(Pose { kind, m })
+}
+
+/// The inverse of a pose object (the transpose of a rotation; Eq. 2.25 for a transform).
+pub(super) fn pose_inverse(p: &Pose) -> Pose {
+    let m = match p.kind {
+        PoseKind::SO2 | PoseKind::SO3 => p.m.transpose(),
+        PoseKind::SE2 => {
+            let a = [p.m[(0, 0)], p.m[(1, 0)], p.m[(0, 2)], p.m[(1, 2)]];
+            let i = k::se2_inverse(&a);
+            dm(&Matrix3::from_row_slice(&k::se2_to_matrix(&i)))
+        }
+        PoseKind::SE3 => dm(&c::trinv(&m4(&p.m))),
+    };
+    Pose { kind: p.kind, m }
+}
+
+/// The rotation matrix of a pose object.
+fn rotation(p: &Pose) -> DMatrix<f64> {
+    let n = if p.kind.rigid() {
+        p.kind.dim() - 1
+    } else {
+        p.kind.dim()
+    };
+    p.m.view((0, 0), (n, n)).into_owned()
+}
+
+fn translation(p: &Pose) -> Option<DMatrix<f64>> {
+    let n = p.kind.dim();
+    p.kind
+        .rigid()
+        .then(|| p.m.view((0, n - 1), (n - 1, 1)).into_owned())
+}
+
+/// A pose acting on points: the columns of `v` (Euclidean, or homogeneous for a transform).
+fn act(p: &Pose, v: &DMatrix<f64>, s: Span) -> R<Value> {
+    let r = rotation(p);
+    let n = r.nrows();
+    if v.nrows() == n {
+        let mut out = &r * v;
+        if let Some(t) = translation(p) {
+            for mut col in out.column_iter_mut() {
+                col += &t;
+            }
+        }
+        return Ok(Value::Num(out));
+    }
+    if p.kind.rigid() && v.nrows() == n + 1 {
+        return Ok(Value::Num(&p.m * v));
+    }
+    err(
+        s,
+        format!(
+            "{} * v needs {n}-vector columns{}, got {}x{}",
+            p.kind.name(),
+            if p.kind.rigid() {
+                format!(" (or homogeneous {}-vectors)", n + 1)
+            } else {
+                String::new()
+            },
+            v.nrows(),
+            v.ncols()
+        ),
+    )
+}
+
+fn qmul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
+    quat(&c::qqmul(&qv(a), &qv(b)))
+}
+
+fn qinv(a: &[f64; 4]) -> [f64; 4] {
+    quat(&c::qinv(&qv(a)))
+}
+
+fn qunit(a: &[f64; 4]) -> [f64; 4] {
+    let n = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+    a.map(|x| x / n)
+}
+
+/// A unit quaternion from a rotation matrix, scalar part made non-negative.
+pub(super) fn quat_of(r: &Matrix3<f64>) -> Value {
+    Value::Quat(quat(&c::r2q(r)))
+}
+
+impl Session {
+    /// Any binary operator: numbers, then the objects' `*`, `/` and `.*`.
+    pub(super) fn binary(&mut self, op: &str, x: Value, y: Value, s: Span) -> R<Value> {
+        match (op, x, y) {
+            (_, Value::Num(a), Value::Num(b)) => self.num_binary(op, a, b, s),
+            ("*", Value::Pose(a), Value::Pose(b)) if a.kind == b.kind => Ok(Value::Pose(Pose {
+                kind: a.kind,
+                m: &a.m * &b.m,
+            })),
+            ("/", Value::Pose(a), Value::Pose(b)) if a.kind == b.kind => Ok(Value::Pose(Pose {
+                kind: a.kind,
+                m: &a.m * pose_inverse(&b).m,
+            })),
+            ("*" | "/", Value::Pose(a), Value::Pose(b)) => err(
+                s,
+                format!(
+                    "'{op}' needs two poses of one class, got {} and {}",
+                    a.kind.name(),
+                    b.kind.name()
+                ),
+            ),
+            ("*", Value::Pose(a), Value::Num(v)) => act(&a, &v, s),
+            ("*", Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qmul(&a, &b))),
+            ("/", Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qmul(&a, &qinv(&b)))),
+            (".*", Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qunit(&qmul(&a, &b)))),
+            ("./", Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qunit(&qmul(&a, &qinv(&b))))),
+            ("*", Value::Quat(q), Value::Num(v)) if v.nrows() == 3 => {
+                let r = c::q2r(&qv(&q));
+                Ok(Value::Num(dm(&r) * v))
+            }
+            ("*", Value::Twist3(a), Value::Twist3(b)) => Ok(Value::Twist3(a.compose(&b))),
+            ("*", Value::Twist2(a), Value::Twist2(b)) => {
+                Ok(Value::Twist2(Twist2::from_matrix(&(a.t(1.0) * b.t(1.0)))))
+            }
+            ("*", Value::Num(k), Value::Twist3(t)) | ("*", Value::Twist3(t), Value::Num(k))
+                if k.len() == 1 =>
+            {
+                Ok(Value::Twist3(Twist3 {
+                    s: t.s.map(|x| x * k[(0, 0)]),
+                }))
+            }
+            ("*", Value::Num(k), Value::Twist2(t)) | ("*", Value::Twist2(t), Value::Num(k))
+                if k.len() == 1 =>
+            {
+                Ok(Value::Twist2(Twist2 {
+                    s: t.s.map(|x| x * k[(0, 0)]),
+                }))
+            }
+            (op, x, y) => err(
+                s,
+                format!(
+                    "'{op}' is not defined for a {} and a {}",
+                    x.type_name(),
+                    y.type_name()
+                ),
+            ),
+        }
+    }
+
+    /// `obj.name` without parentheses: a property, or a method that takes no arguments.
+    pub(super) fn property(&mut self, o: &Value, name: &str, s: Span) -> R<Value> {
+        self.method(o, name, Vec::new(), s)
+    }
+
+    /// `obj.name(args)`.
+    pub(super) fn method(
+        &mut self,
+        o: &Value,
+        name: &str,
+        vals: Vec<(Value, Span)>,
+        s: Span,
+    ) -> R<Value> {
+        let mut a = Args::new(name, s, vals);
+        let no_args = |a: &Args| a.count(&[0]);
+        match (o, name) {
+            (Value::Quat(q), "s") => no_args(&a).map(|_| scalar(q[0])),
+            (Value::Quat(q), "v") => no_args(&a).map(|_| rows(1, 3, &q[1..])),
+            (Value::Quat(q), "R") => no_args(&a).map(|_| fixed(&c::q2r(&qv(q)))),
+            (Value::Quat(q), "T") => no_args(&a).map(|_| fixed(&c::r2t(&c::q2r(&qv(q))))),
+            (Value::Quat(q), "inv" | "conj") => no_args(&a).map(|_| Value::Quat(qinv(q))),
+            (Value::Quat(q), "unit") => no_args(&a).map(|_| Value::Quat(qunit(q))),
+            (Value::Quat(q), "norm") => {
+                no_args(&a).map(|_| scalar(q.iter().map(|x| x * x).sum::<f64>().sqrt()))
+            }
+            (Value::Quat(q), "double") => no_args(&a).map(|_| rows(1, 4, q)),
+            (Value::Quat(q), "SO3") => {
+                no_args(&a).map(|_| pose(PoseKind::SO3, dm(&c::q2r(&qv(q)))))
+            }
+            (Value::Quat(q), "SE3") => {
+                no_args(&a).map(|_| pose(PoseKind::SE3, dm(&c::r2t(&c::q2r(&qv(q))))))
+            }
+            (Value::Quat(q), "toeul" | "torpy" | "toangvec") => {
+                let r = c::q2r(&qv(q));
+                rotation_to(name, &r, &mut a)
+            }
+            (Value::Quat(q), "interp") => {
+                a.count(&[2])?;
+                let Value::Quat(q2) = a.val(0).clone() else {
+                    return a.fail(0, "interp takes a UnitQuaternion and a fraction in [0, 1]");
+                };
+                let t = a.num(1)?;
+                Ok(Value::Quat(slerp(q, &q2, t)))
+            }
+            (Value::Quat(q), "plot") => {
+                let r = c::q2r(&qv(q));
+                self.plot_frame(dm(&c::r2t(&r)), false, a)
+            }
+            (Value::Twist2(t), "S") => no_args(&a).map(|_| rows(3, 1, &t.s)),
+            (Value::Twist2(t), "v") => no_args(&a).map(|_| rows(2, 1, &t.s[..2])),
+            (Value::Twist2(t), "w") => no_args(&a).map(|_| scalar(t.s[2])),
+            (Value::Twist2(t), "theta") => no_args(&a).map(|_| scalar(t.theta())),
+            (Value::Twist2(t), "pole") => no_args(&a).map(|_| fixed(&t.pole())),
+            (Value::Twist2(t), "se") => no_args(&a).map(|_| fixed(&c::skewa2(&Vector3::from(t.s)))),
+            (Value::Twist2(t), "T" | "exp" | "SE2") => {
+                let th = match a.len() {
+                    0 => 1.0,
+                    _ => {
+                        a.count(&[1])?;
+                        a.num(0)?
+                    }
+                };
+                let m = fixed(&t.t(th));
+                Ok(if name == "SE2" {
+                    match m {
+                        Value::Num(m) => pose(PoseKind::SE2, m),
+                        v => v,
+                    }
+                } else {
+                    m
+                })
+            }
+            (Value::Twist3(t), "S") => no_args(&a).map(|_| rows(6, 1, &t.s)),
+            (Value::Twist3(t), "v") => no_args(&a).map(|_| rows(3, 1, &t.s[..3])),
+            (Value::Twist3(t), "w") => no_args(&a).map(|_| rows(3, 1, &t.s[3..])),
+            (Value::Twist3(t), "theta") => no_args(&a).map(|_| scalar(t.theta())),
+            (Value::Twist3(t), "pitch") => no_args(&a).map(|_| scalar(t.pitch())),
+            (Value::Twist3(t), "pole") => no_args(&a).map(|_| fixed(&t.pole())),
+            (Value::Twist3(t), "se") => no_args(&a).map(|_| fixed(&c::skewa(&Vector6::from(t.s)))),
+            (Value::Twist3(t), "line") => no_args(&a).map(|_| {
+                let (v, w) = t.line();
+                Value::Line(Line {
+                    v: [v[0], v[1], v[2]],
+                    w: [w[0], w[1], w[2]],
+                })
+            }),
+            (Value::Twist3(t), "T" | "exp" | "SE3") => {
+                let th = match a.len() {
+                    0 => 1.0,
+                    _ => {
+                        a.count(&[1])?;
+                        a.num(0)?
+                    }
+                };
+                let m = dm(&t.t(th));
+                Ok(if name == "SE3" {
+                    pose(PoseKind::SE3, m)
+                } else {
+                    Value::Num(m)
+                })
+            }
+            (Value::Line(l), "v") => no_args(&a).map(|_| rows(3, 1, &l.v)),
+            (Value::Line(l), "w") => no_args(&a).map(|_| rows(3, 1, &l.w)),
+            (Value::Line(l), "point" | "pp") => {
+                no_args(&a).map(|_| rows(3, 1, line_point(l).as_slice()))
+            }
+            (Value::Line(l), "closest") => {
+                a.count(&[1])?;
+                let p = a.vec3(0)?;
+                let (q, d) = closest(l, &p);
+                Ok(Value::List(vec![rows(3, 1, q.as_slice()), scalar(d)]))
+            }
+            (Value::Line(l), "distance") => {
+                a.count(&[1])?;
+                let Value::Line(m) = a.val(0) else {
+                    return a.fail(0, "distance takes another Plucker line");
+                };
+                Ok(scalar(line_distance(l, m)))
+            }
+            (Value::Line(l), "plot") => self.plot_line(*l, a),
+            (Value::Pose(p), "T") => no_args(&a).map(|_| {
+                Value::Num(if p.kind.rigid() {
+                    p.m.clone()
+                } else {
+                    homogeneous(&p.m)
+                })
+            }),
+            (Value::Pose(p), "R") => no_args(&a).map(|_| Value::Num(rotation(p))),
+            (Value::Pose(p), "t") => match translation(p) {
+                Some(t) => no_args(&a).map(|_| Value::Num(t)),
+                None => err(s, format!("an {} has no translation", p.kind.name())),
+            },
+            (Value::Pose(p), "double") => no_args(&a).map(|_| Value::Num(p.m.clone())),
+            (Value::Pose(p), "inv") => no_args(&a).map(|_| Value::Pose(pose_inverse(p))),
+            (Value::Pose(p), "theta" | "angle") if p.kind.dim() == 2 || p.kind == PoseKind::SE2 => {
+                no_args(&a)?;
+                let r = rotation(p);
+                Ok(scalar(r[(1, 0)].atan2(r[(0, 0)])))
+            }
+            (Value::Pose(p), "log") => {
+                no_args(&a)?;
+                Ok(Value::Num(match p.kind {
+                    PoseKind::SO2 => dm(&c::trlog2(&Matrix2::from_fn(|i, j| p.m[(i, j)]))),
+                    PoseKind::SE2 => dm(&c::trlog2_se2(&m3(&p.m))),
+                    PoseKind::SO3 => dm(&c::trlog(&m3(&p.m))),
+                    PoseKind::SE3 => dm(&c::trlog_se3(&m4(&p.m))),
+                }))
+            }
+            (Value::Pose(p), "Twist") => {
+                no_args(&a)?;
+                match p.kind {
+                    PoseKind::SE2 => Ok(Value::Twist2(Twist2::from_matrix(&m3(&p.m)))),
+                    PoseKind::SE3 => Ok(Value::Twist3(Twist3::from_matrix(&m4(&p.m)))),
+                    k => err(s, format!("an {} has no twist: use SE2 or SE3", k.name())),
+                }
+            }
+            (Value::Pose(p), "UnitQuaternion") if p.kind.dim() >= 3 && p.kind != PoseKind::SE2 => {
+                no_args(&a)?;
+                Ok(quat_of(&m3(&rotation(p))))
+            }
+            (Value::Pose(p), "toeul" | "torpy" | "toangvec")
+                if p.kind == PoseKind::SO3 || p.kind == PoseKind::SE3 =>
+            {
+                rotation_to(name, &m3(&rotation(p)), &mut a)
+            }
+            (Value::Pose(p), "SO3") if p.kind == PoseKind::SE3 => {
+                no_args(&a).map(|_| pose(PoseKind::SO3, rotation(p)))
+            }
+            (Value::Pose(p), "SE3") if p.kind == PoseKind::SO3 => {
+                no_args(&a).map(|_| pose(PoseKind::SE3, homogeneous(&p.m)))
+            }
+            (Value::Pose(p), "SO2") if p.kind == PoseKind::SE2 => {
+                no_args(&a).map(|_| pose(PoseKind::SO2, rotation(p)))
+            }
+            (Value::Pose(p), "SE2") if p.kind == PoseKind::SO2 => {
+                no_args(&a).map(|_| pose(PoseKind::SE2, homogeneous(&p.m)))
+            }
+            (Value::Pose(p), "plot") => {
+                let two_d = p.kind.dim() == 2 || p.kind == PoseKind::SE2;
+                let m = match p.kind {
+                    PoseKind::SO2 => lift2(&homogeneous(&p.m)),
+                    PoseKind::SE2 => lift2(&p.m),
+                    PoseKind::SO3 => homogeneous(&p.m),
+                    PoseKind::SE3 => p.m.clone(),
+                };
+                self.plot_frame(m, two_d, a)
+            }
+            (Value::Pose(p), "interp") => {
+                a.count(&[2])?;
+                let Value::Pose(q) = a.val(0).clone() else {
+                    return a.fail(0, "interp takes another pose and a fraction in [0, 1]");
+                };
+                if q.kind != p.kind || p.kind != PoseKind::SE3 {
+                    return a.fail(0, "interp works between two SE3 poses");
+                }
+                let t = a.num(1)?;
+                Ok(pose(
+                    PoseKind::SE3,
+                    dm(&interp_se3(&m4(&p.m), &m4(&q.m), t)),
+                ))
+            }
+            (Value::Func(f), _) => err(
+                s,
+                format!(
+                    "a function handle has no '.{name}' (call it: f({}))",
+                    f.params.join(", ")
+                ),
+            ),
+            (o, _) => err(
+                s,
+                format!("a {} has no property or method '{name}'", o.type_name()),
+            ),
+        }
+    }
+
+    /// `SO3.Rx(0.3)`, `SE3.rpy(…)`, `UnitQuaternion.angvec(…)`, `SE3.exp(S)`, `Plucker(…)`.
+    pub(super) fn static_call(
+        &mut self,
+        class: &str,
+        method: &str,
+        vals: Vec<(Value, Span)>,
+        s: Span,
+    ) -> R<Value> {
+        let mut a = Args::new(&format!("{class}.{method}"), s, vals);
+        let deg = a.flag("deg");
+        let ang = |v: f64| if deg { v.to_radians() } else { v };
+        if class == "Plucker" {
+            return match method {
+                "points" | "pp" => {
+                    a.count(&[2])?;
+                    plucker_points(&a)
+                }
+                "wv" => {
+                    a.count(&[2])?;
+                    let (w, v) = (a.vec3(0)?, a.vec3(1)?);
+                    if w.norm() == 0.0 {
+                        return a.fail(0, "Plucker.wv(w, v): the direction has zero length");
+                    }
+                    Ok(Value::Line(Line {
+                        v: [v[0], v[1], v[2]],
+                        w: [w[0], w[1], w[2]],
+                    }))
+                }
+                _ => err(
+                    s,
+                    format!("Plucker has no constructor '{method}' (use Plucker(p1, p2))"),
+                ),
+            };
+        }
+        let rot: Option<Matrix3<f64>> = match method {
+            "Rx" | "Ry" | "Rz" => {
+                let th = ang(a.nums(1)?[0]);
+                Some(match method {
+                    "Rx" => c::rotx(th),
+                    "Ry" => c::roty(th),
+                    _ => c::rotz(th),
+                })
+            }
+            "eul" => {
+                let v = a.nums(3)?;
+                Some(c::eul2r(ang(v[0]), ang(v[1]), ang(v[2])))
+            }
+            "rpy" => {
+                let order = rpy_order(&mut a);
+                let v = a.nums(3)?;
+                Some(c::rpy2r(ang(v[0]), ang(v[1]), ang(v[2]), order))
+            }
+            "angvec" => {
+                a.count(&[2])?;
+                let v = a.vec3(1)?;
+                if v.norm() == 0.0 {
+                    return a.fail(1, format!("{}: the axis has zero length", a.name));
+                }
+                Some(c::angvec2r(ang(a.num(0)?), &v))
+            }
+            "oa" => {
+                a.count(&[2])?;
+                Some(oa(&a)?)
+            }
+            _ => None,
+        };
+        if let Some(r) = rot {
+            return Ok(match class {
+                "SO3" => pose(PoseKind::SO3, dm(&r)),
+                "SE3" => pose(PoseKind::SE3, dm(&c::r2t(&r))),
+                "UnitQuaternion" => quat_of(&r),
+                _ => return err(s, format!("{class} has no constructor '{method}'")),
+            });
+        }
+        match (class, method) {
+            ("SO2", "exp") => {
+                a.count(&[1])?;
+                let m = a.mat(0)?;
+                let th = if m.len() == 1 {
+                    m[(0, 0)]
+                } else {
+                    let m = a.square(0, &[2])?;
+                    m[(1, 0)]
+                };
+                Ok(pose(PoseKind::SO2, dm(&c::trexp2(th))))
+            }
+            ("SE2", "exp") => {
+                a.count(&[1])?;
+                let m = a.mat(0)?;
+                let v = if m.len() == 3 {
+                    Vector3::from_vec(a.vecn(0, 3)?)
+                } else {
+                    c::vexa2(&m3(&a.square(0, &[3])?))
+                };
+                Ok(pose(PoseKind::SE2, dm(&c::trexp2_twist(&v))))
+            }
+            ("SO3", "exp") => {
+                a.count(&[1])?;
+                let m = a.mat(0)?;
+                let w = if m.len() == 3 {
+                    a.vec3(0)?
+                } else {
+                    c::vex(&m3(&a.square(0, &[3])?))
+                };
+                Ok(pose(PoseKind::SO3, dm(&c::trexp(&w))))
+            }
+            ("SE3", "exp") => {
+                a.count(&[1])?;
+                let m = a.mat(0)?;
+                let v = if m.len() == 6 {
+                    Vector6::from_vec(a.vecn(0, 6)?)
+                } else {
+                    c::vexa(&m4(&a.square(0, &[4])?))
+                };
+                Ok(pose(PoseKind::SE3, dm(&c::trexp_twist(&v))))
+            }
+            _ => err(s, format!("{class} has no constructor '{method}'")),
+        }
+    }
+}
+
+/// `'zyx'` (default), `'xyz'` or `'yxz'`, removed from the arguments.
+pub(super) fn rpy_order(a: &mut Args) -> c::RpyOrder {
+    if a.flag("xyz") {
+        c::RpyOrder::Xyz
+    } else if a.flag("yxz") {
+        c::RpyOrder::Yxz
+    } else {
+        a.flag("zyx");
+        c::RpyOrder::Zyx
+    }
+}
+
+/// `oa2r(o, a)`, with the vectors checked non-zero and not parallel.
+pub(super) fn oa(a: &Args) -> R<Matrix3<f64>> {
+    let (o, ap) = (a.vec3(0)?, a.vec3(1)?);
+    if o.norm() == 0.0 || ap.norm() == 0.0 {
+        return a.fail(
+            if o.norm() == 0.0 { 0 } else { 1 },
+            format!("{}: the vector has zero length", a.name),
+        );
+    }
+    if o.cross(&ap).norm() < 1e-12 * o.norm() * ap.norm() {
+        return a.fail(
+            1,
+            format!("{}: o and a are parallel: they define no frame", a.name),
+        );
+    }
+    Ok(c::oa2r(&o, &ap))
+}
+
+/// `.toeul`, `.torpy`, `.toangvec` of a rotation.
+fn rotation_to(name: &str, r: &Matrix3<f64>, a: &mut Args) -> R<Value> {
+    match name {
+        "toeul" => {
+            let flip = a.flag("flip");
+            a.count(&[0])?;
+            Ok(fixed(&c::tr2eul(r, flip).transpose()))
+        }
+        "torpy" => {
+            let order = rpy_order(a);
+            a.count(&[0])?;
+            Ok(fixed(&c::tr2rpy(r, order).transpose()))
+        }
+        _ => {
+            a.count(&[0])?;
+            let (t, v) = c::tr2angvec(r);
+            Ok(Value::List(vec![scalar(t), fixed(&v.transpose())]))
+        }
+    }
+}
+
+/// A rotation matrix padded to a homogeneous one.
+pub(super) fn homogeneous(r: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = r.nrows();
+    let mut t = DMatrix::identity(n + 1, n + 1);
+    t.view_mut((0, 0), (n, n)).copy_from(r);
+    t
+}
+
+/// A 3×3 planar transform as a 4×4 one in the z = 0 plane.
+pub(super) fn lift2(t: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut m = DMatrix::identity(4, 4);
+    m.view_mut((0, 0), (2, 2))
+        .copy_from(&t.view((0, 0), (2, 2)));
+    m[(0, 3)] = t[(0, 2)];
+    m[(1, 3)] = t[(1, 2)];
+    m
+}
+
+/// Spherical linear interpolation, the shorter way round.
+pub(super) fn slerp(a: &[f64; 4], b: &[f64; 4], t: f64) -> [f64; 4] {
+    let d: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let b = if d < 0.0 { b.map(|x| -x) } else { *b };
+    let rel = qmul(&qinv(a), &b);
+    let w = k::quat_log(&rel);
+    let step = k::quat_exp(&w.map(|x| x * t));
+    qmul(a, &step)
+}
+
+/// Interpolation between poses: rotation along the geodesic, translation linearly.
+pub(super) fn interp_se3(a: &Matrix4<f64>, b: &Matrix4<f64>, t: f64) -> Matrix4<f64> {
+    let ra = a.fixed_view::<3, 3>(0, 0).into_owned();
+    let rb = b.fixed_view::<3, 3>(0, 0).into_owned();
+    let w = c::vex(&c::trlog(&(ra.transpose() * rb)));
+    let r = ra * c::trexp(&(w * t));
+    let p = a.fixed_view::<3, 1>(0, 3) * (1.0 - t) + b.fixed_view::<3, 1>(0, 3) * t;
+    let mut m = c::r2t(&r);
+    m.fixed_view_mut::<3, 1>(0, 3).copy_from(&p);
+    m
+}
+
+fn plucker_points(a: &Args) -> R<Value> {
+    let (p, q) = (a.vec3(0)?, a.vec3(1)?);
+    let w = p - q;
+    if w.norm() == 0.0 {
+        return a.fail(
+            1,
+            "Plucker(p1, p2): the two points are the same: they define no line",
+        );
+    }
+    // Moment p × w, as the book prints a twist's line (Twist('R', a, q).line = q × a).
+    let v = p.cross(&w);
+    Ok(Value::Line(Line {
+        v: [v[0], v[1], v[2]],
+        w: [w[0], w[1], w[2]],
+    }))
+}
+
+/// `Plucker(p1, p2)`: the line through two points.
+pub(super) fn plucker(a: &Args) -> R<Value> {
+    plucker_points(a)
+}
+
+/// The point of a line closest to the origin: w × v / |w|².
+pub(super) fn line_point(l: &Line) -> Vector3<f64> {
+    let (v, w) = (Vector3::from(l.v), Vector3::from(l.w));
+    w.cross(&v) / w.norm_squared()
+}
+
+/// The point of a line closest to p, and its distance.
+fn closest(l: &Line, p: &Vector3<f64>) -> (Vector3<f64>, f64) {
+    let w = Vector3::from(l.w);
+    let p0 = line_point(l);
+    let u = w / w.norm();
+    let q = p0 + u * (p - p0).dot(&u);
+    (q, (p - q).norm())
+}
+
+/// The shortest distance between two lines.
+fn line_distance(a: &Line, b: &Line) -> f64 {
+    let (wa, wb) = (Vector3::from(a.w), Vector3::from(b.w));
+    let x = wa.cross(&wb);
+    let recip = wa.dot(&Vector3::from(b.v)) + wb.dot(&Vector3::from(a.v));
+    if x.norm() < 1e-12 * wa.norm() * wb.norm() {
+        // Parallel: the distance from a point of one to the other.
+        closest(b, &line_point(a)).1
+    } else {
+        recip.abs() / x.norm()
+    }
+}
+
+/// The 2D pieces the builtins share.
+pub(super) fn v2(v: &[f64]) -> Vector2<f64> {
+    Vector2::new(v[0], v[1])
+}

@@ -1,0 +1,551 @@
+//! Figures: `plotvol`, `trplot`, `trplot2`, `tranimate`, `plot_point`, `Plucker.plot`,
+//! `q.plot()`. Each session draws into its current figure, written as an SVG file (see
+//! [`svg`]) after every plot command; the path is printed the first time.
+
+pub mod svg;
+
+use super::args::Args;
+use super::objects::{homogeneous, interp_se3, lift2, m4};
+use super::value::{Line, Value};
+use super::{err, Session, R};
+use nalgebra::{DMatrix, Matrix4};
+use std::path::PathBuf;
+
+/// A coordinate frame to draw.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// The pose (a planar one lies in z = 0).
+    pub t: Matrix4<f64>,
+    /// The colour of each axis.
+    pub colors: [String; 3],
+    /// The label at the origin, drawn `{label}`.
+    pub label: Option<String>,
+    /// The subscript of the axis labels (`X1`, `Y1`).
+    pub subscript: Option<String>,
+    /// The length of the axes.
+    pub length: f64,
+    /// Whether the axis and frame labels are drawn.
+    pub text: bool,
+}
+
+/// Something drawn in a figure.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Item {
+    /// A coordinate frame.
+    Frame(Frame),
+    /// A marked point with an optional label.
+    Point {
+        /// Where.
+        p: [f64; 3],
+        /// Its label.
+        label: Option<String>,
+        /// Its colour.
+        color: String,
+        /// Whether the marker is filled.
+        solid: bool,
+    },
+    /// A line segment (a Plücker line clipped to the figure's volume).
+    Segment {
+        /// One end.
+        a: [f64; 3],
+        /// The other.
+        b: [f64; 3],
+        /// Its colour.
+        color: String,
+        /// An SVG dash pattern, if not solid.
+        dash: Option<String>,
+        /// Its width.
+        width: f64,
+    },
+}
+
+/// An animation: frames shown one after another.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Animation {
+    /// The frames, in order.
+    pub frames: Vec<Frame>,
+    /// Whether each frame stays once shown (`'retain'`).
+    pub retain: bool,
+    /// Frames a second.
+    pub fps: f64,
+}
+
+/// One figure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    /// Its number (the file is `figureN.svg`).
+    pub id: usize,
+    /// 3D (projected) or planar.
+    pub three_d: bool,
+    /// `[xmin xmax ymin ymax (zmin zmax)]` if `plotvol` set it.
+    pub bounds: Option<Vec<f64>>,
+    /// What it shows.
+    pub items: Vec<Item>,
+    /// Its animations.
+    pub animations: Vec<Animation>,
+}
+
+/// The figures of a session.
+pub struct Plots {
+    dir: PathBuf,
+    figures: Vec<Figure>,
+    current: Option<usize>,
+    written: Vec<PathBuf>,
+}
+
+impl Plots {
+    /// No figures yet; they will go into `dir`.
+    pub fn new(dir: PathBuf) -> Plots {
+        Plots {
+            dir,
+            figures: Vec::new(),
+            current: None,
+            written: Vec::new(),
+        }
+    }
+
+    /// The files written so far.
+    pub fn written(&self) -> Vec<PathBuf> {
+        self.written.clone()
+    }
+
+    /// `figure`: the next plot starts a new figure.
+    pub fn new_figure(&mut self) {
+        self.current = None;
+    }
+
+    /// `clf`: empties the current figure.
+    pub fn clear(&mut self) {
+        if let Some(i) = self.current {
+            self.figures[i].items.clear();
+            self.figures[i].animations.clear();
+        }
+    }
+
+    fn start(&mut self, three_d: bool, bounds: Option<Vec<f64>>) -> usize {
+        let id = self.figures.len() + 1;
+        self.figures.push(Figure {
+            id,
+            three_d,
+            bounds,
+            items: Vec::new(),
+            animations: Vec::new(),
+        });
+        self.current = Some(id - 1);
+        id - 1
+    }
+
+    /// The current figure, started anew if there is none or it has the other dimension.
+    fn figure(&mut self, three_d: bool) -> usize {
+        match self.current {
+            Some(i) if self.figures[i].three_d == three_d => i,
+            _ => self.start(three_d, None),
+        }
+    }
+
+    /// Writes figure `i`; the message to print if it is written for the first time.
+    fn save(&mut self, i: usize) -> std::io::Result<Option<String>> {
+        let f = &self.figures[i];
+        std::fs::create_dir_all(&self.dir)?;
+        let path = self.dir.join(format!("figure{}.svg", f.id));
+        std::fs::write(&path, svg::render(f))?;
+        if self.written.contains(&path) {
+            return Ok(None);
+        }
+        self.written.push(path.clone());
+        Ok(Some(format!("Figure {}: {}", f.id, path.display())))
+    }
+}
+
+/// A MATLAB colour letter or name as an SVG colour.
+pub fn color(spec: &str) -> Option<String> {
+    Some(
+        match spec {
+            "r" | "red" => "#d00000",
+            "g" | "green" => "#008000",
+            "b" | "blue" => "#0030d0",
+            "c" | "cyan" => "#00a0a0",
+            "m" | "magenta" => "#b000b0",
+            "y" | "yellow" => "#c0a000",
+            "k" | "black" => "#000000",
+            "w" | "white" => "#ffffff",
+            s if s.starts_with('#') && (s.len() == 7 || s.len() == 4) => s,
+            _ => return None,
+        }
+        .to_string(),
+    )
+}
+
+/// A line style such as `'k:'`, `'r--'`, `'ko'`: colour, dash pattern, marker.
+fn line_style(spec: &str) -> Option<(Option<String>, Option<String>, Option<char>)> {
+    let mut rest = spec;
+    let mut dash = None;
+    for (pat, d) in [("--", "6,4"), ("-.", "6,3,1,3"), (":", "1.5,3"), ("-", "")] {
+        if let Some(i) = rest.find(pat) {
+            dash = (!d.is_empty()).then(|| d.to_string());
+            rest = &rest[..i];
+            let tail = &spec[i + pat.len()..];
+            let mut s = rest.to_string();
+            s.push_str(tail);
+            return finish(&s, dash);
+        }
+    }
+    return finish(rest, dash);
+
+    fn finish(
+        s: &str,
+        dash: Option<String>,
+    ) -> Option<(Option<String>, Option<String>, Option<char>)> {
+        let mut col = None;
+        let mut marker = None;
+        for ch in s.chars() {
+            if "rgbcmykw".contains(ch) && col.is_none() {
+                col = color(&ch.to_string());
+            } else if "o+*.xsd^v".contains(ch) && marker.is_none() {
+                marker = Some(ch);
+            } else {
+                return None;
+            }
+        }
+        Some((col, dash, marker))
+    }
+}
+
+impl Session {
+    fn saved(&mut self, i: usize) -> R<Value> {
+        match self.plots.save(i) {
+            Ok(Some(msg)) => {
+                self.out.push_str(&msg);
+                self.out.push('\n');
+                Ok(Value::Nothing)
+            }
+            Ok(None) => Ok(Value::Nothing),
+            Err(e) => err(
+                Default::default(),
+                format!("could not write the figure: {e}"),
+            ),
+        }
+    }
+
+    /// `plotvol(bounds)`: a new figure with fixed axes (4 numbers: planar, 6: 3D).
+    pub(super) fn plotvol(&mut self, b: Vec<f64>) -> R<Value> {
+        let i = self.plots.start(b.len() == 6, Some(b));
+        self.saved(i)
+    }
+
+    /// The pose given to `trplot`/`trplot2` as a 4×4 matrix, and whether it is planar.
+    pub(super) fn frame_of(&mut self, a: &mut Args, two_d: bool) -> R<(DMatrix<f64>, bool)> {
+        let (v, span) = a.shift().expect("checked non-empty");
+        let m = match &v {
+            Value::Num(m) => m.clone(),
+            Value::Pose(p) => p.m.clone(),
+            Value::Quat(q) => {
+                let r = pose_runtime::classic::q2r(&nalgebra::Vector4::from(*q));
+                homogeneous(&super::objects::dm(&r))
+            }
+            other => {
+                return err(
+                    span,
+                    format!("{} draws a pose, not a {}", a.name, other.type_name()),
+                )
+            }
+        };
+        let bad = || {
+            err(
+                span,
+                format!(
+                    "{} needs {}, got {}x{}",
+                    a.name,
+                    if two_d {
+                        "a 2x2 rotation or 3x3 transform"
+                    } else {
+                        "a 3x3 rotation or 4x4 transform"
+                    },
+                    m.nrows(),
+                    m.ncols()
+                ),
+            )
+        };
+        if m.iter().any(|x| !x.is_finite()) {
+            return err(
+                span,
+                format!("{}: the pose has a NaN or infinite entry", a.name),
+            );
+        }
+        let planar = two_d
+            || matches!(v, Value::Pose(ref p) if p.kind.dim() == 2 || p.kind == super::value::PoseKind::SE2);
+        Ok(match (planar, m.shape()) {
+            (true, (2, 2)) => (lift2(&homogeneous(&m)), true),
+            (true, (3, 3)) => (lift2(&m), true),
+            (false, (3, 3)) => (homogeneous(&m), false),
+            (false, (4, 4)) => (m, false),
+            _ => return bad(),
+        })
+    }
+
+    fn frame_style(&self, a: &mut Args, default_len: f64) -> R<Frame> {
+        let label = a.opt_str("frame")?;
+        let framelabel = a.opt_str("framelabel")?;
+        let col = match a.opt_str("color")? {
+            Some(c) => Some(color(&c).ok_or_else(|| super::Error {
+                line: a.span.line,
+                col: a.span.col,
+                message: format!(
+                    "{}: unknown colour '{c}' (use r g b c m y k w or #rrggbb)",
+                    a.name
+                ),
+            })?),
+            None => None,
+        };
+        let length = a.opt_num("length")?.unwrap_or(default_len);
+        if !(length > 0.0 && length.is_finite()) {
+            return err(a.span, format!("{}: 'length' must be positive", a.name));
+        }
+        let rgb = a.flag("rgb");
+        let notext = a.flag("notext");
+        a.flag("arrow");
+        a.flag("noarrow");
+        a.flag("3d");
+        a.flag("anaglyph");
+        let _ = a.opt("width")?;
+        let _ = a.opt("text_opts")?;
+        let c = col.unwrap_or_else(|| "#0030d0".into());
+        Ok(Frame {
+            t: Matrix4::identity(),
+            colors: if rgb {
+                ["#d00000".into(), "#008000".into(), "#0030d0".into()]
+            } else {
+                [c.clone(), c.clone(), c]
+            },
+            label: framelabel.clone().or(label.clone()),
+            subscript: label,
+            length,
+            text: !notext,
+        })
+    }
+
+    /// `trplot(T, …)` / `trplot2(T, …)` / `obj.plot(…)`: draws a frame.
+    pub(super) fn plot_frame(&mut self, m: DMatrix<f64>, two_d: bool, mut a: Args) -> R<Value> {
+        let mut f = self.frame_style(&mut a, 1.0)?;
+        a.count(&[0])?;
+        f.t = m4(&m);
+        let i = self.plots.figure(!two_d);
+        self.plots.figures[i].items.push(Item::Frame(f));
+        self.saved(i)
+    }
+
+    /// `plot_point(p, 'label', 'P', 'solid', 'ko')`.
+    pub(super) fn plot_point(&mut self, mut a: Args) -> R<Value> {
+        let Some((v, span)) = a.shift() else {
+            return err(
+                a.span,
+                "plot_point needs points: plot_point(p, 'label', 'P')",
+            );
+        };
+        let Value::Num(p) = v else {
+            return err(
+                span,
+                format!("plot_point takes points, not a {}", v.type_name()),
+            );
+        };
+        let p = if p.nrows() == 1 && (p.ncols() == 2 || p.ncols() == 3) {
+            p.transpose()
+        } else {
+            p
+        };
+        if p.nrows() != 2 && p.nrows() != 3 {
+            return err(
+                span,
+                format!(
+                    "plot_point needs 2- or 3-vector columns, got {}x{}",
+                    p.nrows(),
+                    p.ncols()
+                ),
+            );
+        }
+        let label = a.opt_str("label")?;
+        let solid = a.flag("solid");
+        let mut col = "#000000".to_string();
+        if let Some(s) = a.take_str() {
+            match line_style(&s) {
+                Some((c, _, _)) => col = c.unwrap_or(col),
+                None => {
+                    return err(
+                        a.span,
+                        format!(
+                            "plot_point: '{s}' is neither an option nor a marker style like 'ko'"
+                        ),
+                    )
+                }
+            }
+        }
+        a.count(&[0])?;
+        let three_d = p.nrows() == 3;
+        let i = self.plots.figure(three_d);
+        for j in 0..p.ncols() {
+            let q = [p[(0, j)], p[(1, j)], if three_d { p[(2, j)] } else { 0.0 }];
+            self.plots.figures[i].items.push(Item::Point {
+                p: q,
+                label: label.clone(),
+                color: col.clone(),
+                solid,
+            });
+        }
+        self.saved(i)
+    }
+
+    /// `L.plot('k:', 'LineWidth', 2)`: the line, clipped to the figure's volume.
+    pub(super) fn plot_line(&mut self, l: Line, mut a: Args) -> R<Value> {
+        let width = a.opt_num("LineWidth")?.unwrap_or(1.0);
+        let mut col = "#0030d0".to_string();
+        let mut dash = None;
+        if let Some(c) = a.opt_str("color")? {
+            col = color(&c).ok_or_else(|| super::Error {
+                line: a.span.line,
+                col: a.span.col,
+                message: format!("plot: unknown colour '{c}'"),
+            })?;
+        }
+        if let Some(s) = a.take_str() {
+            match line_style(&s) {
+                Some((c, d, _)) => {
+                    col = c.unwrap_or(col);
+                    dash = d;
+                }
+                None => return err(a.span, format!("plot: '{s}' is not a line style like 'k:'")),
+            }
+        }
+        a.count(&[0])?;
+        let i = self.plots.figure(true);
+        let b = svg::bounds(&self.plots.figures[i]);
+        let Some((p, q)) = clip(&l, &b) else {
+            return err(
+                a.span,
+                "plot: the line does not pass through the figure's volume",
+            );
+        };
+        self.plots.figures[i].items.push(Item::Segment {
+            a: p,
+            b: q,
+            color: col,
+            dash,
+            width,
+        });
+        self.saved(i)
+    }
+
+    /// `tranimate(T)`, `tranimate(T0, T1)`, `tranimate(@(θ) …, thetas, …)`.
+    pub(super) fn tranimate(&mut self, mut a: Args, two_d: bool) -> R<Value> {
+        let retain = a.flag("retain");
+        let fps = a.opt_num("fps")?.unwrap_or(10.0);
+        let nsteps = a.opt_num("nsteps")?.unwrap_or(50.0);
+        if fps <= 0.0 || fps.is_nan() || !(1.0..=10_000.0).contains(&nsteps) {
+            return err(
+                a.span,
+                "tranimate: 'fps' must be positive and 'nsteps' from 1 to 10000",
+            );
+        }
+        let style = self.frame_style(&mut a, 1.0)?;
+        let Some((first, span)) = a.shift() else {
+            return err(
+                a.span,
+                "tranimate needs a pose, two poses, or a function and its arguments",
+            );
+        };
+        let as_pose = |v: &Value, s| -> R<Matrix4<f64>> {
+            let m = match v {
+                Value::Num(m) => m.clone(),
+                Value::Pose(p) => p.m.clone(),
+                Value::Quat(q) => homogeneous(&super::objects::dm(&pose_runtime::classic::q2r(
+                    &nalgebra::Vector4::from(*q),
+                ))),
+                o => return err(s, format!("tranimate: a {} is not a pose", o.type_name())),
+            };
+            Ok(match m.shape() {
+                (4, 4) if !two_d => m4(&m),
+                (3, 3) if two_d => m4(&lift2(&m)),
+                (3, 3) => m4(&homogeneous(&m)),
+                (2, 2) => m4(&lift2(&homogeneous(&m))),
+                (r, c) => return err(s, format!("tranimate: a {r}x{c} matrix is not a pose")),
+            })
+        };
+        let poses: Vec<Matrix4<f64>> = match first {
+            Value::Func(f) => {
+                let Some((Value::Num(th), _)) = a.shift() else {
+                    return err(
+                        span,
+                        "tranimate(f, values): the values to call f with must follow f",
+                    );
+                };
+                a.count(&[0])?;
+                let mut out = Vec::with_capacity(th.len());
+                for x in th.iter() {
+                    let v = self.apply(&f, vec![(super::value::scalar(*x), span)], span)?;
+                    out.push(as_pose(&v, span)?);
+                }
+                out
+            }
+            v => {
+                let t1 = as_pose(&v, span)?;
+                let (t0, t1) = match a.shift() {
+                    Some((w, s)) => (t1, as_pose(&w, s)?),
+                    None => (Matrix4::identity(), t1),
+                };
+                a.count(&[0])?;
+                let n = nsteps as usize;
+                (0..n)
+                    .map(|k| {
+                        interp_se3(
+                            &t0,
+                            &t1,
+                            if n == 1 {
+                                1.0
+                            } else {
+                                k as f64 / (n - 1) as f64
+                            },
+                        )
+                    })
+                    .collect()
+            }
+        };
+        if poses.is_empty() {
+            return err(span, "tranimate: nothing to animate");
+        }
+        let frames = poses
+            .into_iter()
+            .map(|t| Frame { t, ..style.clone() })
+            .collect();
+        let i = self.plots.start(!two_d, None);
+        self.plots.figures[i].animations.push(Animation {
+            frames,
+            retain,
+            fps,
+        });
+        self.saved(i)
+    }
+}
+
+/// The part of a line inside an axis-aligned box (slab clipping).
+fn clip(l: &Line, b: &[f64; 6]) -> Option<([f64; 3], [f64; 3])> {
+    let p0 = super::objects::line_point(l);
+    let w = nalgebra::Vector3::from(l.w);
+    let u = w / w.norm();
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for k in 0..3 {
+        let (mn, mx) = (b[2 * k], b[2 * k + 1]);
+        if u[k].abs() < 1e-12 {
+            if p0[k] < mn || p0[k] > mx {
+                return None;
+            }
+        } else {
+            let (t1, t2) = ((mn - p0[k]) / u[k], (mx - p0[k]) / u[k]);
+            lo = lo.max(t1.min(t2));
+            hi = hi.min(t1.max(t2));
+        }
+    }
+    (lo <= hi && lo.is_finite() && hi.is_finite()).then(|| {
+        let a = p0 + u * lo;
+        let b = p0 + u * hi;
+        ([a[0], a[1], a[2]], [b[0], b[1], b[2]])
+    })
+}

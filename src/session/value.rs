@@ -1,0 +1,255 @@
+//! The interpreter's values and how the chapter prints them.
+
+use nalgebra::DMatrix;
+use pose_runtime::classic::{Twist2, Twist3};
+use pose_runtime::format::{format_g, format_scalar, format_short};
+use pose_sym::lang::ast::Ex;
+use serde_json::{json, Value as Json};
+use std::collections::BTreeMap;
+use std::rc::Rc;
+
+/// Which pose class an object is (the Toolbox's `SO2`, `SE2`, `SO3`, `SE3`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PoseKind {
+    /// A 2D rotation; its matrix is 2×2.
+    SO2,
+    /// A 2D rigid transform; 3×3.
+    SE2,
+    /// A 3D rotation; 3×3.
+    SO3,
+    /// A 3D rigid transform; 4×4.
+    SE3,
+}
+
+impl PoseKind {
+    /// The class name as MATLAB prints it.
+    pub fn name(self) -> &'static str {
+        match self {
+            PoseKind::SO2 => "SO2",
+            PoseKind::SE2 => "SE2",
+            PoseKind::SO3 => "SO3",
+            PoseKind::SE3 => "SE3",
+        }
+    }
+
+    /// The size of its matrix.
+    pub fn dim(self) -> usize {
+        match self {
+            PoseKind::SO2 => 2,
+            PoseKind::SE2 | PoseKind::SO3 => 3,
+            PoseKind::SE3 => 4,
+        }
+    }
+
+    /// Whether it carries a translation.
+    pub fn rigid(self) -> bool {
+        matches!(self, PoseKind::SE2 | PoseKind::SE3)
+    }
+
+    /// The Rust type behind it, and that type's size in bytes (what `about` prints).
+    pub fn rust_type(self) -> (&'static str, usize) {
+        use pose_runtime::types as t;
+        match self {
+            PoseKind::SO2 => (
+                std::any::type_name::<t::SO2<f64>>(),
+                std::mem::size_of::<t::SO2<f64>>(),
+            ),
+            PoseKind::SE2 => (
+                std::any::type_name::<t::SE2<f64>>(),
+                std::mem::size_of::<t::SE2<f64>>(),
+            ),
+            PoseKind::SO3 => (
+                std::any::type_name::<t::SO3<f64>>(),
+                std::mem::size_of::<t::SO3<f64>>(),
+            ),
+            PoseKind::SE3 => (
+                std::any::type_name::<t::SE3<f64>>(),
+                std::mem::size_of::<t::SE3<f64>>(),
+            ),
+        }
+    }
+}
+
+/// A pose object: its class and its (validated) matrix.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pose {
+    /// The class.
+    pub kind: PoseKind,
+    /// The rotation or homogeneous matrix.
+    pub m: DMatrix<f64>,
+}
+
+/// A Plücker line: moment then direction, as the book prints `{ 3 -2 0; 0 0 1 }`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// The moment v = p × w for any point p on the line.
+    pub v: [f64; 3],
+    /// The direction w.
+    pub w: [f64; 3],
+}
+
+/// An anonymous function `@(params) body` with the variables it captured.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lambda {
+    /// The parameter names.
+    pub params: Vec<String>,
+    /// The body.
+    pub body: Ex,
+    /// The variables visible where it was written.
+    pub captured: BTreeMap<String, Value>,
+}
+
+/// A value of the `pose` language.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// A real matrix; a scalar is 1×1.
+    Num(DMatrix<f64>),
+    /// A string (an option such as `'deg'`, or text).
+    Str(String),
+    /// A symbolic scalar or matrix (from `syms`).
+    Sym(pose_sym::script::Value),
+    /// A unit quaternion `[s, x, y, z]`, s ≥ 0 at construction.
+    Quat([f64; 4]),
+    /// A 2D twist.
+    Twist2(Twist2),
+    /// A 3D twist.
+    Twist3(Twist3),
+    /// A Plücker line.
+    Line(Line),
+    /// An SO2/SE2/SO3/SE3 object.
+    Pose(Pose),
+    /// An anonymous function.
+    Func(Rc<Lambda>),
+    /// The outputs of a call with several (`[th, v] = tr2angvec(R)`).
+    List(Vec<Value>),
+    /// What a command such as `trplot` returns: nothing to display.
+    Nothing,
+}
+
+/// A 1×1 numeric value.
+pub fn scalar(v: f64) -> Value {
+    Value::Num(DMatrix::from_element(1, 1, v))
+}
+
+/// A numeric matrix from row-major data.
+pub fn rows(r: usize, c: usize, data: &[f64]) -> Value {
+    Value::Num(DMatrix::from_row_slice(r, c, data))
+}
+
+/// A numeric value from a fixed-size nalgebra matrix.
+pub fn fixed<const N: usize, const M: usize>(m: &nalgebra::SMatrix<f64, N, M>) -> Value {
+    Value::Num(DMatrix::from_iterator(N, M, m.iter().copied()))
+}
+
+fn mat_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+        .collect()
+}
+
+/// `%g` with the sign of a negative zero kept, as the book prints `(-0 -0 -0; 1 0 0)`.
+fn g_signed(v: f64) -> String {
+    if v == 0.0 && v.is_sign_negative() {
+        "-0".into()
+    } else {
+        format_g(v)
+    }
+}
+
+fn join_g(v: &[f64]) -> String {
+    v.iter().map(|x| g_signed(*x)).collect::<Vec<_>>().join(" ")
+}
+
+/// A 2D twist as the book prints it: `( 2 -1; 1 )`.
+pub fn twist2_text(t: &Twist2) -> String {
+    format!("( {}; {} )", join_g(&t.s[..2]), g_signed(t.s[2]))
+}
+
+/// A 3D twist as the book prints it: `( 1.1204 1.6446 3.1778; 0.041006 0.4087 0.78907 )`.
+pub fn twist3_text(t: &Twist3) -> String {
+    format!("( {}; {} )", join_g(&t.s[..3]), join_g(&t.s[3..]))
+}
+
+/// A line as the book prints it: `{ 3 -2 0; 0 0 1 }`.
+pub fn line_text(l: &Line) -> String {
+    format!("{{ {}; {} }}", join_g(&l.v), join_g(&l.w))
+}
+
+impl Value {
+    /// What kind of value this is, for error messages and `about`.
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Value::Num(m) if m.len() == 1 => "scalar",
+            Value::Num(_) => "matrix",
+            Value::Str(_) => "string",
+            Value::Sym(_) => "symbolic value",
+            Value::Quat(_) => "UnitQuaternion",
+            Value::Twist2(_) => "Twist (2D)",
+            Value::Twist3(_) => "Twist (3D)",
+            Value::Line(_) => "Plucker",
+            Value::Pose(p) => p.kind.name(),
+            Value::Func(_) => "function_handle",
+            Value::List(_) => "list of outputs",
+            Value::Nothing => "nothing",
+        }
+    }
+
+    /// The text displayed after `name =` (no trailing newline).
+    pub fn display(&self) -> String {
+        match self {
+            Value::Num(m) if m.is_empty() => "     []".into(),
+            Value::Num(m) if m.len() == 1 => format!("    {}", format_scalar(m[(0, 0)])),
+            Value::Num(m) => format_short(&mat_rows(m)),
+            Value::Str(s) => format!("    '{s}'"),
+            Value::Sym(v) => v.to_string().trim_end_matches('\n').to_string(),
+            Value::Quat(q) => {
+                let [s, x, y, z] = q.map(format_g);
+                format!("{s} < {x}, {y}, {z} >")
+            }
+            Value::Twist2(t) => twist2_text(t),
+            Value::Twist3(t) => twist3_text(t),
+            Value::Line(l) => line_text(l),
+            Value::Pose(p) => format_short(&mat_rows(&p.m)),
+            Value::Func(f) => format!(
+                "    @({}) {}",
+                f.params.join(", "),
+                super::text::expr_text(&f.body)
+            ),
+            Value::List(v) => v.first().map(Value::display).unwrap_or_default(),
+            Value::Nothing => String::new(),
+        }
+    }
+
+    /// The value as JSON (what `pose eval --json` prints): numbers, lists of rows,
+    /// `{"s", "v"}` for a quaternion, `{"S", …}` for a twist, `{"type", "T"}` for an object,
+    /// `{"v", "w"}` for a line, a list for several outputs.
+    pub fn to_json(&self) -> Json {
+        let m_json = |m: &DMatrix<f64>| {
+            Json::Array(
+                mat_rows(m)
+                    .into_iter()
+                    .map(|r| Json::Array(r.into_iter().map(|x| json!(x)).collect()))
+                    .collect(),
+            )
+        };
+        match self {
+            Value::Num(m) if m.len() == 1 => json!(m[(0, 0)]),
+            Value::Num(m) => m_json(m),
+            Value::Str(s) => json!(s),
+            Value::Sym(v) => json!(v.to_string().trim_end()),
+            Value::Quat(q) => json!({"s": q[0], "v": [q[1], q[2], q[3]]}),
+            Value::Twist2(t) => {
+                json!({"S": t.s, "theta": t.theta(), "pole": [t.pole()[0], t.pole()[1]]})
+            }
+            Value::Twist3(t) => {
+                let p = t.pole();
+                json!({"S": t.s, "theta": t.theta(), "pitch": t.pitch(), "pole": [p[0], p[1], p[2]]})
+            }
+            Value::Line(l) => json!({"v": l.v, "w": l.w}),
+            Value::Pose(p) => json!({"type": p.kind.name(), "T": m_json(&p.m)}),
+            Value::Func(_) => json!(self.display().trim()),
+            Value::List(v) => Json::Array(v.iter().map(Value::to_json).collect()),
+            Value::Nothing => Json::Null,
+        }
+    }
+}
