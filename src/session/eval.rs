@@ -224,14 +224,16 @@ impl Session {
                             .copy_from(&r);
                         q
                     }
-                    Some(p) => return err(
-                        row[0].span,
-                        format!(
+                    Some(p) => {
+                        return err(
+                            row[0].span,
+                            format!(
                             "vertical concatenation: this row has {} columns, the rows above {}",
                             r.ncols(),
                             p.ncols()
                         ),
-                    ),
+                        )
+                    }
                 });
             }
         }

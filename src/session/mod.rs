@@ -508,8 +508,7 @@ pub fn is_incomplete(src: &str, e: &Error) -> bool {
 fn about(name: &str, v: &Value) -> String {
     match v {
         Value::Num(m) => format!(
-            "{name} [{}] : {}x{} ({} bytes)",
-            std::any::type_name::<nalgebra::DMatrix<f64>>(),
+            "{name} [nalgebra::DMatrix<f64>] : {}x{} ({} bytes)",
             m.nrows(),
             m.ncols(),
             m.len() * 8

@@ -98,8 +98,19 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ParseError> {
                 space_before: space,
             })
         };
-        // A quote right after a value transposes it; anywhere else it opens a string.
-        if c == '\'' && prev_value && !space {
+        // A quote right after a value transposes it — after a space too, outside [ ] and { }
+        // (`vex(S) '`), unless a command word starts the line (`disp 'hi'`). Anywhere else it
+        // opens a string.
+        let brackets = out.iter().fold(0i32, |d, t| match t.tok {
+            Tok::Op("[" | "{") => d + 1,
+            Tok::Op("]" | "}") => d - 1,
+            _ => d,
+        });
+        let command_word = !out.is_empty()
+            && matches!(out[out.len() - 1].tok, Tok::Ident(_))
+            && (out.len() == 1
+                || matches!(out[out.len() - 2].tok, Tok::Newline | Tok::Op(";" | ",")));
+        if c == '\'' && prev_value && (!space || (brackets <= 0 && !command_word)) {
             push(&mut out, Tok::Op("'"), space);
             i += 1;
             col += 1;
@@ -244,14 +255,22 @@ mod tests {
 
     #[test]
     fn transpose_versus_string() {
+        // The book writes `vex(S) '`: a transpose after a space, outside brackets.
         assert_eq!(
-            kinds("a' 'x'"),
+            kinds("f(a) '"),
             vec![
+                Tok::Ident("f".into()),
+                Tok::Op("("),
                 Tok::Ident("a".into()),
+                Tok::Op(")"),
                 Tok::Op("'"),
-                Tok::Str("x".into()),
                 Tok::Eof
             ]
+        );
+        // A command word at the start of a line takes a quoted argument.
+        assert_eq!(
+            kinds("disp 'x'"),
+            vec![Tok::Ident("disp".into()), Tok::Str("x".into()), Tok::Eof]
         );
         assert_eq!(
             kinds("[a 'b']"),
