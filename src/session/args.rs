@@ -138,9 +138,14 @@ impl Args {
         Ok(())
     }
 
-    /// Fails unless the number of arguments is one of `ok`.
+    /// Fails unless the number of arguments is one of `ok`, or an option is left over.
     pub fn count(&self, ok: &[usize]) -> R<()> {
         self.no_options()?;
+        self.arity(ok)
+    }
+
+    /// Fails unless the number of arguments is one of `ok` (strings count as arguments).
+    pub fn arity(&self, ok: &[usize]) -> R<()> {
         if ok.contains(&self.items.len()) {
             return Ok(());
         }

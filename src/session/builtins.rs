@@ -653,7 +653,7 @@ impl Session {
                 scalar(a.mat(0)?.trace())
             }
             "size" => {
-                a.count(&[1, 2])?;
+                a.arity(&[1, 2])?;
                 let (r, k) = match a.val(0) {
                     Value::Num(m) => m.shape(),
                     Value::Str(t) => (1, t.chars().count()),
@@ -672,7 +672,7 @@ impl Session {
                 }
             }
             "numel" | "length" | "numrows" | "numcols" => {
-                a.count(&[1])?;
+                a.arity(&[1])?;
                 let (r, k) = match a.val(0) {
                     Value::Num(m) => m.shape(),
                     Value::Str(t) => (1, t.chars().count()),
@@ -748,11 +748,11 @@ impl Session {
             }
             "simplify" => {
                 // A numeric value is already as simple as it gets.
-                a.count(&[1])?;
+                a.arity(&[1])?;
                 a.val(0).clone()
             }
             "disp" => {
-                a.count(&[1])?;
+                a.arity(&[1])?;
                 let text = match a.val(0) {
                     Value::Str(t) => t.clone(),
                     v => v.display(),
@@ -762,7 +762,7 @@ impl Session {
                 Value::Nothing
             }
             "num2str" => {
-                a.count(&[1])?;
+                a.arity(&[1])?;
                 match a.val(0) {
                     Value::Num(m) if m.len() == 1 => Value::Str(printf::g(m[0], 4)),
                     v => Value::Str(v.display().trim().to_string()),

@@ -173,8 +173,9 @@ fn axes(out: &mut String, v: &View, b: &[f64; 6], three_d: bool) {
     }
     if three_d {
         for z in ticks(b[4], b[5]) {
+            // The back walls: the camera looks from −x, −y.
             line(out, [b[0], b[3], z], [b[1], b[3], z], grid);
-            line(out, [b[0], b[2], z], [b[0], b[3], z], grid);
+            line(out, [b[1], b[2], z], [b[1], b[3], z], grid);
         }
     }
     // The edges carrying the tick labels.
@@ -221,9 +222,12 @@ fn frame(out: &mut String, v: &View, fr: &Frame, three_d: bool) {
     for k in 0..n {
         let t = v.page(tip(fr, k));
         let c = &fr.colors[k];
+        // Short axes get thin strokes, so their arrowheads (sized by the stroke) stay small.
+        let px = ((t.0 - po.0).powi(2) + (t.1 - po.1).powi(2)).sqrt();
+        let width = (px / 30.0).clamp(0.8, 2.0);
         let _ = writeln!(
             out,
-            r#"<line class="axis" x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{c}" stroke-width="2" marker-end="url(#{})"/>"#,
+            r#"<line class="axis" x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{c}" stroke-width="{width:.2}" marker-end="url(#{})"/>"#,
             po.0,
             po.1,
             t.0,
