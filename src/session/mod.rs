@@ -497,11 +497,8 @@ pub fn parse_script(src: &str) -> Result<Vec<Stmt>, Error> {
 /// Whether a parse error only means the input stops early (an open `for`, a `...`), so a
 /// REPL should read another line.
 pub fn is_incomplete(src: &str, e: &Error) -> bool {
-    let lines = src.lines().count().max(1);
-    let trimmed = src.trim_end();
-    trimmed.ends_with("...")
-        || (e.line >= lines
-            && (e.message.contains("expected 'end'") || e.message.contains("end of input")))
+    let lines = src.trim_end().lines().count().max(1);
+    src.trim_end().ends_with("...") || (e.line > lines && e.message.contains("to close"))
 }
 
 /// `about x`: the name, the Rust type behind it and its size.

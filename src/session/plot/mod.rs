@@ -274,13 +274,15 @@ impl Session {
         }
         let planar = two_d
             || matches!(v, Value::Pose(ref p) if p.kind.dim() == 2 || p.kind == super::value::PoseKind::SE2);
-        Ok(match (planar, m.shape()) {
+        let (t, planar) = match (planar, m.shape()) {
             (true, (2, 2)) => (lift2(&homogeneous(&m)), true),
             (true, (3, 3)) => (lift2(&m), true),
             (false, (3, 3)) => (homogeneous(&m), false),
             (false, (4, 4)) => (m, false),
             _ => return bad(),
-        })
+        };
+        check_pose(&t).or_else(|e| err(span, format!("{}: {e}", a.name)))?;
+        Ok((t, planar))
     }
 
     fn frame_style(&self, a: &mut Args, default_len: f64) -> R<Frame> {
@@ -461,13 +463,15 @@ impl Session {
                 ))),
                 o => return err(s, format!("tranimate: a {} is not a pose", o.type_name())),
             };
-            Ok(match m.shape() {
-                (4, 4) if !two_d => m4(&m),
-                (3, 3) if two_d => m4(&lift2(&m)),
-                (3, 3) => m4(&homogeneous(&m)),
-                (2, 2) => m4(&lift2(&homogeneous(&m))),
+            let t = match m.shape() {
+                (4, 4) if !two_d => m,
+                (3, 3) if two_d => lift2(&m),
+                (3, 3) => homogeneous(&m),
+                (2, 2) => lift2(&homogeneous(&m)),
                 (r, c) => return err(s, format!("tranimate: a {r}x{c} matrix is not a pose")),
-            })
+            };
+            check_pose(&t).or_else(|e| err(s, format!("tranimate: {e}")))?;
+            Ok(m4(&t))
         };
         let poses: Vec<Matrix4<f64>> = match first {
             Value::Func(f) => {
@@ -523,6 +527,21 @@ impl Session {
         });
         self.saved(i)
     }
+}
+
+/// Checks a 4×4 matrix is a rigid transform: a rotation block and the bottom row [0 0 0 1].
+fn check_pose(t: &DMatrix<f64>) -> Result<(), String> {
+    let r = t.view((0, 0), (3, 3)).transpose();
+    pose_runtime::group::check_rotation(r.as_slice(), 3).map_err(|e| e.to_string())?;
+    let dev = (0..4)
+        .map(|j| (t[(3, j)] - if j == 3 { 1.0 } else { 0.0 }).abs())
+        .fold(0.0, f64::max);
+    if dev > 1e-9 || !t.iter().all(|x| x.is_finite()) {
+        return Err(format!(
+            "not a homogeneous transform: the bottom row is {dev:.3e} from [0 0 0 1]"
+        ));
+    }
+    Ok(())
 }
 
 /// The part of a line inside an axis-aligned box (slab clipping).

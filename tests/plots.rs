@@ -1,0 +1,185 @@
+//! One figure of each plot kind, rendered and checked as SVG: well formed, the axes drawn as
+//! arrows in the frame's colours, the labels the chapter's figures carry (`X1`, `{1}`), the
+//! animation's steps.
+
+use pose::session::Session;
+use std::path::PathBuf;
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("pose-plots-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// Runs a script and returns the SVG text of each figure it wrote.
+fn figures(name: &str, script: &str) -> Vec<String> {
+    let d = dir(name);
+    let mut s = Session::with_plot_dir(d.clone());
+    s.run(script).unwrap_or_else(|e| panic!("{script}: {e}"));
+    let out: Vec<String> = s
+        .figures()
+        .iter()
+        .map(|p| std::fs::read_to_string(p).unwrap())
+        .collect();
+    let printed = s.take_output();
+    for (k, _) in out.iter().enumerate() {
+        assert!(
+            printed.contains(&format!("Figure {}: ", k + 1)),
+            "{printed}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+    out
+}
+
+/// Every element closed, in order: the SVG is well formed.
+fn well_formed(svg: &str) {
+    let mut stack: Vec<String> = Vec::new();
+    let mut rest = svg;
+    while let Some(i) = rest.find('<') {
+        let j = rest[i..].find('>').expect("an unclosed tag") + i;
+        let tag = &rest[i + 1..j];
+        if let Some(name) = tag.strip_prefix('/') {
+            assert_eq!(
+                stack.pop().as_deref(),
+                Some(name.trim()),
+                "mismatched </{name}>"
+            );
+        } else if !tag.ends_with('/') && !tag.starts_with('?') && !tag.starts_with('!') {
+            let name = tag.split_whitespace().next().unwrap().to_string();
+            stack.push(name);
+        }
+        assert_eq!(
+            tag.matches('"').count() % 2,
+            0,
+            "unbalanced quotes in <{tag}>"
+        );
+        rest = &rest[j + 1..];
+    }
+    assert!(stack.is_empty(), "unclosed {stack:?}");
+    assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+}
+
+fn count(svg: &str, pat: &str) -> usize {
+    svg.matches(pat).count()
+}
+
+#[test]
+fn trplot2_and_plot_point_and_plotvol_draw_figure_2_8() {
+    let f = figures(
+        "2d",
+        "plotvol([0 5 0 5]);\nT1 = transl2(1, 2) * trot2(30, 'deg');\n\
+         trplot2(T1, 'frame', '1', 'color', 'b')\ntrplot2(transl2(2, 1), 'frame', '2', 'color', 'r');\n\
+         plot_point([3 ; 2], 'label', 'P', 'solid', 'ko');",
+    );
+    assert_eq!(f.len(), 1, "plotvol starts the figure the others draw into");
+    let svg = &f[0];
+    well_formed(svg);
+    assert_eq!(count(svg, r#"class="frame""#), 2);
+    assert_eq!(
+        count(svg, r#"class="axis" "#),
+        4,
+        "two axes per planar frame"
+    );
+    assert_eq!(
+        count(svg, "marker-end=\"url(#arrow-"),
+        4,
+        "every axis ends in an arrowhead"
+    );
+    assert!(
+        svg.contains(r##"<marker id="arrow-0030d0""##)
+            && svg.contains(r##"<marker id="arrow-d00000""##)
+    );
+    assert!(svg.contains(r#">X<tspan font-size="10" dy="3">1</tspan></text>"#));
+    assert!(svg.contains(r#">Y<tspan font-size="10" dy="3">2</tspan></text>"#));
+    assert!(svg.contains(">{1}</text>") && svg.contains(">{2}</text>"));
+    assert_eq!(count(svg, r#"class="point""#), 1);
+    assert!(
+        svg.contains(r##"fill="#000000"/>"##),
+        "'solid' fills the marker"
+    );
+    assert!(svg.contains(">P</text>"));
+    // plotvol's axes: ticks 0 … 5 on both.
+    assert_eq!(count(svg, r#"text-anchor="middle">5</text>"#), 1);
+    assert_eq!(count(svg, r#"text-anchor="end">5</text>"#), 1);
+}
+
+#[test]
+fn trplot_draws_three_axes_and_q_plot_a_quaternion() {
+    let f = figures(
+        "3d",
+        "trplot(rotx(pi/2), 'frame', 'A', 'rgb')\nq = UnitQuaternion(rpy2tr(0.1, 0.2, 0.3));\nq.plot()",
+    );
+    assert_eq!(f.len(), 1);
+    let svg = &f[0];
+    well_formed(svg);
+    assert_eq!(count(svg, r#"class="axis" "#), 6);
+    for c in ["#d00000", "#008000", "#0030d0"] {
+        assert!(
+            svg.contains(&format!(r#"stroke="{c}""#)),
+            "'rgb' colours the axes: {c}"
+        );
+    }
+    assert!(svg.contains(r#">Z<tspan font-size="10" dy="3">A</tspan></text>"#));
+    assert!(svg.contains(">Z</text>"), "the figure's z axis is labelled");
+}
+
+#[test]
+fn tranimate_animates_the_screw_and_the_line_is_drawn() {
+    let f = figures(
+        "anim",
+        "X = transl(3, 4, -4);\nangles = [0:0.3:15];\ntw = Twist('R', [0 0 1], [2 3 2], 0.5);\n\
+         tranimate( @(theta) tw.T(theta) * X, angles, ...\n    'length', 0.5, 'retain', 'rgb', 'notext');\n\
+         L = tw.line;\nL.plot('k:', 'LineWidth', 2)\ntranimate(rotx(pi/2))",
+    );
+    assert_eq!(f.len(), 2, "each tranimate is a figure of its own");
+    let svg = &f[0];
+    well_formed(svg);
+    assert!(svg.contains(r#"data-frames="51" data-retain="true""#));
+    assert_eq!(count(svg, "<set attributeName=\"visibility\""), 51);
+    assert_eq!(
+        count(svg, r#"fill="freeze""#),
+        51,
+        "'retain' keeps every step"
+    );
+    assert_eq!(count(svg, r#"class="axis-label""#), 0, "'notext'");
+    assert_eq!(count(svg, r#"class="line""#), 1);
+    assert!(svg.contains(r##"stroke="#000000" stroke-width="2" stroke-dasharray="1.5,3""##));
+    let svg = &f[1];
+    well_formed(svg);
+    assert!(svg.contains(r#"data-frames="50" data-retain="false""#));
+    assert_eq!(
+        count(svg, r#"fill="freeze""#),
+        1,
+        "only the last step stays"
+    );
+}
+
+#[test]
+fn plot_commands_reject_bad_input() {
+    let mut s = Session::with_plot_dir(dir("bad"));
+    for (line, want) in [
+        ("trplot(ones(3))", "trplot"),
+        (
+            "trplot2(eye(4))",
+            "trplot2 needs a 2x2 rotation or 3x3 transform, got 4x4",
+        ),
+        (
+            "trplot(eye(3), 'color', 'purple')",
+            "unknown colour 'purple'",
+        ),
+        ("trplot(eye(3), 'frame')", "option 'frame' needs a value"),
+        (
+            "plotvol([1 0 0 1])",
+            "each minimum must be below its maximum",
+        ),
+        ("plot_point([1 2 3 4])", "2- or 3-vector columns"),
+        (
+            "tranimate(@(t) rotx(t))",
+            "the values to call f with must follow f",
+        ),
+    ] {
+        let e = s.run(line).expect_err(line);
+        assert!(e.message.contains(want), "{line}: {}", e.message);
+    }
+}
