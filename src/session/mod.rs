@@ -494,11 +494,24 @@ pub fn parse_script(src: &str) -> Result<Vec<Stmt>, Error> {
     })
 }
 
-/// Whether a parse error only means the input stops early (an open `for`, a `...`), so a
-/// REPL should read another line.
+/// Whether a parse error only means the input stops early (an open `for`, `[` or `(`, a
+/// trailing `...`), so a REPL should read another line.
+///
+/// ```
+/// use pose::session::{is_incomplete, parse_script};
+/// for src in ["for i = 1:3", "x = [1 2", "f(1, ...", "if x\n y = 1;\n"] {
+///     assert!(is_incomplete(src, &parse_script(src).unwrap_err()), "{src}");
+/// }
+/// for src in ["x = [1 2)", "x = 1 +", "end"] {
+///     assert!(!is_incomplete(src, &parse_script(src).unwrap_err()), "{src}");
+/// }
+/// ```
 pub fn is_incomplete(src: &str, e: &Error) -> bool {
-    let lines = src.trim_end().lines().count().max(1);
-    src.trim_end().ends_with("...") || (e.line > lines && e.message.contains("to close"))
+    let body = src.trim_end();
+    let lines = body.lines().count().max(1);
+    let last = body.lines().last().map_or(0, |l| l.chars().count());
+    let at_end = e.line > lines || (e.line == lines && e.col > last);
+    body.ends_with("...") || (at_end && e.message.contains("to close"))
 }
 
 /// `about x`: the name, the Rust type behind it and its size.
