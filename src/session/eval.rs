@@ -8,6 +8,10 @@ use pose_sym::lang::ast::{Ex, ExKind, Span};
 use std::collections::{BTreeMap, BTreeSet};
 use std::rc::Rc;
 
+/// Where the size of the dimension being indexed is kept while its index is evaluated (not
+/// a name a script can write).
+const END: &str = " end";
+
 /// Anonymous functions calling themselves stop at this depth.
 const MAX_DEPTH: usize = 64;
 
@@ -30,9 +34,11 @@ impl Session {
                 Some(v) => Ok(v.clone()),
                 None => self.call(n, &[], e.span, nargout),
             },
-            ExKind::Colon | ExKind::End => {
-                err(e.span, "':' and 'end' can only be used inside an index")
-            }
+            ExKind::End => match self.vars.get(END) {
+                Some(v) => Ok(v.clone()),
+                None => err(e.span, "'end' can only be used inside an index"),
+            },
+            ExKind::Colon => err(e.span, "':' can only be used inside an index"),
             ExKind::Unary(op, x) => {
                 let v = self.eval(x)?;
                 match (*op, v) {
@@ -100,6 +106,19 @@ impl Session {
                         }
                     }
                     let o = self.eval(obj)?;
+                    if !args.is_empty() && !takes_arguments(&o, method) {
+                        // A property indexed: T.R(2, 3), tw.S(4).
+                        return match self.property(&o, method, f.span)? {
+                            Value::Num(m) => self.index(&m, args, e.span),
+                            other => err(
+                                e.span,
+                                format!(
+                                    "'.{method}' is a {}: it cannot be indexed",
+                                    other.type_name()
+                                ),
+                            ),
+                        };
+                    }
                     let vals = self.eval_args(args)?;
                     return self.method(&o, method, vals, f.span);
                 }
@@ -247,9 +266,13 @@ impl Session {
             ExKind::End => return Ok(vec![dim]),
             _ => {}
         }
-        self.vars.insert("end".into(), scalar(dim as f64));
+        // `end` inside the index is this dimension's size (restored after: A(B(end), end)).
+        let outer = self.vars.insert(END.into(), scalar(dim as f64));
         let v = self.eval(a);
-        self.vars.remove("end");
+        match outer {
+            Some(o) => self.vars.insert(END.into(), o),
+            None => self.vars.remove(END),
+        };
         let m = match v? {
             Value::Num(m) => m,
             v => {
@@ -503,6 +526,19 @@ impl Session {
             ),
             _ => err(s, format!("'{op}' is not an operator on numbers")),
         }
+    }
+}
+
+/// Whether `obj.name(…)` passes arguments to a method (`tw.T(2)`, `q.plot('frame', 'q')`)
+/// rather than indexing a property (`T.R(2, 3)`).
+fn takes_arguments(o: &Value, name: &str) -> bool {
+    match o {
+        Value::Twist2(_) | Value::Twist3(_) => matches!(name, "T" | "exp" | "SE2" | "SE3"),
+        Value::Func(_) => true,
+        _ => matches!(
+            name,
+            "plot" | "interp" | "closest" | "distance" | "toeul" | "torpy" | "toangvec"
+        ),
     }
 }
 

@@ -198,6 +198,10 @@ impl Value {
     pub fn display(&self) -> String {
         match self {
             Value::Num(m) if m.is_empty() => "     []".into(),
+            // MATLAB indents a scalar four columns, the minus sign taking the fourth.
+            Value::Num(m) if m.len() == 1 && m[(0, 0)] < 0.0 => {
+                format!("   {}", format_scalar(m[(0, 0)]))
+            }
             Value::Num(m) if m.len() == 1 => format!("    {}", format_scalar(m[(0, 0)])),
             Value::Num(m) => format_short(&mat_rows(m)),
             Value::Str(s) => format!("    '{s}'"),

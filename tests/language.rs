@@ -1,0 +1,187 @@
+//! The language of the `pose` command, statement by statement, as a MATLAB user expects it.
+
+use pose::session::Session;
+
+/// Runs a script in a fresh session and returns what it printed.
+fn out(script: &str) -> String {
+    let mut s = Session::with_plot_dir(std::env::temp_dir().join("pose-language"));
+    s.run(script).unwrap_or_else(|e| panic!("{script}: {e}"));
+    s.take_output()
+}
+
+#[test]
+fn display_ans_and_semicolons() {
+    assert_eq!(
+        out("x = 2;\nx\n3 + x\nans * 2"),
+        "x =\n    2\nans =\n    5\nans =\n    10\n"
+    );
+    assert_eq!(out("'text'"), "ans =\n    'text'\n");
+    assert_eq!(out("x = 0.001234"), "x =\n    0.0012\n");
+    assert_eq!(out("x = -0.0001234"), "x =\n   -1.2340e-04\n");
+    assert_eq!(out("x = []"), "x =\n     []\n");
+}
+
+#[test]
+fn matrices_concatenation_transpose_ranges() {
+    assert_eq!(out("P = [3; 2];\n[P; 1]'"), "ans =\n    3    2    1\n");
+    assert_eq!(
+        out("[eye(2), [5; 6]]"),
+        "ans =\n    1    0    5\n    0    1    6\n"
+    );
+    assert_eq!(
+        out("r = 0:0.5:2"),
+        "r =\n         0    0.5000    1.0000    1.5000    2.0000\n"
+    );
+    assert_eq!(out("numel(0:0.3:15)"), "ans =\n    51\n");
+    assert_eq!(out("numel(5:-1:1)"), "ans =\n    5\n");
+    assert_eq!(out("size(zeros(2, 3))"), "ans =\n    2    3\n");
+    assert_eq!(
+        out("ones(2) .* [1 2; 3 4] - 1"),
+        "ans =\n    0    1\n    2    3\n"
+    );
+    assert_eq!(out("[1 2; 3 4] ^ 2"), "ans =\n     7    10\n    15    22\n");
+}
+
+#[test]
+fn indexing_and_assignment() {
+    assert_eq!(
+        out("A = [1 2 3; 4 5 6];\nA(2, end)\nA(:, 2)'\nA(end)"),
+        "ans =\n    6\nans =\n    2    5\nans =\n    6\n"
+    );
+    assert_eq!(
+        out("A = eye(2);\nA(1, 2) = 7;\nA(3, 3) = 1"),
+        "A =\n    1    7    0\n    0    1    0\n    0    0    1\n"
+    );
+    assert_eq!(out("v(3) = 2"), "v =\n    0    0    2\n");
+    assert_eq!(
+        out("R = rotx(0.3);\nR(end, end - 1)"),
+        "ans =\n    0.2955\n"
+    );
+}
+
+#[test]
+fn control_flow_and_comparisons() {
+    assert_eq!(
+        out("s = 0;\nfor k = 1:4\n  if k == 2\n    continue\n  elseif k > 3\n    break\n  end\n  s = s + k;\nend\ns"),
+        "s =\n    4\n"
+    );
+    assert_eq!(
+        out("n = 0;\nwhile n < 3\n n = n + 1;\nend\nn"),
+        "n =\n    3\n"
+    );
+    assert_eq!(out("[1 2 3] >= 2"), "ans =\n    0    1    1\n");
+    assert_eq!(out("x = 1 && 0 || 1"), "x =\n    1\n");
+}
+
+#[test]
+fn printing_functions() {
+    assert_eq!(out("disp(pi)"), "    3.1416\n");
+    assert_eq!(out("disp('hello')"), "hello\n");
+    assert_eq!(
+        out("fprintf('%d items, %5.2f each, %g total, %s\\n', 3, 1.5, 4.5, 'ok')"),
+        "3 items,  1.50 each, 4.5 total, ok\n"
+    );
+    assert_eq!(out("fprintf('%d ', [1 2 3]); fprintf('\\n')"), "1 2 3 \n");
+    assert_eq!(
+        out("s = sprintf('%e|%-4d|%04d', 12345.678, 7, 42)"),
+        "s =\n    '1.234568e+04|7   |0042'\n"
+    );
+    assert_eq!(
+        out("sprintf('%g %g %g', 0.0001, 1e-5, 123456789)"),
+        "ans =\n    '0.0001 1e-05 1.23457e+08'\n"
+    );
+}
+
+#[test]
+fn multiple_returns_and_options() {
+    assert_eq!(
+        out("[th, w] = trlog(rotx(0.3));\nth\nw'"),
+        "th =\n    0.3000\nans =\n    1    0    0\n"
+    );
+    assert_eq!(
+        out("[~, v] = tr2angvec(rotz(0.5));\nround(v)"),
+        "ans =\n    0    0    1\n"
+    );
+    assert_eq!(
+        out("tr2rpy(rpy2r(10, 20, 30, 'deg'), 'deg')"),
+        "ans =\n   10.0000   20.0000   30.0000\n"
+    );
+    assert_eq!(
+        out("tr2rpy(rpy2r(0.1, 0.2, 0.3, 'xyz'), 'xyz')"),
+        "ans =\n    0.1000    0.2000    0.3000\n"
+    );
+}
+
+#[test]
+fn anonymous_functions_capture_values() {
+    assert_eq!(
+        out("k = 2;\nf = @(x) k * x + 1;\nk = 10;\nf(3)"),
+        "ans =\n    7\n"
+    );
+    assert_eq!(
+        out("f = @(t) rotz(t);\ng = @(t) f(t) * f(t);\nnorm(g(0.25) - rotz(0.5)) < 1e-15"),
+        "ans =\n    1\n"
+    );
+}
+
+#[test]
+fn symbols_and_numbers_together() {
+    // A number used in a symbolic statement is exact; simplify of a number is the number.
+    assert_eq!(
+        out("syms a\nk = 2;\nsimplify(rot2(a) * rot2(k*a))"),
+        "ans =\n [ cos(3*a), -sin(3*a)]\n [ sin(3*a),  cos(3*a)]\n"
+    );
+    assert_eq!(out("simplify(0.25)"), "ans =\n    0.2500\n");
+    // A name bound to a number again is numeric again.
+    assert_eq!(out("syms t\nx = t;\nx = 3;\nx * 2"), "ans =\n    6\n");
+}
+
+#[test]
+fn objects_compose_and_convert() {
+    assert_eq!(
+        out("T = SE3(1, 2, 3) * SE3.Rx(pi/2);\nT.t'\nT.R(2, 3)"),
+        "ans =\n    1    2    3\nans =\n   -1\n"
+    );
+    assert_eq!(
+        out("a = SO3.rpy(0.1, 0.2, 0.3);\na.torpy()"),
+        "ans =\n    0.1000    0.2000    0.3000\n"
+    );
+    assert_eq!(
+        out("q = UnitQuaternion(SO3.Rz(pi/2)) * UnitQuaternion.Rx(0)"),
+        "q =\n0.70711 < 0, 0, 0.70711 >\n"
+    );
+    assert_eq!(
+        out("q = UnitQuaternion.Rz(pi);\nq.interp(UnitQuaternion(), 0.5)"),
+        "ans =\n0.70711 < 0, 0, 0.70711 >\n"
+    );
+    assert_eq!(
+        out("L = Plucker([0 0 1], [1 0 1]);\nL.point'\nL.distance(Plucker([0 0 0], [0 1 0]))"),
+        "ans =\n    0    0    1\nans =\n    1\n"
+    );
+    assert_eq!(
+        out("tw = Twist('R', [1 2]) * Twist('R', [1 2]);\nfprintf('%.12f', tw.theta)"),
+        "2.000000000000"
+    );
+    assert_eq!(
+        out("T = SE3.exp([1 0 0 0 0 0]);\nT.t'"),
+        "ans =\n    1    0    0\n"
+    );
+    assert_eq!(
+        out("s = SE2(1, 2, pi/2);\ns * [1; 0]"),
+        "ans =\n    1\n    3\n"
+    );
+}
+
+#[test]
+fn about_names_the_rust_type() {
+    assert_eq!(
+        out("x = eye(3);\nabout x"),
+        "x [nalgebra::DMatrix<f64>] : 3x3 (72 bytes)\n"
+    );
+    let a = out("q = UnitQuaternion();\nabout q");
+    assert!(
+        a.starts_with("q [pose_runtime::types::UnitQuaternion")
+            && a.ends_with(" : 1x1 (32 bytes)\n"),
+        "{a}"
+    );
+}
