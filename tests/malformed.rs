@@ -92,7 +92,8 @@ const BAD: &[(&str, &str)] = &[
     ("f()", "this function takes 1 argument, got 0"),
     ("f(1, 2)", "this function takes 1 argument, got 2"),
     ("tw.T(1, 2)", "takes 1 argument, got 2"),
-    ("q.R(1)", "takes 0 arguments, got 1"),
+    ("q.plot(1)", "plot takes 0 arguments, got 1"),
+    ("q.R(1, 2, 3)", "use one or two indexes"),
     ("Twist('R')", "use Twist('R', C)"),
     (
         "[a, b, c] = tr2angvec(R)",

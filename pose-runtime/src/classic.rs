@@ -407,6 +407,26 @@ impl Twist2 {
     pub fn t(&self, theta: f64) -> Matrix3<f64> {
         trexp2_twist(&(Vector3::from(self.s) * theta))
     }
+
+    /// `tw.v`: the moment.
+    pub fn v(&self) -> Vector2<f64> {
+        Vector2::new(self.s[0], self.s[1])
+    }
+
+    /// `tw.w`: the rotation.
+    pub fn w(&self) -> f64 {
+        self.s[2]
+    }
+
+    /// `tw.se`: the se(2) generator (augmented skew-symmetric).
+    pub fn se(&self) -> Matrix3<f64> {
+        skewa2(&Vector3::from(self.s))
+    }
+
+    /// `tw1 * tw2` = log(exp(tw1)·exp(tw2)).
+    pub fn compose(&self, o: &Twist2) -> Twist2 {
+        Twist2::from_matrix(&(self.t(1.0) * o.t(1.0)))
+    }
 }
 
 /// A 3D twist (v, ω), moment first.
@@ -438,6 +458,26 @@ impl Twist3 {
             Vector3::new(l[0], l[1], l[2]),
             Vector3::new(l[3], l[4], l[5]),
         )
+    }
+
+    /// `tw.line` as a [`crate::plucker::Plucker`] object.
+    pub fn plucker(&self) -> crate::plucker::Plucker<f64> {
+        crate::plucker::Plucker::new_unchecked(k::twist3_line(&self.s))
+    }
+
+    /// `tw.v`: the moment.
+    pub fn v(&self) -> Vector3<f64> {
+        Vector3::new(self.s[0], self.s[1], self.s[2])
+    }
+
+    /// `tw.w`: the direction of the screw axis (times the rotation).
+    pub fn w(&self) -> Vector3<f64> {
+        Vector3::new(self.s[3], self.s[4], self.s[5])
+    }
+
+    /// `tw.se`: the se(3) generator (augmented skew-symmetric, Eq. 2.30).
+    pub fn se(&self) -> Matrix4<f64> {
+        skewa(&Vector6::from(self.s))
     }
 
     /// `tw1 * tw2` = log(exp(tw1)·exp(tw2)).

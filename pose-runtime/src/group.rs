@@ -62,8 +62,13 @@ pub enum PoseError {
         /// The largest deviation.
         error: f64,
     },
-    /// A quaternion or axis of zero length.
+    /// A quaternion, axis or direction of zero length (or a line through one point twice).
     ZeroNorm,
+    /// A line's moment is not orthogonal to its direction: |v·ŵ|.
+    NotPlucker {
+        /// How far from orthogonal.
+        error: f64,
+    },
 }
 
 impl fmt::Display for PoseError {
@@ -84,7 +89,11 @@ impl fmt::Display for PoseError {
                 f,
                 "not a homogeneous transform: the bottom row is {error:.3e} from [0 ... 0 1]"
             ),
-            PoseError::ZeroNorm => write!(f, "zero length: a rotation needs a non-zero quaternion or axis"),
+            PoseError::ZeroNorm => write!(f, "zero length: a rotation needs a non-zero quaternion or axis, a line a non-zero direction"),
+            PoseError::NotPlucker { error } => write!(
+                f,
+                "not a line: the moment is {error:.3e} from orthogonal to the direction"
+            ),
         }
     }
 }

@@ -21,6 +21,7 @@ pub mod classic;
 #[cfg(feature = "std")]
 pub mod format;
 pub mod group;
+pub mod plucker;
 mod real;
 pub mod types;
 pub use real::Real;

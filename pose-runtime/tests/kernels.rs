@@ -70,6 +70,14 @@ fn sample(kind: Kind, r: &mut Rng, sing: Option<f64>) -> Vec<f64> {
             }
             None => (0..3).map(|_| r.f(-2.0, 2.0)).collect(),
         },
+        // A Plücker line (moment, direction): the line through two random points.
+        Kind::Vec(6) => {
+            let p = na::Vector3::new(r.f(-2.0, 2.0), r.f(-2.0, 2.0), r.f(-2.0, 2.0));
+            let q = na::Vector3::new(r.f(-2.0, 2.0), r.f(-2.0, 2.0), r.f(-2.0, 2.0));
+            let w = p - q;
+            let v = p.cross(&w);
+            [v.as_slice(), w.as_slice()].concat()
+        }
         Kind::Vec(n) => (0..n).map(|_| r.f(-2.0, 2.0)).collect(),
         Kind::SO2 => {
             let t = sing.unwrap_or_else(|| r.f(-PI, PI));
@@ -250,6 +258,11 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "udq_from_se3" => k::udq_from_se3(&arr(x(0))).to_vec(),
         "so3_log" => k::so3_log(&arr(x(0))).to_vec(),
         "quat_from_matrix" => k::quat_from_matrix(&arr(x(0))).to_vec(),
+        "plucker_from_points" => k::plucker_from_points(&arr(x(0)), &arr(x(1))).to_vec(),
+        "plucker_point" => k::plucker_point(&arr(x(0))).to_vec(),
+        "plucker_closest" => k::plucker_closest(&arr(x(0)), &arr(x(1))).to_vec(),
+        "plucker_point_distance" => vec![k::plucker_point_distance(&arr(x(0)), &arr(x(1)))],
+        "plucker_distance" => vec![k::plucker_distance(&arr(x(0)), &arr(x(1)))],
         other => panic!("kernel {other} has no test binding"),
     }
 }
@@ -512,6 +525,25 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
                 v
             }
         }
+        "plucker_from_points" => {
+            let (p, q) = (v3(x(0)), v3(x(1)));
+            let l = plucker_of(&p, &(p - q));
+            l.to_vec()
+        }
+        "plucker_point" => line_origin_point(x(0)).as_slice().to_vec(),
+        "plucker_closest" => closest_on_line(x(0), &v3(x(1))).as_slice().to_vec(),
+        "plucker_point_distance" => {
+            let p = v3(x(1));
+            vec![(p - closest_on_line(x(0), &p)).norm()]
+        }
+        "plucker_distance" => {
+            // The closest points of the two lines by least squares (nalgebra's SVD).
+            let (pa, pb) = (line_origin_point(x(0)), line_origin_point(x(1)));
+            let (ua, ub) = (v3(&x(0)[3..]).normalize(), v3(&x(1)[3..]).normalize());
+            let a = na::Matrix3x2::from_columns(&[ua, -ub]);
+            let st = a.svd(true, true).solve(&(pb - pa), 1e-14).unwrap();
+            vec![(pa + ua * st[0] - pb - ub * st[1]).norm()]
+        }
         "vq_compose" => vq_of(&(vq_iso(x(0)) * vq_iso(x(1)))),
         "vq_inverse" => vq_of(&vq_iso(x(0)).inverse()),
         "vq_act" => (vq_iso(x(0)) * na::Point3::new(x(1)[0], x(1)[1], x(1)[2]))
@@ -520,6 +552,32 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             .to_vec(),
         _ => return None,
     })
+}
+
+fn v3(v: &[f64]) -> na::Vector3<f64> {
+    na::Vector3::new(v[0], v[1], v[2])
+}
+
+fn plucker_of(p: &na::Vector3<f64>, w: &na::Vector3<f64>) -> [f64; 6] {
+    let v = p.cross(w);
+    [v[0], v[1], v[2], w[0], w[1], w[2]]
+}
+
+/// The point of a line nearest the origin as the minimum-norm solution of x × w = v
+/// (nalgebra's SVD pseudo-inverse), not the closed form.
+fn line_origin_point(l: &[f64]) -> na::Vector3<f64> {
+    let (v, w) = (v3(&l[..3]), v3(&l[3..]));
+    // x × w = v  ⇔  [w]ₓ x = −v.
+    skew(w.as_slice())
+        .svd(true, true)
+        .solve(&(-v), 1e-14)
+        .unwrap()
+}
+
+fn closest_on_line(l: &[f64], p: &na::Vector3<f64>) -> na::Vector3<f64> {
+    let x0 = line_origin_point(l);
+    let u = v3(&l[3..]).normalize();
+    x0 + u * u.dot(&(p - x0))
 }
 
 /// nalgebra's `Matrix::exp` of the se(3) generator of a twist (v, ω).

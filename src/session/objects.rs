@@ -2,11 +2,12 @@
 //! constructors (`SO3.Rx(0.3)`, `SE3.exp(S)`, `UnitQuaternion.rpy(…)`).
 
 use super::args::Args;
-use super::value::{fixed, rows, scalar, Line, Pose, PoseKind, Value};
+use super::value::{fixed, rows, scalar, Pose, PoseKind, Value};
 use super::{err, Session, R};
 use nalgebra::{DMatrix, Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector4, Vector6};
 use pose_runtime::classic::{self as c, Twist2, Twist3};
 use pose_runtime::kernels as k;
+use pose_runtime::plucker::Plucker;
 use pose_sym::lang::ast::Span;
 
 /// The classes with static constructors.
@@ -153,9 +154,7 @@ impl Session {
                 Ok(Value::Num(dm(&r) * v))
             }
             ("*", Value::Twist3(a), Value::Twist3(b)) => Ok(Value::Twist3(a.compose(&b))),
-            ("*", Value::Twist2(a), Value::Twist2(b)) => {
-                Ok(Value::Twist2(Twist2::from_matrix(&(a.t(1.0) * b.t(1.0)))))
-            }
+            ("*", Value::Twist2(a), Value::Twist2(b)) => Ok(Value::Twist2(a.compose(&b))),
             ("*", Value::Num(k), Value::Twist3(t)) | ("*", Value::Twist3(t), Value::Num(k))
                 if k.len() == 1 =>
             {
@@ -234,7 +233,7 @@ impl Session {
             (Value::Twist2(t), "w") => no_args(&a).map(|_| scalar(t.s[2])),
             (Value::Twist2(t), "theta") => no_args(&a).map(|_| scalar(t.theta())),
             (Value::Twist2(t), "pole") => no_args(&a).map(|_| fixed(&t.pole())),
-            (Value::Twist2(t), "se") => no_args(&a).map(|_| fixed(&c::skewa2(&Vector3::from(t.s)))),
+            (Value::Twist2(t), "se") => no_args(&a).map(|_| fixed(&t.se())),
             (Value::Twist2(t), "T" | "exp" | "SE2") => {
                 let th = match a.len() {
                     0 => 1.0,
@@ -254,19 +253,13 @@ impl Session {
                 })
             }
             (Value::Twist3(t), "S") => no_args(&a).map(|_| rows(6, 1, &t.s)),
-            (Value::Twist3(t), "v") => no_args(&a).map(|_| rows(3, 1, &t.s[..3])),
-            (Value::Twist3(t), "w") => no_args(&a).map(|_| rows(3, 1, &t.s[3..])),
+            (Value::Twist3(t), "v") => no_args(&a).map(|_| fixed(&t.v())),
+            (Value::Twist3(t), "w") => no_args(&a).map(|_| fixed(&t.w())),
             (Value::Twist3(t), "theta") => no_args(&a).map(|_| scalar(t.theta())),
             (Value::Twist3(t), "pitch") => no_args(&a).map(|_| scalar(t.pitch())),
             (Value::Twist3(t), "pole") => no_args(&a).map(|_| fixed(&t.pole())),
-            (Value::Twist3(t), "se") => no_args(&a).map(|_| fixed(&c::skewa(&Vector6::from(t.s)))),
-            (Value::Twist3(t), "line") => no_args(&a).map(|_| {
-                let (v, w) = t.line();
-                Value::Line(Line {
-                    v: [v[0], v[1], v[2]],
-                    w: [w[0], w[1], w[2]],
-                })
-            }),
+            (Value::Twist3(t), "se") => no_args(&a).map(|_| fixed(&t.se())),
+            (Value::Twist3(t), "line") => no_args(&a).map(|_| Value::Line(t.plucker())),
             (Value::Twist3(t), "T" | "exp" | "SE3") => {
                 let th = match a.len() {
                     0 => 1.0,
@@ -282,23 +275,24 @@ impl Session {
                     Value::Num(m)
                 })
             }
-            (Value::Line(l), "v") => no_args(&a).map(|_| rows(3, 1, &l.v)),
-            (Value::Line(l), "w") => no_args(&a).map(|_| rows(3, 1, &l.w)),
-            (Value::Line(l), "point" | "pp") => {
-                no_args(&a).map(|_| rows(3, 1, line_point(l).as_slice()))
-            }
+            (Value::Line(l), "v") => no_args(&a).map(|_| rows(3, 1, &l.moment())),
+            (Value::Line(l), "w") => no_args(&a).map(|_| rows(3, 1, &l.direction())),
+            (Value::Line(l), "point" | "pp") => no_args(&a).map(|_| rows(3, 1, &l.point())),
             (Value::Line(l), "closest") => {
                 a.count(&[1])?;
-                let p = a.vec3(0)?;
-                let (q, d) = closest(l, &p);
-                Ok(Value::List(vec![rows(3, 1, q.as_slice()), scalar(d)]))
+                let p = a.vecn(0, 3)?;
+                let p = [p[0], p[1], p[2]];
+                Ok(Value::List(vec![
+                    rows(3, 1, &l.closest(&p)),
+                    scalar(l.distance_to_point(&p)),
+                ]))
             }
             (Value::Line(l), "distance") => {
                 a.count(&[1])?;
                 let Value::Line(m) = a.val(0) else {
                     return a.fail(0, "distance takes another Plucker line");
                 };
-                Ok(scalar(line_distance(l, m)))
+                Ok(scalar(l.distance(m)))
             }
             (Value::Line(l), "plot") => self.plot_line(*l, a),
             (Value::Pose(p), "T") => no_args(&a).map(|_| {
@@ -415,14 +409,10 @@ impl Session {
                 }
                 "wv" => {
                     a.count(&[2])?;
-                    let (w, v) = (a.vec3(0)?, a.vec3(1)?);
-                    if w.norm() == 0.0 {
-                        return a.fail(0, "Plucker.wv(w, v): the direction has zero length");
-                    }
-                    Ok(Value::Line(Line {
-                        v: [v[0], v[1], v[2]],
-                        w: [w[0], w[1], w[2]],
-                    }))
+                    let (w, v) = (a.vecn(0, 3)?, a.vecn(1, 3)?);
+                    Plucker::new([v[0], v[1], v[2]], [w[0], w[1], w[2]])
+                        .map(Value::Line)
+                        .or_else(|e| a.fail(1, format!("Plucker.wv(w, v): {e}")))
                 }
                 _ => err(
                     s,
@@ -609,53 +599,21 @@ pub(super) fn interp_se3(a: &Matrix4<f64>, b: &Matrix4<f64>, t: f64) -> Matrix4<
 }
 
 fn plucker_points(a: &Args) -> R<Value> {
-    let (p, q) = (a.vec3(0)?, a.vec3(1)?);
-    let w = p - q;
-    if w.norm() == 0.0 {
-        return a.fail(
-            1,
-            "Plucker(p1, p2): the two points are the same: they define no line",
-        );
-    }
-    // Moment p × w, as the book prints a twist's line (Twist('R', a, q).line = q × a).
-    let v = p.cross(&w);
-    Ok(Value::Line(Line {
-        v: [v[0], v[1], v[2]],
-        w: [w[0], w[1], w[2]],
-    }))
+    let (p, q) = (a.vecn(0, 3)?, a.vecn(1, 3)?);
+    Plucker::from_points([p[0], p[1], p[2]], [q[0], q[1], q[2]])
+        .map(Value::Line)
+        .or_else(|e| match e {
+            pose_runtime::group::PoseError::ZeroNorm => a.fail(
+                1,
+                "Plucker(p1, p2): the two points are the same: they define no line",
+            ),
+            e => a.fail(0, format!("Plucker(p1, p2): {e}")),
+        })
 }
 
 /// `Plucker(p1, p2)`: the line through two points.
 pub(super) fn plucker(a: &Args) -> R<Value> {
     plucker_points(a)
-}
-
-/// The point of a line closest to the origin: w × v / |w|².
-pub(super) fn line_point(l: &Line) -> Vector3<f64> {
-    let (v, w) = (Vector3::from(l.v), Vector3::from(l.w));
-    w.cross(&v) / w.norm_squared()
-}
-
-/// The point of a line closest to p, and its distance.
-fn closest(l: &Line, p: &Vector3<f64>) -> (Vector3<f64>, f64) {
-    let w = Vector3::from(l.w);
-    let p0 = line_point(l);
-    let u = w / w.norm();
-    let q = p0 + u * (p - p0).dot(&u);
-    (q, (p - q).norm())
-}
-
-/// The shortest distance between two lines.
-fn line_distance(a: &Line, b: &Line) -> f64 {
-    let (wa, wb) = (Vector3::from(a.w), Vector3::from(b.w));
-    let x = wa.cross(&wb);
-    let recip = wa.dot(&Vector3::from(b.v)) + wb.dot(&Vector3::from(a.v));
-    if x.norm() < 1e-12 * wa.norm() * wb.norm() {
-        // Parallel: the distance from a point of one to the other.
-        closest(b, &line_point(a)).1
-    } else {
-        recip.abs() / x.norm()
-    }
 }
 
 /// The 2D pieces the builtins share.

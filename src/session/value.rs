@@ -3,6 +3,7 @@
 use nalgebra::DMatrix;
 use pose_runtime::classic::{Twist2, Twist3};
 use pose_runtime::format::{format_g, format_scalar, format_short};
+use pose_runtime::plucker::Plucker;
 use pose_sym::lang::ast::Ex;
 use serde_json::{json, Value as Json};
 use std::collections::BTreeMap;
@@ -79,15 +80,6 @@ pub struct Pose {
     pub m: DMatrix<f64>,
 }
 
-/// A Plücker line: moment then direction, as the book prints `{ 3 -2 0; 0 0 1 }`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Line {
-    /// The moment v = p × w for any point p on the line.
-    pub v: [f64; 3],
-    /// The direction w.
-    pub w: [f64; 3],
-}
-
 /// An anonymous function `@(params) body` with the variables it captured.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lambda {
@@ -115,7 +107,7 @@ pub enum Value {
     /// A 3D twist.
     Twist3(Twist3),
     /// A Plücker line.
-    Line(Line),
+    Line(Plucker),
     /// An SO2/SE2/SO3/SE3 object.
     Pose(Pose),
     /// An anonymous function.
@@ -170,11 +162,6 @@ pub fn twist3_text(t: &Twist3) -> String {
     format!("( {}; {} )", join_g(&t.s[..3]), join_g(&t.s[3..]))
 }
 
-/// A line as the book prints it: `{ 3 -2 0; 0 0 1 }`.
-pub fn line_text(l: &Line) -> String {
-    format!("{{ {}; {} }}", join_g(&l.v), join_g(&l.w))
-}
-
 impl Value {
     /// What kind of value this is, for error messages and `about`.
     pub fn type_name(&self) -> &'static str {
@@ -212,7 +199,7 @@ impl Value {
             }
             Value::Twist2(t) => twist2_text(t),
             Value::Twist3(t) => twist3_text(t),
-            Value::Line(l) => line_text(l),
+            Value::Line(l) => l.to_string(),
             Value::Pose(p) => format_short(&mat_rows(&p.m)),
             Value::Func(f) => format!(
                 "    @({}) {}",
@@ -249,7 +236,7 @@ impl Value {
                 let p = t.pole();
                 json!({"S": t.s, "theta": t.theta(), "pitch": t.pitch(), "pole": [p[0], p[1], p[2]]})
             }
-            Value::Line(l) => json!({"v": l.v, "w": l.w}),
+            Value::Line(l) => json!({"v": l.moment(), "w": l.direction()}),
             Value::Pose(p) => json!({"type": p.kind.name(), "T": m_json(&p.m)}),
             Value::Func(_) => json!(self.display().trim()),
             Value::List(v) => Json::Array(v.iter().map(Value::to_json).collect()),

@@ -92,6 +92,11 @@ entries! {
     "Twist3" "to_theta" "pub fn twist3_theta(s: Twist3) -> Scalar { theta(s) }";
     "Twist3" "to_pitch" "pub fn twist3_pitch(s: Twist3) -> Scalar { pitch(s) }";
     "Twist3" "to_pole" "pub fn twist3_pole(s: Twist3) -> Vec3 { pole(s) }";
+    "Plucker" "from_points" "pub fn plucker_from_points(p: Vec3, q: Vec3) -> Vec6 { plucker(p, q) }";
+    "Plucker" "to_point" "pub fn plucker_point(l: Vec6) -> Vec3 { line_point(l) }";
+    "Plucker" "closest" "pub fn plucker_closest(l: Vec6, p: Vec3) -> Vec3 { line_closest(l, p) }";
+    "Plucker" "point_distance" "pub fn plucker_point_distance(l: Vec6, p: Vec3) -> Scalar { line_point_distance(l, p) }";
+    "Plucker" "distance" "pub fn plucker_distance(a: Vec6, b: Vec6) -> Scalar { line_distance(a, b) }";
     "SE3" "compose" "pub fn se3_compose(a: SE3, b: SE3) -> SE3 { a * b }";
     "SE3" "inverse" "pub fn se3_inverse(a: SE3) -> SE3 { inverse(a) }";
     "SE3" "act" "pub fn se3_act(a: SE3, p: Vec3) -> Vec3 { a * p }";

@@ -259,6 +259,26 @@ impl Eval<'_> {
                 want(1)?;
                 lift(vals[0].twist_line())
             }
+            "plucker" => {
+                want(2)?;
+                lift(vals[0].plucker(&vals[1]))
+            }
+            "line_point" => {
+                want(1)?;
+                lift(vals[0].line_point())
+            }
+            "line_closest" => {
+                want(2)?;
+                lift(vals[0].line_closest(&vals[1]))
+            }
+            "line_point_distance" => {
+                want(2)?;
+                lift(vals[0].line_point_distance(&vals[1]))
+            }
+            "line_distance" => {
+                want(2)?;
+                lift(vals[0].line_distance(&vals[1]))
+            }
             "theta" | "pitch" | "pole" => {
                 want(1)?;
                 lift(vals[0].twist_property(name))
@@ -309,7 +329,7 @@ impl Eval<'_> {
             }
             _ => err(
                 span,
-                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, rotx, roty, rotz, tr2angvec, theta, pitch, pole, revolute, prismatic, line, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
+                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, rotx, roty, rotz, tr2angvec, theta, pitch, pole, revolute, prismatic, line, plucker, line_point, line_closest, line_point_distance, line_distance, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
             ),
         }
     }

@@ -936,6 +936,83 @@ impl Value {
         }))
     }
 
+    /// `plucker(p, q)`: the Plücker line through two points, (moment, direction) =
+    /// (p × w, w) with w = p − q — the moment as the book prints a twist's line (pole × ω).
+    pub fn plucker(&self, q: &Value) -> Result<Value, OpError> {
+        if self.kind != Kind::Vec(3) || q.kind != Kind::Vec(3) {
+            return Err("plucker takes two Vec3 points".into());
+        }
+        Ok(self.zip(q, Kind::Vec(6), |p, q| {
+            let w: Vec<Expr> = (0..3).map(|i| &p[i] - &q[i]).collect();
+            let mut l = cross(p, &w);
+            l.extend(w);
+            l
+        }))
+    }
+
+    /// `line_point(l)`: the point of a line nearest the origin, w × v/|w|².
+    pub fn line_point(&self) -> Result<Value, OpError> {
+        if self.kind != Kind::Vec(6) {
+            return Err(format!(
+                "line_point needs a Vec6 line, got {}",
+                self.kind.name()
+            ));
+        }
+        Ok(self.map(Kind::Vec(3), |l| {
+            let w2 = Expr::add(l[3..].iter().map(|x| x.powi(2)).collect());
+            cross(&l[3..], &l[..3]).iter().map(|c| c / &w2).collect()
+        }))
+    }
+
+    /// `line_closest(l, p)`: the point of a line nearest p, p₀ + w (w·(p − p₀))/|w|² with p₀
+    /// the point nearest the origin.
+    pub fn line_closest(&self, p: &Value) -> Result<Value, OpError> {
+        if self.kind != Kind::Vec(6) || p.kind != Kind::Vec(3) {
+            return Err("line_closest takes a Vec6 line and a Vec3 point".into());
+        }
+        Ok(self.zip(p, Kind::Vec(3), |l, p| {
+            let (v, w) = (&l[..3], &l[3..]);
+            let w2 = Expr::add(w.iter().map(|x| x.powi(2)).collect());
+            let p0: Vec<Expr> = cross(w, v).iter().map(|c| c / &w2).collect();
+            let along = Expr::add((0..3).map(|i| &w[i] * &(&p[i] - &p0[i])).collect()) / &w2;
+            (0..3).map(|i| &p0[i] + &(&along * &w[i])).collect()
+        }))
+    }
+
+    /// `line_point_distance(l, p)`: the distance from p to a line, |p × w − v|/|w| (the
+    /// moment of the parallel line through p, less the line's own).
+    pub fn line_point_distance(&self, p: &Value) -> Result<Value, OpError> {
+        if self.kind != Kind::Vec(6) || p.kind != Kind::Vec(3) {
+            return Err("line_point_distance takes a Vec6 line and a Vec3 point".into());
+        }
+        Ok(self.zip(p, Kind::Scalar, |l, p| {
+            let (v, w) = (&l[..3], &l[3..]);
+            let m = cross(p, w);
+            let d2 = Expr::add((0..3).map(|i| (&m[i] - &v[i]).powi(2)).collect());
+            let w2 = Expr::add(w.iter().map(|x| x.powi(2)).collect());
+            vec![(d2 / w2).sqrt()]
+        }))
+    }
+
+    /// `line_distance(a, b)`: the distance between two skew lines, |w_a·v_b + w_b·v_a| /
+    /// |w_a × w_b| (the reciprocal product over the sine of their angle). Parallel lines make
+    /// the denominator 0: use `line_point_distance` with a point of one.
+    pub fn line_distance(&self, o: &Value) -> Result<Value, OpError> {
+        if self.kind != Kind::Vec(6) || o.kind != Kind::Vec(6) {
+            return Err("line_distance takes two Vec6 lines".into());
+        }
+        Ok(self.zip(o, Kind::Scalar, |a, b| {
+            let recip = Expr::add(
+                (0..3)
+                    .map(|i| &a[3 + i] * &b[i] + &b[3 + i] * &a[i])
+                    .collect(),
+            );
+            let x = cross(&a[3..], &b[3..]);
+            let x2 = Expr::add(x.iter().map(|c| c.powi(2)).collect());
+            vec![recip.abs() / x2.sqrt()]
+        }))
+    }
+
     /// `seq2r(v, seq)`: angles of any of the twelve sequences to a rotation matrix.
     pub fn seq2r(&self, seq: &str) -> Result<Value, OpError> {
         let seq: Sequence = seq.parse().map_err(|e: construct::ArgError| e.0)?;

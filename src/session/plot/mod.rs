@@ -6,9 +6,10 @@ pub mod svg;
 
 use super::args::Args;
 use super::objects::{homogeneous, interp_se3, lift2, m4};
-use super::value::{Line, Value};
+use super::value::Value;
 use super::{err, Session, R};
 use nalgebra::{DMatrix, Matrix4};
+use pose_runtime::plucker::Plucker;
 use std::path::PathBuf;
 
 /// A coordinate frame to draw.
@@ -397,7 +398,7 @@ impl Session {
     }
 
     /// `L.plot('k:', 'LineWidth', 2)`: the line, clipped to the figure's volume.
-    pub(super) fn plot_line(&mut self, l: Line, mut a: Args) -> R<Value> {
+    pub(super) fn plot_line(&mut self, l: Plucker, mut a: Args) -> R<Value> {
         let width = a.opt_num("LineWidth")?.unwrap_or(1.0);
         let mut col = "#0030d0".to_string();
         let mut dash = None;
@@ -545,9 +546,9 @@ fn check_pose(t: &DMatrix<f64>) -> Result<(), String> {
 }
 
 /// The part of a line inside an axis-aligned box (slab clipping).
-fn clip(l: &Line, b: &[f64; 6]) -> Option<([f64; 3], [f64; 3])> {
-    let p0 = super::objects::line_point(l);
-    let w = nalgebra::Vector3::from(l.w);
+fn clip(l: &Plucker, b: &[f64; 6]) -> Option<([f64; 3], [f64; 3])> {
+    let p0 = nalgebra::Vector3::from(l.point());
+    let w = nalgebra::Vector3::from(l.direction());
     let u = w / w.norm();
     let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
     for k in 0..3 {
