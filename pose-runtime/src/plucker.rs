@@ -6,7 +6,7 @@
 //! ```
 //! use pose_runtime::plucker::Plucker;
 //! // The z-axis shifted to x = 1, and the y-axis: they pass 1 apart.
-//! let a = Plucker::from_points([1.0, 0.0, 0.0], [1.0, 0.0, 1.0]).unwrap();
+//! let a = Plucker::from_points([1.0f64, 0.0, 0.0], [1.0, 0.0, 1.0]).unwrap();
 //! let b = Plucker::from_points([0.0, 0.0, 0.0], [0.0, 1.0, 0.0]).unwrap();
 //! assert!((a.distance(&b) - 1.0).abs() < 1e-15);
 //! assert_eq!(a.point(), [1.0, 0.0, 0.0]);

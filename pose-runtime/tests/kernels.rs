@@ -259,6 +259,8 @@ fn call(name: &str, a: &[Vec<f64>]) -> Vec<f64> {
         "so3_log" => k::so3_log(&arr(x(0))).to_vec(),
         "quat_from_matrix" => k::quat_from_matrix(&arr(x(0))).to_vec(),
         "plucker_from_points" => k::plucker_from_points(&arr(x(0)), &arr(x(1))).to_vec(),
+        "quat_normalize" => k::quat_normalize(&arr(x(0))).to_vec(),
+        "udq_normalize" => k::udq_normalize(&arr(x(0))).to_vec(),
         "plucker_point" => k::plucker_point(&arr(x(0))).to_vec(),
         "plucker_closest" => k::plucker_closest(&arr(x(0)), &arr(x(1))).to_vec(),
         "plucker_point_distance" => vec![k::plucker_point_distance(&arr(x(0)), &arr(x(1)))],
@@ -531,6 +533,15 @@ fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             l.to_vec()
         }
         "plucker_point" => line_origin_point(x(0)).as_slice().to_vec(),
+        "quat_normalize" => {
+            let q = na::UnitQuaternion::new_normalize(na::Quaternion::new(
+                x(0)[0],
+                x(0)[1],
+                x(0)[2],
+                x(0)[3],
+            ));
+            vec![q.w, q.i, q.j, q.k]
+        }
         "plucker_closest" => closest_on_line(x(0), &v3(x(1))).as_slice().to_vec(),
         "plucker_point_distance" => {
             let p = v3(x(1));
@@ -603,6 +614,21 @@ fn close(got: &[f64], want: &[f64], tol: f64) -> bool {
 fn round_trip(name: &str, a: &[Vec<f64>], got: &[f64]) -> Option<bool> {
     let x = |i: usize| &a[i];
     Some(match name {
+        "udq_normalize" => {
+            // Unit (|r| = 1, r·d = 0), the same rotation, and the same translation
+            // 2·(d/|r|)·conj(r/|r|), computed with nalgebra's quaternions.
+            let q = |v: &[f64]| na::Quaternion::new(v[0], v[1], v[2], v[3]);
+            let (r, d) = (q(&got[..4]), q(&got[4..]));
+            let n = q(&x(0)[..4]).norm();
+            let (r0, d0) = (q(&x(0)[..4]) / n, q(&x(0)[4..]) / n);
+            let t = (d * r.conjugate()) * 2.0;
+            let t0 = (d0 * r0.conjugate()) * 2.0;
+            (r.norm() - 1.0).abs() < 1e-14
+                && r.dot(&d).abs() < 1e-13
+                && (r - r0).norm() < 1e-14
+                && t.w.abs() < 1e-13
+                && (t.imag() - t0.imag()).norm() < 1e-13 * t0.imag().norm().max(1.0)
+        }
         "so3_to_rpy_zyx" | "so3_to_rpy_xyz" | "so3_to_rpy_yxz" => {
             let order = &name[11..];
             // Rebuild the matrix from the angles (nalgebra) and compare; pitch in [-pi/2, pi/2].

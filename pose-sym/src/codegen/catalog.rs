@@ -111,6 +111,7 @@ entries! {
     "UnitQuaternion" "log" "pub fn quat_log(a: UnitQuaternion) -> Vec3 { log(a) }";
     "UnitQuaternion" "to_matrix" "pub fn quat_to_matrix(a: UnitQuaternion) -> SO3 { to_matrix(a) }";
     "UnitQuaternion" "from_matrix" "pub fn quat_from_matrix(r: SO3) -> UnitQuaternion { from_matrix(r) }";
+    "UnitQuaternion" "normalize" "pub fn quat_normalize(q: Vec4) -> UnitQuaternion { normalize(q) }";
     "VQPose" "compose" "pub fn vq_compose(a: VQPose, b: VQPose) -> VQPose { a * b }";
     "VQPose" "inverse" "pub fn vq_inverse(a: VQPose) -> VQPose { inverse(a) }";
     "VQPose" "act" "pub fn vq_act(a: VQPose, p: Vec3) -> Vec3 { a * p }";
@@ -123,6 +124,7 @@ entries! {
     "UnitDualQuaternion" "act" "pub fn udq_act(a: UnitDualQuaternion, p: Vec3) -> Vec3 { a * p }";
     "UnitDualQuaternion" "exp" "pub fn udq_exp(s: Twist3) -> UnitDualQuaternion { exp(s) }";
     "UnitDualQuaternion" "log" "pub fn udq_log(a: UnitDualQuaternion) -> Twist3 { log(a) }";
+    "UnitDualQuaternion" "normalize" "pub fn udq_normalize(a: Vec8) -> UnitDualQuaternion { normalize(a) }";
     "UnitDualQuaternion" "to_se3" "pub fn udq_to_se3(a: UnitDualQuaternion) -> SE3 { convert(a) }";
     "UnitDualQuaternion" "from_se3" "pub fn udq_from_se3(a: SE3) -> UnitDualQuaternion { convert(a) }";
 }

@@ -259,6 +259,10 @@ impl Eval<'_> {
                 want(1)?;
                 lift(vals[0].twist_line())
             }
+            "normalize" => {
+                want(1)?;
+                lift(vals[0].normalize())
+            }
             "plucker" => {
                 want(2)?;
                 lift(vals[0].plucker(&vals[1]))
@@ -329,7 +333,7 @@ impl Eval<'_> {
             }
             _ => err(
                 span,
-                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, rotx, roty, rotz, tr2angvec, theta, pitch, pole, revolute, prismatic, line, plucker, line_point, line_closest, line_point_distance, line_distance, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
+                format!("unknown function `{name}`: use inverse, act, exp, log, to_matrix, from_matrix, convert, rotx, roty, rotz, tr2angvec, theta, pitch, pole, revolute, prismatic, line, plucker, line_point, line_closest, line_point_distance, line_distance, normalize, angvec2r, oa2r, trnorm, rpy2r, eul2r, seq2r, tr2rpy, tr2eul"),
             ),
         }
     }

@@ -61,6 +61,7 @@ impl Kind {
             "Vec3" => Kind::Vec(3),
             "Vec4" => Kind::Vec(4),
             "Vec6" => Kind::Vec(6),
+            "Vec8" => Kind::Vec(8),
             "Mat2" => Kind::Mat(2),
             "Mat3" => Kind::Mat(3),
             "Mat4" => Kind::Mat(4),
@@ -78,7 +79,7 @@ impl Kind {
     }
 
     /// All names, for error messages.
-    pub const NAMES: &'static str = "Scalar, Vec2, Vec3, Vec4, Vec6, Mat2, Mat3, Mat4, SO2, SE2, SO3, SE3, UnitQuaternion, VQPose, UnitDualQuaternion, Twist2, Twist3";
+    pub const NAMES: &'static str = "Scalar, Vec2, Vec3, Vec4, Vec6, Vec8, Mat2, Mat3, Mat4, SO2, SE2, SO3, SE3, UnitQuaternion, VQPose, UnitDualQuaternion, Twist2, Twist3";
 
     /// The name.
     pub fn name(self) -> String {
@@ -784,6 +785,32 @@ impl Value {
                 .map(|m| m.entries().to_vec())
                 .unwrap_or_default()
         }))
+    }
+
+    /// `normalize(q)`: a 4-vector to the unit quaternion q/|q| (Sect. 2.3.1); an 8-vector
+    /// (real, dual) to the nearest unit dual quaternion: r' = r/|r| and, with d₁ = d/|r|,
+    /// d' = d₁ − r'(r'·d₁), so that |r'| = 1 and r'·d' = 0 (Sect. 2.3.4).
+    pub fn normalize(&self) -> Result<Value, OpError> {
+        let dot = |a: &[Expr], b: &[Expr]| Expr::add(a.iter().zip(b).map(|(x, y)| x * y).collect());
+        match self.kind {
+            Kind::Vec(4) => Ok(self.map(Kind::UnitQuaternion, |q| {
+                let n = dot(q, q).sqrt();
+                q.iter().map(|x| x / &n).collect()
+            })),
+            Kind::Vec(8) => Ok(self.map(Kind::UnitDualQuaternion, |a| {
+                let n = dot(&a[..4], &a[..4]).sqrt();
+                let r: Vec<Expr> = a[..4].iter().map(|x| x / &n).collect();
+                let d1: Vec<Expr> = a[4..].iter().map(|x| x / &n).collect();
+                let k = dot(&r, &d1);
+                let mut out = r.clone();
+                out.extend((0..4).map(|i| &d1[i] - &(&k * &r[i])));
+                out
+            })),
+            k => Err(format!(
+                "normalize takes a Vec4 (quaternion) or Vec8 (dual quaternion), got {}",
+                k.name()
+            )),
+        }
     }
 
     /// `trnorm(R)` (Sect. 2.3.1): re-orthonormalise from the o (y) and a (z) columns.

@@ -25,7 +25,7 @@ use crate::Real;
 use core::fmt;
 use core::ops::Mul;
 
-fn max_abs_diff<T: Real>(a: &[T], b: &[T]) -> T {
+pub(crate) fn max_abs_diff<T: Real>(a: &[T], b: &[T]) -> T {
     a.iter()
         .zip(b)
         .map(|(x, y)| (*x - *y).abs())
@@ -87,6 +87,15 @@ macro_rules! group_ops {
         }
     };
 }
+
+mod dual;
+mod quaternion;
+mod sequence;
+mod vq;
+pub use dual::UnitDualQuaternion;
+pub use quaternion::Quaternion;
+pub use sequence::Sequence;
+pub use vq::VQPose;
 
 /// A 2D rotation, stored `[cos θ, sin θ]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -204,6 +213,30 @@ impl<T: Real> SO3<T> {
     pub fn from_matrix_unchecked(r: [T; 9]) -> SO3<T> {
         SO3(r)
     }
+    /// `SO3.oa(o, a)`: the frame whose y axis is along `o` and z axis along `a` (Eq. 2.19).
+    pub fn oa(o: [T; 3], a: [T; 3]) -> Result<SO3<T>, PoseError> {
+        if o.iter().all(|x| x.to_f64() == 0.0) || a.iter().all(|x| x.to_f64() == 0.0) {
+            return Err(PoseError::ZeroNorm);
+        }
+        SO3::from_matrix(k::so3_from_oa(&o, &a))
+    }
+    /// Any of the twelve three-angle sequences.
+    pub fn from_sequence(seq: Sequence, angles: [T; 3]) -> SO3<T> {
+        SO3(seq.matrix(&angles))
+    }
+    /// The angles of any of the twelve sequences.
+    pub fn to_sequence(&self, seq: Sequence) -> [T; 3] {
+        seq.angles(&self.0)
+    }
+    /// `R.toangvec()`: the angle in [0, π] and the unit axis.
+    pub fn to_angvec(&self) -> (T, [T; 3]) {
+        let a = k::so3_to_angvec(&self.0);
+        (a[0], [a[1], a[2], a[3]])
+    }
+    /// `R.UnitQuaternion`.
+    pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+        UnitQuaternion::from_so3(self)
+    }
     /// `R.torpy()`: (roll, pitch, yaw), zyx.
     pub fn to_rpy(&self) -> [T; 3] {
         k::so3_to_rpy_zyx(&self.0)
@@ -287,6 +320,20 @@ impl<T: Real> SE3<T> {
     pub fn matrix(&self) -> [T; 16] {
         k::se3_to_matrix(&self.0)
     }
+    /// From the raw `[R row-major, t]` array, trusted.
+    pub fn from_array_unchecked(a: [T; 12]) -> SE3<T> {
+        SE3(a)
+    }
+    /// `T.Twist`: the twist (v, ω) whose exponential this is.
+    pub fn to_twist(&self) -> [T; 6] {
+        self.log()
+    }
+    /// Interpolation: `s = 0` gives `self`, `s = 1` gives `other`, along the screw between
+    /// them (exp(s·log(self⁻¹·other))).
+    pub fn interp(&self, other: &SE3<T>, s: T) -> SE3<T> {
+        let d = self.inverse().compose(other).log();
+        self.compose(&SE3::exp(&d.map(|x| x * s)))
+    }
 }
 
 group_ops!(
@@ -318,13 +365,51 @@ impl<T: Real> UnitQuaternion<T> {
         if let Some(index) = q.iter().position(|v| !v.to_f64().is_finite()) {
             return Err(PoseError::NonFinite { index });
         }
-        let n2 = q.iter().fold(T::lit(0.0), |a, x| a + *x * *x);
-        if n2.to_f64() == 0.0 {
+        if q.iter().all(|x| x.to_f64() == 0.0) {
             return Err(PoseError::ZeroNorm);
         }
-        let n = n2.sqrt();
-        let n = if q[0].to_f64() < 0.0 { -n } else { n };
-        Ok(UnitQuaternion(q.map(|x| x / n)))
+        let u = k::quat_normalize(&q);
+        Ok(UnitQuaternion(if u[0].to_f64() < 0.0 {
+            u.map(|x| -x)
+        } else {
+            u
+        }))
+    }
+    /// `UnitQuaternion.rpy(roll, pitch, yaw)` (zyx).
+    pub fn rpy(roll: T, pitch: T, yaw: T) -> UnitQuaternion<T> {
+        UnitQuaternion::from_so3(&SO3::rpy(roll, pitch, yaw))
+    }
+    /// `UnitQuaternion.eul(φ, θ, ψ)` (ZYZ).
+    pub fn eul(phi: T, theta: T, psi: T) -> UnitQuaternion<T> {
+        UnitQuaternion::from_so3(&SO3::eul(phi, theta, psi))
+    }
+    /// `UnitQuaternion.angvec(θ, v)`.
+    pub fn angvec(theta: T, v: [T; 3]) -> Result<UnitQuaternion<T>, PoseError> {
+        Ok(UnitQuaternion::from_so3(&SO3::angvec(theta, v)?))
+    }
+    /// `q.unit()`: renormalised (after drift), s kept ≥ 0.
+    pub fn unit(&self) -> UnitQuaternion<T> {
+        UnitQuaternion::new(self.0).unwrap_or_else(|_| UnitQuaternion::identity())
+    }
+    /// `q1 .* q2`: the product, renormalised.
+    pub fn mul_unit(&self, o: &UnitQuaternion<T>) -> UnitQuaternion<T> {
+        UnitQuaternion(k::quat_normalize(&k::quat_compose(&self.0, &o.0)))
+    }
+    /// `q.interp(q2, s)`: spherical linear interpolation, the shorter way round.
+    pub fn slerp(&self, o: &UnitQuaternion<T>, s: T) -> UnitQuaternion<T> {
+        let dot = (0..4).fold(T::lit(0.0), |a, i| a + self.0[i] * o.0[i]);
+        let o = if dot.to_f64() < 0.0 {
+            o.0.map(|x| -x)
+        } else {
+            o.0
+        };
+        let rel = k::quat_compose(&k::quat_inverse(&self.0), &o);
+        let w = k::quat_log(&rel).map(|x| x * s);
+        UnitQuaternion(k::quat_compose(&self.0, &k::quat_exp(&w)))
+    }
+    /// `q.toangvec()`.
+    pub fn to_angvec(&self) -> (T, [T; 3]) {
+        self.to_so3().to_angvec()
     }
     /// `UnitQuaternion(R)` (Shepperd's method, s ≥ 0).
     pub fn from_so3(r: &SO3<T>) -> UnitQuaternion<T> {
@@ -337,6 +422,10 @@ impl<T: Real> UnitQuaternion<T> {
     /// The components `[s, x, y, z]`.
     pub fn components(&self) -> [T; 4] {
         self.0
+    }
+    /// From `[s, x, y, z]`, trusted to be unit.
+    pub fn new_unchecked(q: [T; 4]) -> UnitQuaternion<T> {
+        UnitQuaternion(q)
     }
 }
 
