@@ -89,6 +89,7 @@ macro_rules! group_ops {
 }
 
 mod dual;
+pub mod interop;
 mod quaternion;
 mod sequence;
 mod vq;
@@ -109,6 +110,10 @@ impl<T: Real> SO2<T> {
     /// `SO2(θ)`.
     pub fn new(theta: T) -> SO2<T> {
         SO2(k::so2_exp(theta))
+    }
+    /// From `[cos θ, sin θ]`, trusted.
+    pub fn from_array_unchecked(a: [T; 2]) -> SO2<T> {
+        SO2(a)
     }
     /// The angle in (−π, π].
     pub fn angle(&self) -> T {
@@ -146,6 +151,10 @@ impl<T: Real> SE2<T> {
     pub fn new(x: T, y: T, theta: T) -> SE2<T> {
         let [c, s] = k::so2_exp(theta);
         SE2([c, s, x, y])
+    }
+    /// From `[cos θ, sin θ, x, y]`, trusted.
+    pub fn from_array_unchecked(a: [T; 4]) -> SE2<T> {
+        SE2(a)
     }
     /// The 3×3 homogeneous matrix, row-major.
     pub fn matrix(&self) -> [T; 9] {

@@ -30,6 +30,10 @@ impl<T: Real> Quaternion<T> {
     pub fn components(&self) -> [T; 4] {
         self.0
     }
+    /// The components, borrowed.
+    pub fn as_array(&self) -> &[T; 4] {
+        &self.0
+    }
     /// The conjugate `s − v`.
     pub fn conj(&self) -> Quaternion<T> {
         Quaternion(k::quat_inverse(&self.0))

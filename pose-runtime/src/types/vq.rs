@@ -29,6 +29,10 @@ impl<T: Real> VQPose<T> {
         let q = q.components();
         VQPose([t[0], t[1], t[2], q[0], q[1], q[2], q[3]])
     }
+    /// From `[tx, ty, tz, s, x, y, z]`, trusted (the quaternion unit).
+    pub fn from_array_unchecked(a: [T; 7]) -> VQPose<T> {
+        VQPose(a)
+    }
     /// The translation.
     pub fn translation(&self) -> [T; 3] {
         [self.0[0], self.0[1], self.0[2]]
