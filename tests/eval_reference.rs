@@ -1,9 +1,9 @@
 //! Every row of the shared reference vectors through `pose eval --json -`, one script a line
 //! in one process, within 1e-12 (h2e rows: see pose-runtime/tests/reference.rs).
 
+mod common;
 use serde_json::Value;
-use std::io::Write;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 fn lit(v: &Value) -> String {
     match v {
@@ -29,19 +29,7 @@ fn lit(v: &Value) -> String {
 
 /// Runs `pose eval --json -` on `script` and returns its output lines.
 fn eval_lines(script: &str) -> Vec<String> {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
-        .args(["eval", "--json", "-"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .expect("pose runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(script.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
+    let out = common::pose(&["eval", "--json", "-"], script);
     String::from_utf8(out.stdout)
         .unwrap()
         .lines()

@@ -254,6 +254,75 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    g.bench_function("quat_inverse/pose", |b| {
+        b.iter(|| {
+            for q in &qs {
+                black_box(k::quat_inverse(q));
+            }
+        })
+    });
+    g.bench_function("quat_inverse/nalgebra", |b| {
+        b.iter(|| {
+            for q in &na_q {
+                black_box(q.inverse());
+            }
+        })
+    });
+    g.bench_function("quat_inverse/glam", |b| {
+        b.iter(|| {
+            for q in &gl_q {
+                black_box(q.inverse());
+            }
+        })
+    });
+    g.bench_function("se3_inverse/pose", |b| {
+        b.iter(|| {
+            for a in &se3 {
+                black_box(k::se3_inverse(a));
+            }
+        })
+    });
+    g.bench_function("se3_inverse/nalgebra", |b| {
+        b.iter(|| {
+            for a in &na_iso {
+                black_box(a.inverse());
+            }
+        })
+    });
+    g.bench_function("se3_inverse/glam", |b| {
+        b.iter(|| {
+            for a in &gl_aff {
+                black_box(a.inverse());
+            }
+        })
+    });
+    let gl_m: Vec<_> = mats
+        .iter()
+        .map(|m| {
+            glam::DMat3::from_cols_array(&[m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]])
+        })
+        .collect();
+    g.bench_function("matrix_to_quat/pose", |b| {
+        b.iter(|| {
+            for m in &mats {
+                black_box(k::quat_from_matrix(m));
+            }
+        })
+    });
+    g.bench_function("matrix_to_quat/nalgebra", |b| {
+        b.iter(|| {
+            for r in &na_rot {
+                black_box(na::UnitQuaternion::from_rotation_matrix(r));
+            }
+        })
+    });
+    g.bench_function("matrix_to_quat/glam", |b| {
+        b.iter(|| {
+            for m in &gl_m {
+                black_box(glam::DQuat::from_mat3(m));
+            }
+        })
+    });
     g.bench_function("tr2rpy/pose", |b| {
         b.iter(|| {
             for m in &mats {

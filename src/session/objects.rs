@@ -235,14 +235,7 @@ impl Session {
             (Value::Twist2(t), "pole") => no_args(&a).map(|_| fixed(&t.pole())),
             (Value::Twist2(t), "se") => no_args(&a).map(|_| fixed(&t.se())),
             (Value::Twist2(t), "T" | "exp" | "SE2") => {
-                let th = match a.len() {
-                    0 => 1.0,
-                    _ => {
-                        a.count(&[1])?;
-                        a.num(0)?
-                    }
-                };
-                let m = fixed(&t.t(th));
+                let m = fixed(&t.t(motion(&a)?));
                 Ok(if name == "SE2" {
                     match m {
                         Value::Num(m) => pose(PoseKind::SE2, m),
@@ -261,14 +254,7 @@ impl Session {
             (Value::Twist3(t), "se") => no_args(&a).map(|_| fixed(&t.se())),
             (Value::Twist3(t), "line") => no_args(&a).map(|_| Value::Line(t.plucker())),
             (Value::Twist3(t), "T" | "exp" | "SE3") => {
-                let th = match a.len() {
-                    0 => 1.0,
-                    _ => {
-                        a.count(&[1])?;
-                        a.num(0)?
-                    }
-                };
-                let m = dm(&t.t(th));
+                let m = dm(&t.t(motion(&a)?));
                 Ok(if name == "SE3" {
                     pose(PoseKind::SE3, m)
                 } else {
@@ -505,6 +491,15 @@ impl Session {
             _ => err(s, format!("{class} has no constructor '{method}'")),
         }
     }
+}
+
+/// The motion parameter of `tw.T(θ)`: θ, or 1 for `tw.T` (the twist as it is).
+fn motion(a: &Args) -> R<f64> {
+    if a.is_empty() {
+        return Ok(1.0);
+    }
+    a.count(&[1])?;
+    a.num(0)
 }
 
 /// `'zyx'` (default), `'xyz'` or `'yxz'`, removed from the arguments.
