@@ -70,6 +70,7 @@ fn kernels_json_lists_the_runtime_kernel_set() {
         "UnitDualQuaternion",
         "Twist2",
         "Twist3",
+        "Plucker",
     ];
     let ops = [
         "compose",
@@ -79,6 +80,10 @@ fn kernels_json_lists_the_runtime_kernel_set() {
         "log",
         "to_matrix",
         "from_matrix",
+        "normalize",
+        "closest",
+        "point_distance",
+        "distance",
     ];
     for k in list {
         assert!(groups.contains(&k["group"].as_str().unwrap()), "{k}");

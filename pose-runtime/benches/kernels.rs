@@ -191,6 +191,31 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    // Like for like: nalgebra's (R, t) isometry.
+    let na_isom: Vec<na::IsometryMatrix3<f64>> = se3
+        .iter()
+        .map(|a| {
+            na::IsometryMatrix3::from_parts(
+                na::Translation3::new(a[9], a[10], a[11]),
+                na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(&a[..9])),
+            )
+        })
+        .collect();
+    let na_isom2: Vec<na::IsometryMatrix3<f64>> = na_isom.iter().rev().copied().collect();
+    g.bench_function("se3_compose/nalgebra_matrix", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(na_isom[i] * na_isom2[i]);
+            }
+        })
+    });
+    g.bench_function("se3_act/nalgebra_matrix", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(na_isom[i] * na::Point3::from(na_p[i]));
+            }
+        })
+    });
     g.bench_function("se3_compose/glam", |b| {
         b.iter(|| {
             for i in 0..N {
@@ -219,17 +244,47 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    let vq: Vec<[f64; 7]> = (0..N)
+        .map(|i| {
+            [
+                ps[i][0], ps[i][1], ps[i][2], qs[i][0], qs[i][1], qs[i][2], qs[i][3],
+            ]
+        })
+        .collect();
+    let na_vq: Vec<na::Isometry3<f64>> = vq
+        .iter()
+        .map(|a| {
+            na::Isometry3::from_parts(
+                na::Translation3::new(a[0], a[1], a[2]),
+                nq(&[a[3], a[4], a[5], a[6]]),
+            )
+        })
+        .collect();
     g.bench_function("vq_compose/pose", |b| {
-        let a: Vec<[f64; 7]> = (0..N)
-            .map(|i| {
-                [
-                    ps[i][0], ps[i][1], ps[i][2], qs[i][0], qs[i][1], qs[i][2], qs[i][3],
-                ]
-            })
-            .collect();
         b.iter(|| {
             for i in 0..N {
-                black_box(k::vq_compose(&a[i], &a[N - 1 - i]));
+                black_box(k::vq_compose(&vq[i], &vq[N - 1 - i]));
+            }
+        })
+    });
+    g.bench_function("vq_compose/nalgebra", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(na_vq[i] * na_vq[N - 1 - i]);
+            }
+        })
+    });
+    g.bench_function("vq_act/pose", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(k::vq_act(&vq[i], &ps[i]));
+            }
+        })
+    });
+    g.bench_function("vq_act/nalgebra", |b| {
+        b.iter(|| {
+            for i in 0..N {
+                black_box(na_vq[i] * na::Point3::from(na_p[i]));
             }
         })
     });

@@ -9,7 +9,8 @@ pub struct Entry {
     /// The runtime type it belongs to (`SO2`, `SE3`, `UnitQuaternion`, `VQPose`, …).
     pub group: &'static str,
     /// The operation: `compose`, `inverse`, `act`, `exp`, `log`, `to_matrix`, `from_matrix`,
-    /// or a conversion `to_X` / `from_X`.
+    /// `normalize`, a conversion `to_X` / `from_X`, or a line's `closest`, `point_distance`,
+    /// `distance`.
     pub op: &'static str,
     /// The spec.
     pub spec: &'static str,
