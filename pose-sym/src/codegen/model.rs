@@ -5,7 +5,7 @@
 //! | kind | array | layout |
 //! |---|---|---|
 //! | `Scalar` | `T` | |
-//! | `Vec2`, `Vec3`, `Vec6` | `[T; n]` | |
+//! | `Vec2`, `Vec3`, `Vec4`, `Vec6`, `Vec8` | `[T; n]` | a Plücker line is a `Vec6` `[v, w]` (moment first) |
 //! | `Mat2`, `Mat3`, `Mat4` | `[T; n²]` | row-major |
 //! | `SO2` | `[T; 2]` | `[cos θ, sin θ]` |
 //! | `SE2` | `[T; 4]` | `[cos θ, sin θ, x, y]` |
