@@ -231,6 +231,14 @@ pub fn trlog(r: &Matrix3<f64>) -> Matrix3<f64> {
     skew(&Vector3::from(k::so3_log(&a9(r))))
 }
 
+/// `[theta, w] = trlog(R)`: the rotation angle in [0, π] and the unit axis (the axis is
+/// zero for the identity; at exactly π its sign is the kernel's deterministic choice).
+pub fn trlog_angle_axis(r: &Matrix3<f64>) -> (f64, Vector3<f64>) {
+    let w = Vector3::from(k::so3_log(&a9(r)));
+    let theta = w.norm();
+    (theta, if theta > 0.0 { w / theta } else { w })
+}
+
 /// `trlog(T)`: the logarithm of a rigid transform as a 4×4 se(3) matrix.
 pub fn trlog_se3(t: &Matrix4<f64>) -> Matrix4<f64> {
     skewa(&Vector6::from(k::se3_log(&se3(t))))

@@ -309,3 +309,22 @@ fn bad_input_is_a_typed_error() {
     let a = d.as_array();
     assert!((a[0] - 1.0).abs() < 1e-15 && a[4].abs() < 1e-15, "{a:?}");
 }
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn division_composes_with_the_inverse(a in se3(), b in se3(), w in rotvec()) {
+        let iso = |s: &SE3| na::Isometry3::<f64>::from(*s);
+        let want = (iso(&a) * iso(&b).inverse()).to_homogeneous();
+        let got = na::Isometry3::<f64>::from(a / b).to_homogeneous();
+        prop_assert!((want - got).abs().max() < 1e-13);
+        let q = UnitQuaternion::exp(&w);
+        prop_assert!((q / q).distance(&UnitQuaternion::identity()) < 1e-15);
+        // [theta, w] = trlog(R) against nalgebra's angle and axis.
+        let r = na::Rotation3::from_scaled_axis(na::Vector3::from(w));
+        let (t, axis) = pose_runtime::classic::trlog_angle_axis(r.matrix());
+        let (na_axis, na_t) = r.axis_angle().unwrap();
+        prop_assert!((t - na_t).abs() < 1e-9 && (axis - na_axis.into_inner()).norm() < 1e-9);
+    }
+}

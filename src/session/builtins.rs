@@ -263,14 +263,11 @@ impl Session {
                 let m = a.square(0, &[3, 4])?;
                 if m.nrows() == 3 {
                     let r = a.rot3(0)?;
-                    let l = c::trlog(&r);
                     if nargout >= 2 {
-                        let w = c::vex(&l);
-                        let th = w.norm();
-                        let axis = if th > 0.0 { w / th } else { w };
+                        let (th, axis) = c::trlog_angle_axis(&r);
                         return Ok(Value::List(vec![scalar(th), fixed(&axis)]));
                     }
-                    fixed(&l)
+                    fixed(&c::trlog(&r))
                 } else {
                     let t = a.transform3(0)?;
                     let l = c::trlog_se3(&t);

@@ -5,7 +5,7 @@ use super::{max_abs_diff, SE3};
 use crate::group::{LieGroup, PoseError};
 use crate::kernels as k;
 use crate::Real;
-use core::ops::Mul;
+use core::ops::{Div, Mul};
 
 /// A unit dual quaternion `[rs, rx, ry, rz, ds, dx, dy, dz]`: real part, then dual part.
 ///

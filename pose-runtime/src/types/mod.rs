@@ -23,7 +23,7 @@ use crate::kernels as k;
 use crate::Real;
 #[cfg(feature = "std")]
 use core::fmt;
-use core::ops::Mul;
+use core::ops::{Div, Mul};
 
 pub(crate) fn max_abs_diff<T: Real>(a: &[T], b: &[T]) -> T {
     a.iter()
@@ -76,6 +76,14 @@ macro_rules! group_ops {
             /// Acting on a point.
             fn mul(self, p: [T; $pt]) -> [T; $pt] {
                 self.act(&p)
+            }
+        }
+
+        impl<T: Real> Div for $ty<T> {
+            type Output = $ty<T>;
+            /// `a / b = a · b⁻¹` (the book's `q / q` is the identity).
+            fn div(self, o: $ty<T>) -> $ty<T> {
+                self.compose(&o.inverse())
             }
         }
 
@@ -332,6 +340,10 @@ impl<T: Real> SE3<T> {
     /// From the raw `[R row-major, t]` array, trusted.
     pub fn from_array_unchecked(a: [T; 12]) -> SE3<T> {
         SE3(a)
+    }
+    /// `R.SE3`: a pure rotation.
+    pub fn from_rotation(r: SO3<T>) -> SE3<T> {
+        SE3::from_parts(r, [T::lit(0.0); 3])
     }
     /// `T.Twist`: the twist (v, ω) whose exponential this is.
     pub fn to_twist(&self) -> [T; 6] {

@@ -5,7 +5,7 @@ use super::{max_abs_diff, UnitQuaternion, SE3};
 use crate::group::LieGroup;
 use crate::kernels as k;
 use crate::Real;
-use core::ops::Mul;
+use core::ops::{Div, Mul};
 
 /// A pose `[tx, ty, tz, s, x, y, z]`: translation, then a unit quaternion.
 ///
