@@ -17,6 +17,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
 
+mod atan2;
 pub mod classic;
 #[cfg(feature = "std")]
 pub mod format;

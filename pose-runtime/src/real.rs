@@ -35,7 +35,9 @@ pub trait Real:
     fn asin(self) -> Self;
     /// Inverse cosine.
     fn acos(self) -> Self;
-    /// Four-quadrant inverse tangent of `self / x`.
+    /// Four-quadrant inverse tangent of `self / x`. For f64 this is pose's own, inlined and
+    /// branch-free (within 3 ulp of the library's; the library's at zeros, infinities and
+    /// NaN) — the kernels that extract angles spend most of their time here.
     fn atan2(self, x: Self) -> Self;
     /// Absolute value.
     fn abs(self) -> Self;
@@ -143,7 +145,7 @@ mod imp {
             x.acos()
         }
         pub fn atan2(y: f64, x: f64) -> f64 {
-            y.atan2(x)
+            crate::atan2::atan2(y, x, f64::atan2)
         }
         pub fn abs(x: f64) -> f64 {
             x.abs()
@@ -183,7 +185,10 @@ mod imp {
 mod imp {
     use super::Real;
     mod f64m {
-        pub use libm::{acos, asin, atan2, cos, sin, sqrt, tan};
+        pub use libm::{acos, asin, cos, sin, sqrt, tan};
+        pub fn atan2(y: f64, x: f64) -> f64 {
+            crate::atan2::atan2(y, x, libm::atan2)
+        }
         pub fn abs(x: f64) -> f64 {
             libm::fabs(x)
         }

@@ -1,0 +1,90 @@
+//! `atan2` for f64 without the library call: the smaller magnitude over the larger, reduced
+//! to one of five sectors of [0, π/4] centred at kπ/16 (centre atan(tan(kπ/16)) held in two
+//! parts; the reduction (n − t·d)/(d + t·n) needs the one division only), a degree-5
+//! Chebyshev fit of atan on |r| ≤ tan(π/32) (truncation error 2.5e-20), then the octant and
+//! the sign. Zeros, infinities and NaN go to the library's atan2. Within 1 ulp of the
+//! library's result (tested at millions of points, `tests/atan2.rs`), and faster: it is what
+//! makes `tr2rpy`, three atan2, fast.
+//!
+//! The coefficients were fitted in 60-digit arithmetic (mpmath's `chebyfit` of
+//! (atan √t/√t − 1)/t on [0, tan²(π/32)·(1 + 1e-6)]).
+
+/// Sector bounds tan((2k+1)π/32), k = 0 … 3.
+const BOUND: [f64; 4] = [
+    0.09849140335716425,
+    0.3033466836073424,
+    0.5345111359507917,
+    0.8206787908286604,
+];
+/// tan(kπ/16), rounded.
+const TAN_C: [f64; 5] = [
+    0.0,
+    0.198912367379658,
+    0.41421356237309503,
+    0.6681786379192989,
+    1.0,
+];
+/// atan(TAN_C) = HI + LO.
+const HI: [f64; 5] = [
+    0.0,
+    0.19634954084936207,
+    core::f64::consts::FRAC_PI_8,
+    0.5890486225480862,
+    core::f64::consts::FRAC_PI_4,
+];
+const LO: [f64; 5] = [
+    0.0,
+    6.846802412842648e-18,
+    3.060132146563891e-18,
+    -5.412106055318847e-18,
+    3.061616997868383e-17,
+];
+/// atan(r) = r + r·t·P(t), t = r², P highest degree first.
+const P: [f64; 6] = [
+    0.07501369451608236,
+    -0.09088836133974702,
+    0.1111110070960224,
+    -0.14285714262095756,
+    0.19999999999980375,
+    -0.3333333333333333,
+];
+const OFF_HI: [f64; 2] = [0.0, core::f64::consts::FRAC_PI_2];
+const OFF_LO: [f64; 2] = [0.0, 6.123233995736766e-17];
+const PI_OFF_HI: [f64; 2] = [0.0, core::f64::consts::PI];
+const PI_OFF_LO: [f64; 2] = [0.0, 1.2246467991473532e-16];
+const SGN: [f64; 2] = [1.0, -1.0];
+
+const SIGN: u64 = 1 << 63;
+
+#[inline(always)]
+fn abs(x: f64) -> f64 {
+    f64::from_bits(x.to_bits() & !SIGN)
+}
+
+/// `atan2(y, x)` in (−π, π], falling back to `library` for zeros, infinities and NaN.
+#[inline]
+pub(crate) fn atan2(y: f64, x: f64, library: fn(f64, f64) -> f64) -> f64 {
+    let (ax, ay) = (abs(x), abs(y));
+    let swap = ay > ax;
+    let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
+    if !(den > 0.0 && den < f64::INFINITY && !num.is_nan()) {
+        return library(y, x);
+    }
+    let k = (num > BOUND[0] * den) as usize
+        + (num > BOUND[1] * den) as usize
+        + (num > BOUND[2] * den) as usize
+        + (num > BOUND[3] * den) as usize;
+    let tc = TAN_C[k];
+    let r = (num - tc * den) / (den + tc * num);
+    let t = r * r;
+    // Estrin's scheme: three independent pairs, then two levels.
+    let t2 = t * t;
+    let p = ((P[0] * t + P[1]) * t2 + (P[2] * t + P[3])) * t2 + (P[4] * t + P[5]);
+    let ang = HI[k] + (LO[k] + (r + r * t * p));
+    // The octant without branches (random signs would mispredict): ang or π/2 − ang, then
+    // ang or π − ang, each constant in two parts.
+    let (sw, neg) = (swap as usize, (x.to_bits() >> 63) as usize);
+    let ang = (OFF_HI[sw] + SGN[sw] * ang) + OFF_LO[sw];
+    let ang = (PI_OFF_HI[neg] + SGN[neg] * ang) + PI_OFF_LO[neg];
+    f64::from_bits(ang.to_bits() | (y.to_bits() & SIGN))
+}
