@@ -328,3 +328,42 @@ proptest! {
         prop_assert!((t - na_t).abs() < 1e-9 && (axis - na_axis.into_inner()).norm() < 1e-9);
     }
 }
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn nalgebra_conversions_round_trip(a in se3(), t in angle()) {
+        let r2 = SO2::new(t);
+        let n2: na::Rotation2<f64> = r2.into();
+        prop_assert!((n2.angle() - t).abs() < 1e-14);
+        prop_assert!(SO2::from(n2).distance(&r2) < 1e-15);
+        prop_assert!(SO2::from(na::UnitComplex::from_angle(t)).distance(&r2) < 1e-15);
+        let m3: na::Matrix3<f64> = a.rotation().into();
+        prop_assert!(SO3::try_from(m3).unwrap().distance(&a.rotation()) < 1e-15);
+        let m4: na::Matrix4<f64> = a.into();
+        prop_assert!((m4 - na::Isometry3::from(a).to_homogeneous()).abs().max() < 1e-14);
+        prop_assert!(SE3::try_from(m4).unwrap().distance(&a) < 1e-15);
+        let v = VQPose::from(a);
+        let i: na::Isometry3<f64> = v.into();
+        prop_assert!(VQPose::from(i).distance(&v) < 1e-15);
+        prop_assert!(SE3::from(i).distance(&a) < 1e-14);
+    }
+}
+
+#[test]
+fn matrices_that_are_not_poses_do_not_convert() {
+    use pose_runtime::group::PoseError;
+    assert!(matches!(
+        SO3::try_from(na::Matrix3::new(
+            1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 2.0
+        )),
+        Err(PoseError::NotOrthonormal { .. })
+    ));
+    let mut m = na::Matrix4::identity();
+    m[(3, 0)] = 1.0;
+    assert!(matches!(
+        SE3::try_from(m),
+        Err(PoseError::NotHomogeneous { .. })
+    ));
+}
