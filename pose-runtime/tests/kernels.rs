@@ -917,7 +917,7 @@ fn op_counts_are_at_or_below_the_anchors() {
         ("quat_log", 19),
         ("vq_compose", 61),
         ("vq_act", 33),
-        ("se3_compose", 63),
+        ("se3_compose", 57),
         ("so3_from_rpy_zyx", 25),
         ("so3_to_rpy_zyx", 33),
         ("so2_compose", 6),

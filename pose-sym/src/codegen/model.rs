@@ -182,6 +182,21 @@ fn cross(a: &[Expr], b: &[Expr]) -> Vec<Expr> {
     ]
 }
 
+/// The product of two rotations (row-major, the first nine entries of `a` and `b`): rows 1
+/// and 2 as dot products, row 3 as their cross product — a product of rotations is a
+/// rotation, whose rows are orthonormal and right-handed (6 fewer ops than the general
+/// product: 39, not 45).
+fn rotation_product(a: &[Expr], b: &[Expr]) -> Vec<Expr> {
+    let row = |i: usize| -> Vec<Expr> {
+        (0..3)
+            .map(|j| Expr::add((0..3).map(|k| &a[3 * i + k] * &b[3 * k + j]).collect()))
+            .collect()
+    };
+    let (r0, r1) = (row(0), row(1));
+    let r2 = cross(&r0, &r1);
+    [r0, r1, r2].concat()
+}
+
 /// Fresh names for intermediate values within one kernel.
 #[derive(Default)]
 pub struct Fresh(usize);
@@ -293,7 +308,8 @@ impl Value {
                     &a[3] + &a[1] * &p[0] + &a[0] * &p[1],
                 ]
             }),
-            (SO3, SO3) | (Mat(3), Mat(3)) | (Mat(2), Mat(2)) | (Mat(4), Mat(4)) => {
+            (SO3, SO3) => self.zip(o, SO3, rotation_product),
+            (Mat(3), Mat(3)) | (Mat(2), Mat(2)) | (Mat(4), Mat(4)) => {
                 let n = if self.kind == SO3 {
                     3
                 } else if let Mat(n) = self.kind {
@@ -311,8 +327,8 @@ impl Value {
                     .to_vec()
             }),
             (SE3, SE3) => self.zip(o, SE3, |a, b| {
-                let (ra, rb) = (mat(3, a), mat(3, b));
-                let mut v = (&ra * &rb).entries().to_vec();
+                let ra = mat(3, a);
+                let mut v = rotation_product(a, b);
                 let t = &ra * &Matrix::column(b[9..12].to_vec());
                 v.extend((0..3).map(|i| &a[9 + i] + t.entry(i, 0)));
                 v
