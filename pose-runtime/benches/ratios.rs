@@ -1,0 +1,205 @@
+//! Interleaved ratios: each kernel and its nalgebra (and glam) counterpart run in turn, 31
+//! rounds of 1024 inputs × 200, and the fastest round of each is kept — the minimum is what
+//! survives a noisy machine. Prints `op  other/pose` (above 1: pose is faster). Run with
+//! `cargo bench -p pose-runtime --bench ratios`.
+
+use nalgebra as na;
+use pose_runtime::kernels as k;
+use std::hint::black_box;
+use std::time::Instant;
+
+const N: usize = 1024;
+const REPS: usize = 200;
+const ROUNDS: usize = 31;
+
+struct Rng(u64);
+impl Rng {
+    fn f(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+    fn quat(&mut self) -> [f64; 4] {
+        let v = [self.f(), self.f(), self.f(), self.f()];
+        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        v.map(|x| x / n)
+    }
+}
+
+/// The fastest of `ROUNDS` rounds of each closure, run in turn.
+fn race(fs: &mut [&mut dyn FnMut()]) -> Vec<f64> {
+    let mut best = vec![f64::INFINITY; fs.len()];
+    for _ in 0..ROUNDS {
+        for (i, f) in fs.iter_mut().enumerate() {
+            let t = Instant::now();
+            for _ in 0..REPS {
+                f();
+            }
+            best[i] = best[i].min(t.elapsed().as_secs_f64());
+        }
+    }
+    best
+}
+
+fn report(op: &str, names: &[&str], t: &[f64]) {
+    let others: Vec<String> = names[1..]
+        .iter()
+        .zip(&t[1..])
+        .map(|(n, x)| format!("{n} {:.2}", x / t[0]))
+        .collect();
+    println!(
+        "{op:16} pose {:6.2} ns/op   {}",
+        t[0] * 1e9 / (REPS * N) as f64,
+        others.join("   ")
+    );
+}
+
+fn main() {
+    let mut r = Rng(7);
+    let qs: Vec<[f64; 4]> = (0..N).map(|_| r.quat()).collect();
+    let qs2: Vec<[f64; 4]> = (0..N).map(|_| r.quat()).collect();
+    let ps: Vec<[f64; 3]> = (0..N).map(|_| [r.f(), r.f(), r.f()]).collect();
+    let nq = |q: &[f64; 4]| {
+        na::UnitQuaternion::new_unchecked(na::Quaternion::new(q[0], q[1], q[2], q[3]))
+    };
+    let gq = |q: &[f64; 4]| glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0]);
+    let (na_q, na_q2): (Vec<_>, Vec<_>) =
+        (qs.iter().map(nq).collect(), qs2.iter().map(nq).collect());
+    let (gl_q, gl_q2): (Vec<_>, Vec<_>) =
+        (qs.iter().map(gq).collect(), qs2.iter().map(gq).collect());
+    let na_p: Vec<_> = ps
+        .iter()
+        .map(|p| na::Vector3::new(p[0], p[1], p[2]))
+        .collect();
+    let gl_p: Vec<_> = ps
+        .iter()
+        .map(|p| glam::DVec3::new(p[0], p[1], p[2]))
+        .collect();
+    let se3: Vec<[f64; 12]> = (0..N)
+        .map(|i| {
+            let mut a = [0.0; 12];
+            a[..9].copy_from_slice(&k::quat_to_matrix(&qs[i]));
+            a[9..].copy_from_slice(&ps[i]);
+            a
+        })
+        .collect();
+    let se3b: Vec<[f64; 12]> = se3.iter().rev().copied().collect();
+    let iso_m = |a: &[f64; 12]| {
+        na::IsometryMatrix3::from_parts(
+            na::Translation3::new(a[9], a[10], a[11]),
+            na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(&a[..9])),
+        )
+    };
+    let iso_q = |a: &[f64; 12]| {
+        na::Isometry3::from_parts(
+            na::Translation3::new(a[9], a[10], a[11]),
+            na::UnitQuaternion::from_rotation_matrix(&na::Rotation3::from_matrix_unchecked(
+                na::Matrix3::from_row_slice(&a[..9]),
+            )),
+        )
+    };
+    let aff = |a: &[f64; 12]| {
+        glam::DAffine3::from_cols_array(&[
+            a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8], a[9], a[10], a[11],
+        ])
+    };
+    let (nm, nm2): (Vec<_>, Vec<_>) = (
+        se3.iter().map(iso_m).collect(),
+        se3b.iter().map(iso_m).collect(),
+    );
+    let (ni, ni2): (Vec<_>, Vec<_>) = (
+        se3.iter().map(iso_q).collect(),
+        se3b.iter().map(iso_q).collect(),
+    );
+    let (ga, ga2): (Vec<_>, Vec<_>) = (
+        se3.iter().map(aff).collect(),
+        se3b.iter().map(aff).collect(),
+    );
+    let mats: Vec<[f64; 9]> = qs.iter().map(k::quat_to_matrix).collect();
+    let na_rot: Vec<_> = mats
+        .iter()
+        .map(|m| na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(m)))
+        .collect();
+    let each = |f: &mut dyn FnMut(usize)| {
+        for i in 0..N {
+            f(i)
+        }
+    };
+
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::quat_compose(&qs[i], &qs2[i])))),
+        &mut || each(&mut |i| drop(black_box(na_q[i] * na_q2[i]))),
+        &mut || each(&mut |i| drop(black_box(gl_q[i] * gl_q2[i]))),
+    ]);
+    report("quat compose", &["pose", "nalgebra", "glam"], &t);
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::quat_act(&qs[i], &ps[i])))),
+        &mut || each(&mut |i| drop(black_box(na_q[i] * na_p[i]))),
+        &mut || each(&mut |i| drop(black_box(gl_q[i] * gl_p[i]))),
+    ]);
+    report("quat act", &["pose", "nalgebra", "glam"], &t);
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::se3_compose(&se3[i], &se3b[i])))),
+        &mut || each(&mut |i| drop(black_box(nm[i] * nm2[i]))),
+        &mut || each(&mut |i| drop(black_box(ni[i] * ni2[i]))),
+        &mut || each(&mut |i| drop(black_box(ga[i] * ga2[i]))),
+    ]);
+    report(
+        "SE3 compose",
+        &["pose", "nalgebra (R,t)", "nalgebra (q,t)", "glam"],
+        &t,
+    );
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::se3_act(&se3[i], &ps[i])))),
+        &mut || each(&mut |i| drop(black_box(nm[i] * na::Point3::from(na_p[i])))),
+        &mut || each(&mut |i| drop(black_box(ni[i] * na::Point3::from(na_p[i])))),
+        &mut || each(&mut |i| drop(black_box(ga[i].transform_point3(gl_p[i])))),
+    ]);
+    report(
+        "SE3 act",
+        &["pose", "nalgebra (R,t)", "nalgebra (q,t)", "glam"],
+        &t,
+    );
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::se3_inverse(&se3[i])))),
+        &mut || each(&mut |i| drop(black_box(nm[i].inverse()))),
+        &mut || each(&mut |i| drop(black_box(ga[i].inverse()))),
+    ]);
+    report("SE3 inverse", &["pose", "nalgebra (R,t)", "glam"], &t);
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::quat_exp(&ps[i])))),
+        &mut || each(&mut |i| drop(black_box(na::UnitQuaternion::from_scaled_axis(na_p[i])))),
+        &mut || each(&mut |i| drop(black_box(glam::DQuat::from_scaled_axis(gl_p[i])))),
+    ]);
+    report("quat exp", &["pose", "nalgebra", "glam"], &t);
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::quat_log(&qs[i])))),
+        &mut || each(&mut |i| drop(black_box(na_q[i].scaled_axis()))),
+        &mut || each(&mut |i| drop(black_box(gl_q[i].to_scaled_axis()))),
+    ]);
+    report("quat log", &["pose", "nalgebra", "glam"], &t);
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::quat_to_matrix(&qs[i])))),
+        &mut || each(&mut |i| drop(black_box(na_q[i].to_rotation_matrix()))),
+        &mut || each(&mut |i| drop(black_box(glam::DMat3::from_quat(gl_q[i])))),
+    ]);
+    report("quat → matrix", &["pose", "nalgebra", "glam"], &t);
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::quat_from_matrix(&mats[i])))),
+        &mut || {
+            each(&mut |i| {
+                drop(black_box(na::UnitQuaternion::from_rotation_matrix(
+                    &na_rot[i],
+                )))
+            })
+        },
+    ]);
+    report("matrix → quat", &["pose", "nalgebra"], &t);
+    let t = race(&mut [
+        &mut || each(&mut |i| drop(black_box(k::so3_to_rpy_zyx(&mats[i])))),
+        &mut || each(&mut |i| drop(black_box(na_rot[i].euler_angles()))),
+    ]);
+    report("tr2rpy", &["pose", "nalgebra euler_angles"], &t);
+}
