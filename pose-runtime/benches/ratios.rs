@@ -129,22 +129,62 @@ fn main() {
     };
 
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::quat_compose(&qs[i], &qs2[i])))),
-        &mut || each(&mut |i| drop(black_box(na_q[i] * na_q2[i]))),
-        &mut || each(&mut |i| drop(black_box(gl_q[i] * gl_q2[i]))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::quat_compose(&qs[i], &qs2[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(na_q[i] * na_q2[i]);
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(gl_q[i] * gl_q2[i]);
+            })
+        },
     ]);
     report("quat compose", &["pose", "nalgebra", "glam"], &t);
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::quat_act(&qs[i], &ps[i])))),
-        &mut || each(&mut |i| drop(black_box(na_q[i] * na_p[i]))),
-        &mut || each(&mut |i| drop(black_box(gl_q[i] * gl_p[i]))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::quat_act(&qs[i], &ps[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(na_q[i] * na_p[i]);
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(gl_q[i] * gl_p[i]);
+            })
+        },
     ]);
     report("quat act", &["pose", "nalgebra", "glam"], &t);
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::se3_compose(&se3[i], &se3b[i])))),
-        &mut || each(&mut |i| drop(black_box(nm[i] * nm2[i]))),
-        &mut || each(&mut |i| drop(black_box(ni[i] * ni2[i]))),
-        &mut || each(&mut |i| drop(black_box(ga[i] * ga2[i]))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::se3_compose(&se3[i], &se3b[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(nm[i] * nm2[i]);
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(ni[i] * ni2[i]);
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(ga[i] * ga2[i]);
+            })
+        },
     ]);
     report(
         "SE3 compose",
@@ -152,10 +192,26 @@ fn main() {
         &t,
     );
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::se3_act(&se3[i], &ps[i])))),
-        &mut || each(&mut |i| drop(black_box(nm[i] * na::Point3::from(na_p[i])))),
-        &mut || each(&mut |i| drop(black_box(ni[i] * na::Point3::from(na_p[i])))),
-        &mut || each(&mut |i| drop(black_box(ga[i].transform_point3(gl_p[i])))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::se3_act(&se3[i], &ps[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(nm[i] * na::Point3::from(na_p[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(ni[i] * na::Point3::from(na_p[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(ga[i].transform_point3(gl_p[i]));
+            })
+        },
     ]);
     report(
         "SE3 act",
@@ -163,43 +219,101 @@ fn main() {
         &t,
     );
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::se3_inverse(&se3[i])))),
-        &mut || each(&mut |i| drop(black_box(nm[i].inverse()))),
-        &mut || each(&mut |i| drop(black_box(ga[i].inverse()))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::se3_inverse(&se3[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(nm[i].inverse());
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(ga[i].inverse());
+            })
+        },
     ]);
     report("SE3 inverse", &["pose", "nalgebra (R,t)", "glam"], &t);
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::quat_exp(&ps[i])))),
-        &mut || each(&mut |i| drop(black_box(na::UnitQuaternion::from_scaled_axis(na_p[i])))),
-        &mut || each(&mut |i| drop(black_box(glam::DQuat::from_scaled_axis(gl_p[i])))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::quat_exp(&ps[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(na::UnitQuaternion::from_scaled_axis(na_p[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(glam::DQuat::from_scaled_axis(gl_p[i]));
+            })
+        },
     ]);
     report("quat exp", &["pose", "nalgebra", "glam"], &t);
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::quat_log(&qs[i])))),
-        &mut || each(&mut |i| drop(black_box(na_q[i].scaled_axis()))),
-        &mut || each(&mut |i| drop(black_box(gl_q[i].to_scaled_axis()))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::quat_log(&qs[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(na_q[i].scaled_axis());
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(gl_q[i].to_scaled_axis());
+            })
+        },
     ]);
     report("quat log", &["pose", "nalgebra", "glam"], &t);
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::quat_to_matrix(&qs[i])))),
-        &mut || each(&mut |i| drop(black_box(na_q[i].to_rotation_matrix()))),
-        &mut || each(&mut |i| drop(black_box(glam::DMat3::from_quat(gl_q[i])))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::quat_to_matrix(&qs[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(na_q[i].to_rotation_matrix());
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(glam::DMat3::from_quat(gl_q[i]));
+            })
+        },
     ]);
     report("quat → matrix", &["pose", "nalgebra", "glam"], &t);
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::quat_from_matrix(&mats[i])))),
         &mut || {
             each(&mut |i| {
-                drop(black_box(na::UnitQuaternion::from_rotation_matrix(
-                    &na_rot[i],
-                )))
+                black_box(k::quat_from_matrix(&mats[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(na::UnitQuaternion::from_rotation_matrix(&na_rot[i]));
             })
         },
     ]);
     report("matrix → quat", &["pose", "nalgebra"], &t);
     let t = race(&mut [
-        &mut || each(&mut |i| drop(black_box(k::so3_to_rpy_zyx(&mats[i])))),
-        &mut || each(&mut |i| drop(black_box(na_rot[i].euler_angles()))),
+        &mut || {
+            each(&mut |i| {
+                black_box(k::so3_to_rpy_zyx(&mats[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(na_rot[i].euler_angles());
+            })
+        },
     ]);
     report("tr2rpy", &["pose", "nalgebra euler_angles"], &t);
 }
