@@ -7,23 +7,8 @@ use nalgebra as na;
 use pose_runtime::kernels as k;
 use std::hint::black_box;
 
-const N: usize = 1024;
-
-struct Rng(u64);
-impl Rng {
-    fn f(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-    fn quat(&mut self) -> [f64; 4] {
-        let v = [self.f(), self.f(), self.f(), self.f()];
-        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-        v.map(|x| x / n)
-    }
-}
+mod common;
+use common::{Rng, N};
 
 fn bench(c: &mut Criterion) {
     let mut r = Rng(7);

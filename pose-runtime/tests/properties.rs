@@ -214,6 +214,11 @@ proptest! {
         prop_assert!(close(&got, &[sign * want.w, sign * want.i, sign * want.j, sign * want.k], 1e-12));
         prop_assert!(a.interp(&b, 0.0).distance(&a) < 1e-12);
         prop_assert!(a.interp(&b, 1.0).distance(&b) < 1e-11);
+        // The Toolbox's interpolation is nalgebra's lerp_slerp: translation linear, rotation
+        // along the geodesic.
+        let want = na::Isometry3::from(a).lerp_slerp(&na::Isometry3::from(b), s);
+        let got = na::Isometry3::<f64>::from(a.interp(&b, s));
+        prop_assert!((want.to_homogeneous() - got.to_homogeneous()).abs().max() < 1e-12);
     }
 
     #[test]

@@ -114,8 +114,7 @@ fn qinv(a: &[f64; 4]) -> [f64; 4] {
 }
 
 fn qunit(a: &[f64; 4]) -> [f64; 4] {
-    let n = a.iter().map(|x| x * x).sum::<f64>().sqrt();
-    a.map(|x| x / n)
+    k::quat_normalize(a)
 }
 
 /// A unit quaternion from a rotation matrix, scalar part made non-negative.
@@ -571,26 +570,23 @@ pub(super) fn lift2(t: &DMatrix<f64>) -> DMatrix<f64> {
     m
 }
 
-/// Spherical linear interpolation, the shorter way round.
+/// Spherical linear interpolation, the shorter way round (the typed API's).
 pub(super) fn slerp(a: &[f64; 4], b: &[f64; 4], t: f64) -> [f64; 4] {
-    let d: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
-    let b = if d < 0.0 { b.map(|x| -x) } else { *b };
-    let rel = qmul(&qinv(a), &b);
-    let w = k::quat_log(&rel);
-    let step = k::quat_exp(&w.map(|x| x * t));
-    qmul(a, &step)
+    use pose_runtime::types::UnitQuaternion as Q;
+    Q::new_unchecked(*a)
+        .slerp(&Q::new_unchecked(*b), t)
+        .components()
 }
 
-/// Interpolation between poses: rotation along the geodesic, translation linearly.
+/// Interpolation between poses as the Toolbox does it (the typed API's `SE3::interp`).
 pub(super) fn interp_se3(a: &Matrix4<f64>, b: &Matrix4<f64>, t: f64) -> Matrix4<f64> {
-    let ra = a.fixed_view::<3, 3>(0, 0).into_owned();
-    let rb = b.fixed_view::<3, 3>(0, 0).into_owned();
-    let w = c::vex(&c::trlog(&(ra.transpose() * rb)));
-    let r = ra * c::trexp(&(w * t));
-    let p = a.fixed_view::<3, 1>(0, 3) * (1.0 - t) + b.fixed_view::<3, 1>(0, 3) * t;
-    let mut m = c::r2t(&r);
-    m.fixed_view_mut::<3, 1>(0, 3).copy_from(&p);
-    m
+    use pose_runtime::types::SE3;
+    let typed = |m: &Matrix4<f64>| {
+        SE3::from_array_unchecked(k::se3_from_matrix(&std::array::from_fn(|i| {
+            m[(i / 4, i % 4)]
+        })))
+    };
+    typed(a).interp(&typed(b), t).into()
 }
 
 fn plucker_points(a: &Args) -> R<Value> {

@@ -349,11 +349,15 @@ impl<T: Real> SE3<T> {
     pub fn to_twist(&self) -> [T; 6] {
         self.log()
     }
-    /// Interpolation: `s = 0` gives `self`, `s = 1` gives `other`, along the screw between
-    /// them (exp(s·log(self⁻¹·other))).
+    /// `T1.interp(T2, s)` as the Toolbox interpolates (`trinterp`, `tranimate`): the
+    /// rotation along the geodesic R₁·exp(s·log(R₁ᵀR₂)), the translation linearly; `s = 0`
+    /// gives `self`, `s = 1` gives `other`.
     pub fn interp(&self, other: &SE3<T>, s: T) -> SE3<T> {
-        let d = self.inverse().compose(other).log();
-        self.compose(&SE3::exp(&d.map(|x| x * s)))
+        let ra = self.rotation();
+        let w = ra.inverse().compose(&other.rotation()).log();
+        let r = ra.compose(&SO3::exp(&w.map(|x| x * s)));
+        let (ta, tb) = (self.translation(), other.translation());
+        SE3::from_parts(r, core::array::from_fn(|i| ta[i] + (tb[i] - ta[i]) * s))
     }
 }
 
