@@ -222,6 +222,35 @@ fn main() {
         },
     ]);
     report("SE3 inverse", &["pose", "nalgebra (R,t)", "glam"], &t);
+    // The vector–quaternion pose is nalgebra's Isometry3 representation.
+    let vq: Vec<[f64; 7]> = se3.iter().map(k::vq_from_se3).collect();
+    let vq2: Vec<[f64; 7]> = se3b.iter().map(k::vq_from_se3).collect();
+    let t = race(&mut [
+        &mut || {
+            each(&mut |i| {
+                black_box(k::vq_compose(&vq[i], &vq2[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(ni[i] * ni2[i]);
+            })
+        },
+    ]);
+    report("VQ compose", &["pose", "nalgebra (q,t)"], &t);
+    let t = race(&mut [
+        &mut || {
+            each(&mut |i| {
+                black_box(k::vq_act(&vq[i], &ps[i]));
+            })
+        },
+        &mut || {
+            each(&mut |i| {
+                black_box(ni[i] * na::Point3::from(na_p[i]));
+            })
+        },
+    ]);
+    report("VQ act", &["pose", "nalgebra (q,t)"], &t);
     let t = race(&mut [
         &mut || {
             each(&mut |i| {
