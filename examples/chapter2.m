@@ -48,6 +48,8 @@ R = rpy2r(0.1, 0.2, 0.3);
 gamma = tr2rpy(R)
 [theta, v] = tr2angvec(R)
 fprintf('a rotation of %.4f rad about [%g %g %g]\n', theta, v)
+[x, e] = eig(R);
+angle(e(1,1))
 
 disp('--- 2.2.1.6 Exponential coordinates and 2.2.1.7 unit quaternions')
 [th, w] = trlog(rotx(0.3))

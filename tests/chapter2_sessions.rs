@@ -84,10 +84,18 @@ fn numbers(lines: &[String]) -> Vec<Num> {
             .chars()
             .map(|c| if "(){}<>[];,:".contains(c) { ' ' } else { c })
             .collect();
+        // Complex entries print as `re + imi` / `re - imi`: the sign is its own token.
+        let mut sign = 1.0;
         for w in cleaned.split_whitespace() {
+            if w == "+" || w == "-" {
+                sign = if w == "-" { -1.0 } else { 1.0 };
+                continue;
+            }
+            let w = w.strip_suffix('i').unwrap_or(w);
             let Ok(value) = w.parse::<f64>() else {
                 continue;
             };
+            let value = value * std::mem::replace(&mut sign, 1.0);
             let (mant, exp) = match w.split_once(['e', 'E']) {
                 Some((m, e)) => (m, e.parse::<i32>().unwrap()),
                 None => (w, 0),
@@ -129,6 +137,9 @@ enum Check {
     About(&'static str, &'static str),
     /// We refuse with this message, by design; the reason is given.
     Refused(&'static str, &'static str),
+    /// `[x, e] = eig(R)`: e to the printed precision, each column of x up to a unit complex
+    /// factor (an eigenvector's phase is a choice; LAPACK's, in the book, is unspecified).
+    Eigen,
 }
 
 fn check_for(input: &str, book: &[String]) -> Check {
@@ -137,14 +148,7 @@ fn check_for(input: &str, book: &[String]) -> Check {
         return Check::Text;
     }
     match input {
-        "[x,e] = eig(R)" => Check::Refused(
-            "eig: complex eigenvalues are not supported",
-            "eig may refuse (issue 5); tr2angvec gives the same angle and axis",
-        ),
-        "theta = angle(e(1,1))" => Check::Refused(
-            "unknown function or variable 'e'",
-            "e came from eig, which refuses",
-        ),
+        "[x,e] = eig(R)" => Check::Eigen,
         "tripleangle" => Check::Refused("interactive GUI", "a GUI tool: pose has no GUI"),
         "q = q .* q2;" => Check::Refused(
             "unknown function or variable 'q2'",
@@ -235,6 +239,52 @@ fn every_session_of_the_chapter_prints_the_books_numbers() {
                 if !ok {
                     failures.push(format!(
                         "{at} ({why}): got {got:?}, the right value is {want:?}"
+                    ));
+                }
+            }
+            Check::Eigen => {
+                let split = |lines: &[String]| -> (Vec<Num>, Vec<Num>) {
+                    let at = lines
+                        .iter()
+                        .position(|l| l.trim() == "e =")
+                        .unwrap_or(lines.len());
+                    (numbers(&lines[..at]), numbers(&lines[at..]))
+                };
+                let ((bx, be), (ox, oe)) = (split(&e.book), split(&ours));
+                let ok_e = be.len() == 18
+                    && oe.len() == 18
+                    && be
+                        .iter()
+                        .zip(&oe)
+                        .all(|(w, g)| (g.value - w.value).abs() <= w.tol);
+                // x: 3×3 complex, row-major (re, im) pairs; compare columns up to a phase.
+                let col = |v: &[Num], j: usize| -> Vec<(f64, f64)> {
+                    (0..3)
+                        .map(|i| (v[2 * (3 * i + j)].value, v[2 * (3 * i + j) + 1].value))
+                        .collect()
+                };
+                let ok_x = bx.len() == 18
+                    && ox.len() == 18
+                    && (0..3).all(|j| {
+                        let (b, o) = (col(&bx, j), col(&ox, j));
+                        // The phase that takes ours onto the book's: c = Σ conj(oᵢ)·bᵢ / |…|.
+                        let (mut cr, mut ci) = (0.0, 0.0);
+                        for ((br, bi), (or, oi)) in b.iter().zip(&o) {
+                            cr += or * br + oi * bi;
+                            ci += or * bi - oi * br;
+                        }
+                        let n = (cr * cr + ci * ci).sqrt();
+                        let (cr, ci) = (cr / n, ci / n);
+                        // Then every entry agrees to the printed precision (±0.5e-4 each part).
+                        b.iter().zip(&o).all(|((br, bi), (or, oi))| {
+                            let (pr, pi) = (or * cr - oi * ci, or * ci + oi * cr);
+                            ((pr - br).powi(2) + (pi - bi).powi(2)).sqrt() < 1.2e-4
+                        })
+                    });
+                if !(ok_e && ok_x) {
+                    failures.push(format!(
+                        "{at}: eigen-decomposition differs\n ours: {ours:?}\n book: {:?}",
+                        e.book
                     ));
                 }
             }

@@ -185,3 +185,19 @@ fn about_names_the_rust_type() {
         "{a}"
     );
 }
+
+#[test]
+fn eig_gives_complex_values_that_index_and_convert() {
+    assert_eq!(
+        out("[x, e] = eig(rotz(0.3));\ntheta = angle(e(1,1))\nabs(e(2,2))\nreal(e(3,3))\nx(:, 3)'"),
+        "theta =\n    0.3000\nans =\n    1\nans =\n    1\nans =\n  0.0000 + 0.0000i  0.0000 + 0.0000i  1.0000 + 0.0000i\n"
+    );
+    assert_eq!(
+        out("eig([2 0; 0 3])"),
+        "ans =\n  2.0000 + 0.0000i\n  3.0000 + 0.0000i\n"
+    );
+    assert_eq!(
+        out("imag(conj(eig([0 -1; 1 0])))'"),
+        "ans =\n    -1     1\n"
+    );
+}

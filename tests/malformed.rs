@@ -70,7 +70,11 @@ const BAD: &[(&str, &str)] = &[
     ("about nobody", "unknown variable 'nobody'"),
     ("frobnicate", "unknown function or variable 'frobnicate'"),
     ("tripleangle", "interactive GUI"),
-    ("[x, e] = eig(R)", "eig"),
+    ("eig([1 2 3])", "eig needs a square matrix, got 1x3"),
+    (
+        "e = eig(R); e + 1",
+        "not defined for a complex matrix and a scalar",
+    ),
     // Wrong argument counts.
     ("rotx(1, 2)", "rotx takes 1 argument, got 2"),
     ("rotx()", "rotx takes 1 argument, got 0"),

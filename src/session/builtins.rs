@@ -23,6 +23,11 @@ impl Session {
         let deg = a.flag("deg");
         a.flag("rad");
         let ang = |v: f64| if deg { v.to_radians() } else { v };
+        if let (1, Some(Value::Complex(m))) = (a.len(), (!a.is_empty()).then(|| a.val(0))) {
+            if let Some(v) = super::complex::function(name, m) {
+                return Ok(v);
+            }
+        }
         Ok(match name {
             // Constants (MATLAB lets them be called: pi, eps).
             "pi" => {
@@ -783,10 +788,8 @@ impl Session {
                 }
             }
             "eig" => {
-                return err(
-                    s,
-                    "eig: complex eigenvalues are not supported; the rotation angle and axis they encode are [theta, v] = tr2angvec(R)",
-                )
+                a.count(&[1])?;
+                super::complex::eig(a, nargout)?
             }
             "tripleangle" => {
                 return err(

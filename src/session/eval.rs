@@ -55,6 +55,8 @@ impl Session {
             }
             ExKind::Transpose(x) => match self.eval(x)? {
                 Value::Num(m) => Ok(Value::Num(m.transpose())),
+                // MATLAB's ' on complex values is the conjugate transpose.
+                Value::Complex(m) => Ok(Value::Complex(m.adjoint())),
                 v => err(e.span, format!("a {} cannot be transposed", v.type_name())),
             },
             ExKind::Binary(op, a, b) => {
@@ -138,6 +140,7 @@ impl Session {
                 };
                 match self.vars.get(name).cloned() {
                     Some(Value::Num(m)) => self.index(&m, args, e.span),
+                    Some(Value::Complex(m)) => self.index_complex(&m, args, e.span),
                     Some(Value::Func(l)) => {
                         let vals = self.eval_args(args)?;
                         self.apply(&l, vals, e.span)
@@ -313,6 +316,28 @@ impl Session {
             ix.push(self.positions(a, dim)?);
         }
         Ok(ix)
+    }
+
+    /// Indexing a complex matrix: the same positions as a real one.
+    fn index_complex(
+        &mut self,
+        m: &DMatrix<nalgebra::Complex<f64>>,
+        args: &[Ex],
+        s: Span,
+    ) -> R<Value> {
+        let re = m.map(|z| z.re);
+        let ix = self.index_lists(&re, args, s)?;
+        Ok(Value::Complex(match ix.as_slice() {
+            [k] => {
+                let vals: Vec<_> = k
+                    .iter()
+                    .map(|i| m[((i - 1) % m.nrows(), (i - 1) / m.nrows())])
+                    .collect();
+                DMatrix::from_vec(vals.len(), 1, vals)
+            }
+            [a, b] => DMatrix::from_fn(a.len(), b.len(), |i, j| m[(a[i] - 1, b[j] - 1)]),
+            _ => unreachable!("one or two index lists"),
+        }))
     }
 
     pub(super) fn index(&mut self, m: &DMatrix<f64>, args: &[Ex], s: Span) -> R<Value> {

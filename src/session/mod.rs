@@ -21,6 +21,7 @@
 
 mod args;
 mod builtins;
+mod complex;
 mod eval;
 mod objects;
 pub mod plot;

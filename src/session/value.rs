@@ -98,6 +98,8 @@ pub enum Value {
     Num(DMatrix<f64>),
     /// A string (an option such as `'deg'`, or text).
     Str(String),
+    /// A complex matrix (what `eig` returns).
+    Complex(DMatrix<nalgebra::Complex<f64>>),
     /// A symbolic scalar or matrix (from `syms`).
     Sym(pose_sym::script::Value),
     /// A unit quaternion `[s, x, y, z]`, s ≥ 0 at construction.
@@ -169,6 +171,7 @@ impl Value {
             Value::Num(m) if m.len() == 1 => "scalar",
             Value::Num(_) => "matrix",
             Value::Str(_) => "string",
+            Value::Complex(_) => "complex matrix",
             Value::Sym(_) => "symbolic value",
             Value::Quat(_) => "UnitQuaternion",
             Value::Twist2(_) => "Twist (2D)",
@@ -192,6 +195,7 @@ impl Value {
             Value::Num(m) if m.len() == 1 => format!("    {}", format_scalar(m[(0, 0)])),
             Value::Num(m) => format_short(&mat_rows(m)),
             Value::Str(s) => format!("    '{s}'"),
+            Value::Complex(m) => super::complex::display(m),
             Value::Sym(v) => v.to_string().trim_end_matches('\n').to_string(),
             Value::Quat(q) => {
                 let [s, x, y, z] = q.map(format_g);
@@ -227,6 +231,17 @@ impl Value {
             Value::Num(m) if m.len() == 1 => json!(m[(0, 0)]),
             Value::Num(m) => m_json(m),
             Value::Str(s) => json!(s),
+            Value::Complex(m) => Json::Array(
+                (0..m.nrows())
+                    .map(|i| {
+                        Json::Array(
+                            (0..m.ncols())
+                                .map(|j| json!({"re": m[(i, j)].re, "im": m[(i, j)].im}))
+                                .collect(),
+                        )
+                    })
+                    .collect(),
+            ),
             Value::Sym(v) => json!(v.to_string().trim_end()),
             Value::Quat(q) => json!({"s": q[0], "v": [q[1], q[2], q[3]]}),
             Value::Twist2(t) => {
