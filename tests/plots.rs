@@ -108,7 +108,7 @@ fn trplot2_and_plot_point_and_plotvol_draw_figure_2_8() {
 fn trplot_draws_three_axes_and_q_plot_a_quaternion() {
     let f = figures(
         "3d",
-        "trplot(rotx(pi/2), 'frame', 'A', 'rgb')\nq = UnitQuaternion(rpy2tr(0.1, 0.2, 0.3));\nq.plot()",
+        "trplot(rotx(pi/2), 'frame', 'A', 'rgb', 'thick', 3)\nq = UnitQuaternion(rpy2tr(0.1, 0.2, 0.3));\nq.plot()",
     );
     assert_eq!(f.len(), 1);
     let svg = &f[0];
@@ -121,6 +121,11 @@ fn trplot_draws_three_axes_and_q_plot_a_quaternion() {
         );
     }
     assert!(svg.contains(r#">Z<tspan font-size="10" dy="3">A</tspan></text>"#));
+    assert_eq!(
+        count(svg, r#"stroke-width="3.00""#),
+        3,
+        "'thick' sets the axes' width"
+    );
     assert!(svg.contains(">Z</text>"), "the figure's z axis is labelled");
 }
 
@@ -169,6 +174,11 @@ fn plot_commands_reject_bad_input() {
             "unknown colour 'purple'",
         ),
         ("trplot(eye(3), 'frame')", "option 'frame' needs a value"),
+        (
+            "trplot(eye(3), 'thick', -1)",
+            "'thick' must be between 0 and 100",
+        ),
+        ("trplot(eye(3), 'width', 2)", "unknown option 'width'"),
         (
             "plotvol([1 0 0 1])",
             "each minimum must be below its maximum",

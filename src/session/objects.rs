@@ -390,7 +390,7 @@ impl Session {
             return match method {
                 "points" | "pp" => {
                     a.count(&[2])?;
-                    plucker_points(&a)
+                    plucker(&a)
                 }
                 "wv" => {
                     a.count(&[2])?;
@@ -589,7 +589,8 @@ pub(super) fn interp_se3(a: &Matrix4<f64>, b: &Matrix4<f64>, t: f64) -> Matrix4<
     typed(a).interp(&typed(b), t).into()
 }
 
-fn plucker_points(a: &Args) -> R<Value> {
+/// `Plucker(p1, p2)`: the line through two points.
+pub(super) fn plucker(a: &Args) -> R<Value> {
     let (p, q) = (a.vecn(0, 3)?, a.vecn(1, 3)?);
     Plucker::from_points([p[0], p[1], p[2]], [q[0], q[1], q[2]])
         .map(Value::Line)
@@ -600,11 +601,6 @@ fn plucker_points(a: &Args) -> R<Value> {
             ),
             e => a.fail(0, format!("Plucker(p1, p2): {e}")),
         })
-}
-
-/// `Plucker(p1, p2)`: the line through two points.
-pub(super) fn plucker(a: &Args) -> R<Value> {
-    plucker_points(a)
 }
 
 /// The 2D pieces the builtins share.

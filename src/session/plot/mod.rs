@@ -25,6 +25,8 @@ pub struct Frame {
     pub subscript: Option<String>,
     /// The length of the axes.
     pub length: f64,
+    /// The axes' line thickness (`'thick'`), if not the default that follows their length.
+    pub thick: Option<f64>,
     /// Whether the axis and frame labels are drawn.
     pub text: bool,
 }
@@ -310,8 +312,13 @@ impl Session {
         a.flag("noarrow");
         a.flag("3d");
         a.flag("anaglyph");
-        let _ = a.opt("width")?;
-        let _ = a.opt("text_opts")?;
+        let thick = a.opt_num("thick")?;
+        if thick.is_some_and(|t| !(t > 0.0 && t < 100.0)) {
+            return err(
+                a.span,
+                format!("{}: 'thick' must be between 0 and 100", a.name),
+            );
+        }
         let c = col.unwrap_or_else(|| "#0030d0".into());
         Ok(Frame {
             t: Matrix4::identity(),
@@ -323,6 +330,7 @@ impl Session {
             label: framelabel.clone().or(label.clone()),
             subscript: label,
             length,
+            thick,
             text: !notext,
         })
     }

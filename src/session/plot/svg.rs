@@ -224,7 +224,7 @@ fn frame(out: &mut String, v: &View, fr: &Frame, three_d: bool) {
         let c = &fr.colors[k];
         // Short axes get thin strokes, so their arrowheads (sized by the stroke) stay small.
         let px = ((t.0 - po.0).powi(2) + (t.1 - po.1).powi(2)).sqrt();
-        let width = (px / 30.0).clamp(0.8, 2.0);
+        let width = fr.thick.unwrap_or((px / 30.0).clamp(0.8, 2.0));
         let _ = writeln!(
             out,
             r#"<line class="axis" x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{c}" stroke-width="{width:.2}" marker-end="url(#{})"/>"#,
