@@ -161,6 +161,14 @@ fn tranimate_animates_the_screw_and_the_line_is_drawn() {
 }
 
 #[test]
+fn noarrow_drops_the_arrowheads() {
+    let f = figures("noarrow", "trplot(eye(3), 'noarrow')");
+    well_formed(&f[0]);
+    assert_eq!(count(&f[0], r#"class="axis" "#), 3);
+    assert_eq!(count(&f[0], "marker-end="), 0);
+}
+
+#[test]
 fn plot_commands_reject_bad_input() {
     let mut s = Session::with_plot_dir(dir("bad"));
     for (line, want) in [

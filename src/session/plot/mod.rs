@@ -29,6 +29,8 @@ pub struct Frame {
     pub thick: Option<f64>,
     /// Whether the axis and frame labels are drawn.
     pub text: bool,
+    /// Whether the axes end in arrowheads (`'noarrow'` turns them off).
+    pub arrows: bool,
 }
 
 /// Something drawn in a figure.
@@ -309,7 +311,8 @@ impl Session {
         let rgb = a.flag("rgb");
         let notext = a.flag("notext");
         a.flag("arrow");
-        a.flag("noarrow");
+        let noarrow = a.flag("noarrow");
+        // Stereo viewing (red/cyan glasses) has no meaning in an SVG: accepted, drawn plain.
         a.flag("3d");
         a.flag("anaglyph");
         let thick = a.opt_num("thick")?;
@@ -332,6 +335,7 @@ impl Session {
             length,
             thick,
             text: !notext,
+            arrows: !noarrow,
         })
     }
 

@@ -225,14 +225,15 @@ fn frame(out: &mut String, v: &View, fr: &Frame, three_d: bool) {
         // Short axes get thin strokes, so their arrowheads (sized by the stroke) stay small.
         let px = ((t.0 - po.0).powi(2) + (t.1 - po.1).powi(2)).sqrt();
         let width = fr.thick.unwrap_or((px / 30.0).clamp(0.8, 2.0));
+        let head = if fr.arrows {
+            format!(r#" marker-end="url(#{})""#, marker_id(c))
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             out,
-            r#"<line class="axis" x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{c}" stroke-width="{width:.2}" marker-end="url(#{})"/>"#,
-            po.0,
-            po.1,
-            t.0,
-            t.1,
-            marker_id(c)
+            r#"<line class="axis" x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{c}" stroke-width="{width:.2}"{head}/>"#,
+            po.0, po.1, t.0, t.1,
         );
         if fr.text {
             let name = ["X", "Y", "Z"][k];
