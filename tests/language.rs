@@ -132,6 +132,10 @@ fn symbols_and_numbers_together() {
         "ans =\n [ cos(3*a), -sin(3*a)]\n [ sin(3*a),  cos(3*a)]\n"
     );
     assert_eq!(out("simplify(0.25)"), "ans =\n    0.2500\n");
+    assert_eq!(
+        out("syms t\nR = rot2(t);\ndisp(R)\ndisp(simplify(det(R)))"),
+        " [ cos(t), -sin(t)]\n [ sin(t),  cos(t)]\n    1\n"
+    );
     // A name bound to a number again is numeric again.
     assert_eq!(out("syms t\nx = t;\nx = 3;\nx * 2"), "ans =\n    6\n");
 }

@@ -231,6 +231,22 @@ impl Session {
             return Ok(Flow::Normal);
         }
         if self.is_symbolic(st) {
+            // disp(x) of a symbolic x: pose-sym evaluates x, the session prints it.
+            if let StmtKind::Expr(e) = &st.kind {
+                if let ExKind::Call(f, args) = &e.kind {
+                    if matches!(&f.kind, ExKind::Ident(n) if n == "disp") && args.len() == 1 {
+                        let arg = Stmt {
+                            kind: StmtKind::Expr(args[0].clone()),
+                            span: args[0].span,
+                            print: false,
+                        };
+                        let v = self.sym_value(&arg)?;
+                        self.out.push_str(&v.display());
+                        self.out.push('\n');
+                        return Ok(Flow::Normal);
+                    }
+                }
+            }
             self.sym_stmt(st)?;
             return Ok(Flow::Normal);
         }
@@ -433,6 +449,33 @@ impl Session {
     /// A statement with symbolic values: the numbers it uses are handed to pose-sym exactly,
     /// and the names it assigns become symbolic.
     fn sym_stmt(&mut self, st: &Stmt) -> R<()> {
+        let shown = self.sym_exec(st)?;
+        let mut assigned = BTreeSet::new();
+        stmt_targets(st, &mut assigned);
+        if matches!(st.kind, StmtKind::Expr(_)) {
+            assigned.insert("ans".to_string());
+        }
+        for n in assigned {
+            if let Some(v) = self.sym.var(&n) {
+                self.vars.insert(n, Value::Sym(v.clone()));
+            }
+        }
+        if let (true, Some((name, v))) = (st.print, shown) {
+            self.show(&name, &Value::Sym(v));
+        }
+        Ok(())
+    }
+
+    /// The value of an expression statement evaluated by pose-sym, assigning nothing here.
+    fn sym_value(&mut self, st: &Stmt) -> R<Value> {
+        match self.sym_exec(st)? {
+            Some((_, v)) => Ok(Value::Sym(v)),
+            None => err(st.span, "this has no value to display"),
+        }
+    }
+
+    /// Hands the numbers and symbols a statement uses to pose-sym and runs it there.
+    fn sym_exec(&mut self, st: &Stmt) -> R<Option<(String, pose_sym::script::Value)>> {
         let mut names = BTreeSet::new();
         stmt_idents(st, &mut names);
         for n in &names {
@@ -464,25 +507,11 @@ impl Session {
             print: false,
             ..st.clone()
         };
-        let shown = self.sym.exec(&quiet).map_err(|e| Error {
+        self.sym.exec(&quiet).map_err(|e| Error {
             line: e.line,
             col: e.col,
             message: e.message,
-        })?;
-        let mut assigned = BTreeSet::new();
-        stmt_targets(st, &mut assigned);
-        if matches!(st.kind, StmtKind::Expr(_)) {
-            assigned.insert("ans".to_string());
-        }
-        for n in assigned {
-            if let Some(v) = self.sym.var(&n) {
-                self.vars.insert(n, Value::Sym(v.clone()));
-            }
-        }
-        if let (true, Some((name, v))) = (st.print, shown) {
-            self.show(&name, &Value::Sym(v));
-        }
-        Ok(())
+        })
     }
 }
 
