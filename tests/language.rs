@@ -54,6 +54,14 @@ fn indexing_and_assignment() {
     );
     assert_eq!(out("v(3) = 2"), "v =\n    0    0    2\n");
     assert_eq!(
+        out("a = [1 2 3];\na(end + 1) = 4"),
+        "a =\n    1    2    3    4\n"
+    );
+    assert_eq!(
+        out("B = eye(2);\nB(end, end + 1) = 5"),
+        "B =\n    1    0    0\n    0    1    5\n"
+    );
+    assert_eq!(
         out("R = rotx(0.3);\nR(end, end - 1)"),
         "ans =\n    0.2955\n"
     );

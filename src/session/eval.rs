@@ -269,14 +269,7 @@ impl Session {
             ExKind::End => return Ok(vec![dim]),
             _ => {}
         }
-        // `end` inside the index is this dimension's size (restored after: A(B(end), end)).
-        let outer = self.vars.insert(END.into(), scalar(dim as f64));
-        let v = self.eval(a);
-        match outer {
-            Some(o) => self.vars.insert(END.into(), o),
-            None => self.vars.remove(END),
-        };
-        let m = match v? {
+        let m = match self.with_end(dim, a)? {
             Value::Num(m) => m,
             v => {
                 return err(
@@ -300,6 +293,18 @@ impl Session {
             out.push(i);
         }
         Ok(out)
+    }
+
+    /// Evaluates an index expression with `end` standing for `dim` (restored after, so
+    /// A(B(end), end) works).
+    fn with_end(&mut self, dim: usize, a: &Ex) -> R<Value> {
+        let outer = self.vars.insert(END.into(), scalar(dim as f64));
+        let v = self.eval(a);
+        match outer {
+            Some(o) => self.vars.insert(END.into(), o),
+            None => self.vars.remove(END),
+        };
+        v
     }
 
     fn index_lists(&mut self, m: &DMatrix<f64>, args: &[Ex], s: Span) -> R<Vec<Vec<usize>>> {
@@ -376,10 +381,16 @@ impl Session {
         };
         // Indexes may reach past the end: the matrix grows, as MATLAB's does.
         let mut want = Vec::new();
-        for a in idx {
+        for (d, a) in idx.iter().enumerate() {
+            // `end` is the current size of this dimension (A(end + 1) = x appends).
+            let dim = match (idx.len(), d) {
+                (1, _) => m.len(),
+                (_, 0) => m.nrows(),
+                _ => m.ncols(),
+            };
             let v = match a.kind {
                 ExKind::Colon => None,
-                _ => match self.eval(a)? {
+                _ => match self.with_end(dim, a)? {
                     Value::Num(k)
                         if k.iter().all(|x| x.fract() == 0.0 && *x >= 1.0 && *x < 1e6) =>
                     {
