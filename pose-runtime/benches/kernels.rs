@@ -8,70 +8,33 @@ use pose_runtime::kernels as k;
 use std::hint::black_box;
 
 mod common;
-use common::{Rng, N};
+use common::{Inputs, N};
 
 fn bench(c: &mut Criterion) {
-    let mut r = Rng(7);
-    let qs: Vec<[f64; 4]> = (0..N).map(|_| r.quat()).collect();
-    let qs2: Vec<[f64; 4]> = (0..N).map(|_| r.quat()).collect();
-    let ps: Vec<[f64; 3]> = (0..N).map(|_| [r.f(), r.f(), r.f()]).collect();
-    let ws: Vec<[f64; 3]> = (0..N).map(|_| [r.f(), r.f(), r.f()]).collect();
-    let nq = |q: &[f64; 4]| {
-        na::UnitQuaternion::new_unchecked(na::Quaternion::new(q[0], q[1], q[2], q[3]))
-    };
-    let gq = |q: &[f64; 4]| glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0]);
-    let na_q: Vec<_> = qs.iter().map(nq).collect();
-    let na_q2: Vec<_> = qs2.iter().map(nq).collect();
-    let gl_q: Vec<_> = qs.iter().map(gq).collect();
-    let gl_q2: Vec<_> = qs2.iter().map(gq).collect();
-    let na_p: Vec<_> = ps
-        .iter()
-        .map(|p| na::Vector3::new(p[0], p[1], p[2]))
-        .collect();
-    let gl_p: Vec<_> = ps
-        .iter()
-        .map(|p| glam::DVec3::new(p[0], p[1], p[2]))
-        .collect();
-    let se3: Vec<[f64; 12]> = (0..N)
-        .map(|i| {
-            let m = k::quat_to_matrix(&qs[i]);
-            let mut a = [0.0; 12];
-            a[..9].copy_from_slice(&m);
-            a[9..].copy_from_slice(&ps[i]);
-            a
-        })
-        .collect();
-    let se3b: Vec<[f64; 12]> = se3
-        .iter()
-        .rev()
-        .copied()
-        .map(|mut a| {
-            a[9] += 1.0;
-            a
-        })
-        .collect();
-    let to_iso = |a: &[f64; 12]| {
-        let m = na::Matrix3::from_row_slice(&a[..9]);
-        na::Isometry3::from_parts(
-            na::Translation3::new(a[9], a[10], a[11]),
-            na::UnitQuaternion::from_rotation_matrix(&na::Rotation3::from_matrix_unchecked(m)),
-        )
-    };
-    let na_iso: Vec<_> = se3.iter().map(to_iso).collect();
-    let na_iso2: Vec<_> = se3b.iter().map(to_iso).collect();
-    let to_aff = |a: &[f64; 12]| {
-        glam::DAffine3::from_cols_array(&[
-            a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8], a[9], a[10], a[11],
-        ])
-    };
-    let gl_aff: Vec<_> = se3.iter().map(to_aff).collect();
-    let gl_aff2: Vec<_> = se3b.iter().map(to_aff).collect();
-    let mats: Vec<[f64; 9]> = qs.iter().map(k::quat_to_matrix).collect();
-    let na_rot: Vec<_> = mats
-        .iter()
-        .map(|m| na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(m)))
-        .collect();
-
+    let Inputs {
+        qs,
+        qs2,
+        ps,
+        ws,
+        na_q,
+        na_q2,
+        gl_q,
+        gl_q2,
+        na_p,
+        gl_p,
+        se3,
+        se3b,
+        na_iso,
+        na_iso2,
+        na_isom,
+        na_isom2,
+        gl_aff,
+        gl_aff2,
+        vq,
+        vq2,
+        mats,
+        na_rot,
+    } = Inputs::new();
     let mut g = c.benchmark_group("kernels");
     g.throughput(Throughput::Elements(N as u64));
     g.bench_function("quat_compose/pose", |b| {
@@ -177,16 +140,6 @@ fn bench(c: &mut Criterion) {
         })
     });
     // Like for like: nalgebra's (R, t) isometry.
-    let na_isom: Vec<na::IsometryMatrix3<f64>> = se3
-        .iter()
-        .map(|a| {
-            na::IsometryMatrix3::from_parts(
-                na::Translation3::new(a[9], a[10], a[11]),
-                na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(&a[..9])),
-            )
-        })
-        .collect();
-    let na_isom2: Vec<na::IsometryMatrix3<f64>> = na_isom.iter().rev().copied().collect();
     g.bench_function("se3_compose/nalgebra_matrix", |b| {
         b.iter(|| {
             for i in 0..N {
@@ -229,33 +182,17 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
-    let vq: Vec<[f64; 7]> = (0..N)
-        .map(|i| {
-            [
-                ps[i][0], ps[i][1], ps[i][2], qs[i][0], qs[i][1], qs[i][2], qs[i][3],
-            ]
-        })
-        .collect();
-    let na_vq: Vec<na::Isometry3<f64>> = vq
-        .iter()
-        .map(|a| {
-            na::Isometry3::from_parts(
-                na::Translation3::new(a[0], a[1], a[2]),
-                nq(&[a[3], a[4], a[5], a[6]]),
-            )
-        })
-        .collect();
     g.bench_function("vq_compose/pose", |b| {
         b.iter(|| {
             for i in 0..N {
-                black_box(k::vq_compose(&vq[i], &vq[N - 1 - i]));
+                black_box(k::vq_compose(&vq[i], &vq2[i]));
             }
         })
     });
     g.bench_function("vq_compose/nalgebra", |b| {
         b.iter(|| {
             for i in 0..N {
-                black_box(na_vq[i] * na_vq[N - 1 - i]);
+                black_box(na_iso[i] * na_iso2[i]);
             }
         })
     });
@@ -269,7 +206,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("vq_act/nalgebra", |b| {
         b.iter(|| {
             for i in 0..N {
-                black_box(na_vq[i] * na::Point3::from(na_p[i]));
+                black_box(na_iso[i] * na::Point3::from(na_p[i]));
             }
         })
     });

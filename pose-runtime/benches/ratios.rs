@@ -9,7 +9,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 mod common;
-use common::{Rng, N};
+use common::{Inputs, N};
 
 const REPS: usize = 200;
 const ROUNDS: usize = 31;
@@ -43,71 +43,30 @@ fn report(op: &str, names: &[&str], t: &[f64]) {
 }
 
 fn main() {
-    let mut r = Rng(7);
-    let qs: Vec<[f64; 4]> = (0..N).map(|_| r.quat()).collect();
-    let qs2: Vec<[f64; 4]> = (0..N).map(|_| r.quat()).collect();
-    let ps: Vec<[f64; 3]> = (0..N).map(|_| [r.f(), r.f(), r.f()]).collect();
-    let nq = |q: &[f64; 4]| {
-        na::UnitQuaternion::new_unchecked(na::Quaternion::new(q[0], q[1], q[2], q[3]))
-    };
-    let gq = |q: &[f64; 4]| glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0]);
-    let (na_q, na_q2): (Vec<_>, Vec<_>) =
-        (qs.iter().map(nq).collect(), qs2.iter().map(nq).collect());
-    let (gl_q, gl_q2): (Vec<_>, Vec<_>) =
-        (qs.iter().map(gq).collect(), qs2.iter().map(gq).collect());
-    let na_p: Vec<_> = ps
-        .iter()
-        .map(|p| na::Vector3::new(p[0], p[1], p[2]))
-        .collect();
-    let gl_p: Vec<_> = ps
-        .iter()
-        .map(|p| glam::DVec3::new(p[0], p[1], p[2]))
-        .collect();
-    let se3: Vec<[f64; 12]> = (0..N)
-        .map(|i| {
-            let mut a = [0.0; 12];
-            a[..9].copy_from_slice(&k::quat_to_matrix(&qs[i]));
-            a[9..].copy_from_slice(&ps[i]);
-            a
-        })
-        .collect();
-    let se3b: Vec<[f64; 12]> = se3.iter().rev().copied().collect();
-    let iso_m = |a: &[f64; 12]| {
-        na::IsometryMatrix3::from_parts(
-            na::Translation3::new(a[9], a[10], a[11]),
-            na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(&a[..9])),
-        )
-    };
-    let iso_q = |a: &[f64; 12]| {
-        na::Isometry3::from_parts(
-            na::Translation3::new(a[9], a[10], a[11]),
-            na::UnitQuaternion::from_rotation_matrix(&na::Rotation3::from_matrix_unchecked(
-                na::Matrix3::from_row_slice(&a[..9]),
-            )),
-        )
-    };
-    let aff = |a: &[f64; 12]| {
-        glam::DAffine3::from_cols_array(&[
-            a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8], a[9], a[10], a[11],
-        ])
-    };
-    let (nm, nm2): (Vec<_>, Vec<_>) = (
-        se3.iter().map(iso_m).collect(),
-        se3b.iter().map(iso_m).collect(),
-    );
-    let (ni, ni2): (Vec<_>, Vec<_>) = (
-        se3.iter().map(iso_q).collect(),
-        se3b.iter().map(iso_q).collect(),
-    );
-    let (ga, ga2): (Vec<_>, Vec<_>) = (
-        se3.iter().map(aff).collect(),
-        se3b.iter().map(aff).collect(),
-    );
-    let mats: Vec<[f64; 9]> = qs.iter().map(k::quat_to_matrix).collect();
-    let na_rot: Vec<_> = mats
-        .iter()
-        .map(|m| na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(m)))
-        .collect();
+    let Inputs {
+        qs,
+        qs2,
+        ps,
+        na_q,
+        na_q2,
+        gl_q,
+        gl_q2,
+        na_p,
+        gl_p,
+        se3,
+        se3b,
+        na_iso: ni,
+        na_iso2: ni2,
+        na_isom: nm,
+        na_isom2: nm2,
+        gl_aff: ga,
+        gl_aff2: ga2,
+        vq,
+        vq2,
+        mats,
+        na_rot,
+        ..
+    } = Inputs::new();
     let each = |f: &mut dyn FnMut(usize)| {
         for i in 0..N {
             f(i)
@@ -223,8 +182,6 @@ fn main() {
     ]);
     report("SE3 inverse", &["pose", "nalgebra (R,t)", "glam"], &t);
     // The vector–quaternion pose is nalgebra's Isometry3 representation.
-    let vq: Vec<[f64; 7]> = se3.iter().map(k::vq_from_se3).collect();
-    let vq2: Vec<[f64; 7]> = se3b.iter().map(k::vq_from_se3).collect();
     let t = race(&mut [
         &mut || {
             each(&mut |i| {

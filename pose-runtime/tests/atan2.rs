@@ -16,7 +16,6 @@ fn within_three_ulp_of_the_library() {
             .wrapping_add(1442695040888963407);
         ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     };
-    let mut worst = 0;
     for i in 0..2_000_000u32 {
         // Every octant, and ratios from 1e-12 to 1e12.
         let scale = 10f64.powi((i % 25) as i32 - 12);
@@ -27,9 +26,7 @@ fn within_three_ulp_of_the_library() {
             u <= 3,
             "atan2({y:e}, {x:e}) = {got:e}, library {want:e} ({u} ulp)"
         );
-        worst = worst.max(u);
     }
-    assert!(worst <= 3);
     // The sector boundaries and the octant lines.
     for k in 0..=64 {
         let a = (k as f64 * std::f64::consts::PI / 64.0).tan();
