@@ -1,5 +1,5 @@
 //! Every row of the shared reference vectors through `pose eval --json -`, one script a line
-//! in one process, within 1e-12 (h2e rows: see pose-runtime/tests/reference.rs).
+//! in one process, within 1e-12.
 
 mod common;
 use serde_json::Value;
@@ -93,10 +93,6 @@ fn every_reference_row_agrees_through_pose_eval() {
                 let keys = ["S", "theta", "pitch", "pole"];
                 let pick = |v: &Value| keys.iter().flat_map(|k| flat(&v[*k])).collect::<Vec<_>>();
                 (pick(&got), pick(&row["out"]))
-            }
-            "h2e" => {
-                let a = flat(&row["args"][0]);
-                (flat(&got), a[..3].iter().map(|x| x / a[3]).collect())
             }
             _ => (flat(&got), flat(&row["out"])),
         };

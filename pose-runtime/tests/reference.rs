@@ -175,20 +175,7 @@ fn every_reference_row_agrees_through_the_classic_api() {
         let f = row["fn"].as_str().expect("fn");
         let args = row["args"].as_array().expect("args");
         let got = compute(f, args, &row["opts"]);
-        let mut want = expected(f, &row["out"]);
-        if f == "h2e" {
-            // The 12 h2e rows of spatialmath-1.1.18.jsonl do not follow from their inputs
-            // (h2e([x, y, z, w]) = [x/w, y/w, z/w]; the file's outputs match no row's input at
-            // any scale), so they are checked against the definition, and the test insists the
-            // file is still inconsistent so that a corrected file re-enables the comparison.
-            let v = flat(&args[0]);
-            let def: Vec<f64> = v[..3].iter().map(|x| x / v[3]).collect();
-            assert!(
-                want.iter().zip(&def).any(|(w, d)| (w - d).abs() > 1e-6),
-                "h2e rows are now consistent: compare them again"
-            );
-            want = def;
-        }
+        let want = expected(f, &row["out"]);
         let ok =
             got.len() == want.len() && got.iter().zip(&want).all(|(g, w)| (g - w).abs() <= TOL);
         if !ok {
