@@ -1,75 +1,29 @@
 //! `pose simplify` and `pose derive`.
 
-use pose_sym::assume::Assumptions;
+use pose::session::{simplify_script, Simplified};
+use pose_sym::assume::{parse_assumption, Assumptions};
 use pose_sym::construct::Sequence;
-use pose_sym::print;
-use pose_sym::script::{parse_assumption, Outcome, Session, Value};
 use serde_json::json;
 use std::process::ExitCode;
 use std::time::Instant;
 
-/// The entries of a value as rows of expressions (a scalar is 1×1, a quaternion one row).
-fn rows_of(v: &Value) -> Vec<Vec<pose_sym::Expr>> {
-    v.to_matrix().map(|m| m.to_rows()).unwrap_or_default()
-}
-
-fn one_line(v: &Value) -> String {
-    match v {
-        Value::Scalar(e) => e.to_string(),
-        Value::Quat(q) => q.to_string(),
-        Value::Str(s) => s.clone(),
-        Value::Matrix(_) => {
-            let rows: Vec<String> = rows_of(v)
-                .iter()
-                .map(|r| {
-                    r.iter()
-                        .map(|e| e.to_string())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                })
-                .collect();
-            format!("[{}]", rows.join("; "))
-        }
-    }
-}
-
-fn latex_of(v: &Value) -> String {
-    match v {
-        Value::Scalar(e) => print::latex(e),
-        Value::Quat(q) => format!(
-            "{} \\langle {}, {}, {} \\rangle",
-            print::latex(&q.s),
-            print::latex(&q.v[0]),
-            print::latex(&q.v[1]),
-            print::latex(&q.v[2])
-        ),
-        Value::Str(s) => format!("\\text{{{s}}}"),
-        Value::Matrix(_) => {
-            let rows: Vec<String> = rows_of(v)
-                .iter()
-                .map(|r| r.iter().map(print::latex).collect::<Vec<_>>().join(" & "))
-                .collect();
-            format!(
-                "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
-                rows.join(" \\\\ ")
-            )
-        }
-    }
-}
-
-fn json_of(out: &Outcome, ms: f64) -> serde_json::Value {
-    let rows = rows_of(&out.value);
+fn json_of(out: &Simplified, ms: f64) -> serde_json::Value {
+    let rows = out
+        .value
+        .to_matrix()
+        .map(|m| m.to_rows())
+        .unwrap_or_default();
     let entries: Vec<Vec<String>> = rows
         .iter()
         .map(|r| r.iter().map(|e| e.to_string()).collect())
         .collect();
     json!({
         "name": out.name,
-        "result": one_line(&out.value),
+        "result": out.value.one_line(),
         "rows": rows.len(),
         "cols": rows.first().map_or(0, Vec::len),
         "entries": entries,
-        "latex": latex_of(&out.value),
+        "latex": out.value.latex(),
         "ops_before": out.report.ops_before,
         "ops_after": out.report.ops_after,
         "egraph_nodes": out.report.egraph_nodes,
@@ -117,10 +71,8 @@ pub fn simplify(args: &[String]) -> ExitCode {
         );
         return ExitCode::from(2);
     };
-    let mut session = Session::new();
-    session.assumptions = assumptions;
     let start = Instant::now();
-    match session.run(script) {
+    match simplify_script(script, assumptions) {
         Ok(out) => {
             let ms = start.elapsed().as_secs_f64() * 1e3;
             if json_out {

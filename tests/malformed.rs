@@ -207,13 +207,21 @@ const BAD: &[(&str, &str)] = &[
     ("trplot(R, 'color', 'purple')", "unknown colour 'purple'"),
     ("sprintf('%q', 1)", "unknown conversion '%q'"),
     ("fprintf(3)", "needs a format string first"),
-    // Symbolic statements with what pose-sym cannot take.
-    (
-        "x = S * q",
-        "symbolic statements take numbers and symbols only",
-    ),
+    // Symbolic values with what pose-sym cannot take.
+    ("x = S * q", "not defined for these quaternion operands"),
     ("x = rot2(theta) * [1 2 3]", "1"),
-    ("if theta > 0\n x = 1;\nend", "symbolic"),
+    ("if theta > 0\n x = 1;\nend", "substitute values first"),
+    ("zeros(theta)", "substitute values first"),
+    ("trplot(rotx(theta))", "substitute values first"),
+    ("subs(theta, 3, 4)", "must be symbols"),
+    ("diff(theta, theta, theta)", "diff takes one variable"),
+    (
+        "taylor(theta, theta, 'Order', 0)",
+        "'Order' must be an integer",
+    ),
+    ("double(theta)", "substitute values first"),
+    ("assume(theta)", "is not a comparison"),
+    ("syms 2x", "not a valid symbol name"),
     // Loops and conditions.
     ("while 1\nend", "a million times"),
     (

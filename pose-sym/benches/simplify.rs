@@ -3,10 +3,10 @@
 //! on). Run with `cargo bench -p pose-sym --bench simplify`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use pose_sym::assume::parse_assumption;
 use pose_sym::assume::Assumptions;
 use pose_sym::construct::*;
 use pose_sym::matrix::Matrix;
-use pose_sym::script::parse_assumption;
 use pose_sym::simplify::Simplifier;
 use pose_sym::Expr;
 use std::hint::black_box;

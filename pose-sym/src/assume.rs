@@ -327,6 +327,78 @@ impl Assumptions {
         }
     }
 
+    /// Forgets what was assumed about `name` (its interval, and the side relations that
+    /// mention it): MATLAB's `assume` replaces, `assumeAlso` adds.
+    pub fn forget(&mut self, name: &str) {
+        let s = Symbol::new(name);
+        self.intervals.remove(&s);
+        self.relations
+            .retain(|(l, r)| !l.free_symbols().contains(&s) && !r.free_symbols().contains(&s));
+    }
+
+    /// Adds a fact written as a symbolic comparison, the value of `x > 0`, `p <= pi/2` or
+    /// `s^2 + x^2 == 1` in a session: a bound on a symbol, or a side relation. A conjunction
+    /// `a < x & x < b` (a `select`) adds both.
+    ///
+    /// ```
+    /// use pose_sym::{assume::Assumptions, expr::Func, Expr};
+    /// let mut a = Assumptions::new();
+    /// let x = Expr::sym("x");
+    /// a.assume_fact(&Expr::call(Func::Gt, vec![x.clone(), Expr::zero()])).unwrap();
+    /// assert!(a.bound(&x).is_positive());
+    /// assert!(a.assume_fact(&x).is_err());
+    /// ```
+    pub fn assume_fact(&mut self, e: &Expr) -> Result<(), String> {
+        let Node::Call(f, args) = e.node() else {
+            return Err(format!(
+                "'{e}' is not a comparison: write x > 0, p < pi/2 or an equation a == b"
+            ));
+        };
+        let name_of = |x: &Expr| match x.node() {
+            Node::Sym(s) => Some(s.name().to_string()),
+            _ => None,
+        };
+        let konst = |x: &Expr| x.free_symbols().is_empty();
+        let bound = |this: &mut Assumptions, x: &Expr, c: &Expr, lower: bool, open: bool| {
+            let n = name_of(x).ok_or_else(|| format!("'{x}' must be a symbol to bound it"))?;
+            let ok = if lower {
+                this.assume_lower(&n, c, open)
+            } else {
+                this.assume_upper(&n, c, open)
+            };
+            ok.then_some(())
+                .ok_or_else(|| format!("'{c}' is not a number"))
+        };
+        match (f, args.as_slice()) {
+            // select(a, b != 0, 0) is `a & b`.
+            (Func::Select, [a, b, z]) if z.is_zero() => {
+                self.assume_fact(a)?;
+                match b.node() {
+                    Node::Call(Func::Ne, nb) if nb[1].is_zero() => self.assume_fact(&nb[0]),
+                    _ => self.assume_fact(b),
+                }
+            }
+            (Func::Eq, [l, r]) => {
+                self.assume_relation(l.clone(), r.clone());
+                Ok(())
+            }
+            (Func::Gt | Func::Ge | Func::Lt | Func::Le, [l, r]) => {
+                let open = matches!(f, Func::Gt | Func::Lt);
+                let greater = matches!(f, Func::Gt | Func::Ge);
+                if konst(r) {
+                    bound(self, l, r, greater, open)
+                } else if konst(l) {
+                    bound(self, r, l, !greater, open)
+                } else {
+                    Err(format!("'{e}': one side must be a constant"))
+                }
+            }
+            _ => Err(format!(
+                "'{e}' is not a comparison: write x > 0, p < pi/2 or an equation a == b"
+            )),
+        }
+    }
+
     /// Declares the side relation `lhs = rhs`.
     pub fn assume_relation(&mut self, lhs: Expr, rhs: Expr) {
         self.relations.push((lhs, rhs));
@@ -429,6 +501,136 @@ impl Assumptions {
             }
             _ => Interval::real(),
         }
+    }
+}
+
+/// Adds one assumption written as text: `NAME in (LO, HI)` (either end may be `[`/`]`
+/// for closed), `NAME > E`, `NAME >= E`, `NAME < E`, `NAME <= E`, or a side relation
+/// `LHS = RHS` such as `s^2 + x^2 + y^2 + z^2 = 1`. Ends are constant expressions (`-pi/2`).
+///
+/// ```
+/// use pose_sym::{assume::{parse_assumption, Assumptions}, Expr};
+/// let mut a = Assumptions::new();
+/// parse_assumption("p in (-pi/2, pi/2)", &mut a).unwrap();
+/// assert!(a.bound(&Expr::sym("p").cos()).is_positive());
+/// assert!(parse_assumption("p in (1, 2", &mut a).is_err());
+/// ```
+pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String> {
+    let t = text.trim();
+    let constant = |src: &str| -> Result<Expr, String> {
+        let x = read_scalar(src)?;
+        if x.free_symbols().is_empty() {
+            Ok(x)
+        } else {
+            Err(format!("'{}' must be a constant such as -pi/2", src.trim()))
+        }
+    };
+    let name_ok = |n: &str| {
+        !n.is_empty()
+            && n.chars().all(|c| c.is_alphanumeric() || c == '_')
+            && !n.starts_with(|c: char| c.is_ascii_digit())
+    };
+    if let Some((name, range)) = t.split_once(" in ") {
+        let name = name.trim();
+        if !name_ok(name) {
+            return Err(format!("'{name}' is not a symbol name"));
+        }
+        let r = range.trim();
+        let (open_lo, open_hi) = match (r.chars().next(), r.chars().last()) {
+            (Some(a @ ('(' | '[')), Some(b @ (')' | ']'))) if r.len() >= 2 => (a == '(', b == ')'),
+            _ => {
+                return Err(format!(
+                    "'{r}' is not an interval: write (lo, hi), [lo, hi], (lo, hi] or [lo, hi)"
+                ))
+            }
+        };
+        let inner = &r[1..r.len() - 1];
+        let Some((lo, hi)) = inner.split_once(',') else {
+            return Err(format!("'{r}' needs two ends separated by a comma"));
+        };
+        let (lo, hi) = (constant(lo)?, constant(hi)?);
+        if !into.assume_interval(name, &lo, open_lo, &hi, open_hi) {
+            return Err(format!("the ends of '{r}' are not numbers"));
+        }
+        return Ok(());
+    }
+    for op in [">=", "<=", ">", "<"] {
+        if let Some((name, bound)) = t.split_once(op) {
+            let name = name.trim();
+            if !name_ok(name) {
+                return Err(format!("'{name}' is not a symbol name"));
+            }
+            let b = constant(bound)?;
+            let ok = match op {
+                ">" => into.assume_lower(name, &b, true),
+                ">=" => into.assume_lower(name, &b, false),
+                "<" => into.assume_upper(name, &b, true),
+                _ => into.assume_upper(name, &b, false),
+            };
+            return if ok {
+                Ok(())
+            } else {
+                Err(format!("'{bound}' is not a number"))
+            };
+        }
+    }
+    let eq = t.replace("==", "=");
+    if let Some((l, r)) = eq.split_once('=') {
+        let side = read_scalar;
+        into.assume_relation(side(l)?, side(r)?);
+        return Ok(());
+    }
+    Err(format!(
+        "cannot read the assumption '{t}': write 'x in (lo, hi)', 'x > 0' or an equation 'a = b'"
+    ))
+}
+
+/// Reads one scalar expression of assumption text (`-pi/2`, `s^2 + x^2`): numbers are exact,
+/// `pi` is π, any other name a symbol, and the operators and functions are the language's.
+fn read_scalar(src: &str) -> Result<Expr, String> {
+    use crate::lang::ast::{Ex, ExKind, Stmt, StmtKind};
+    use crate::symbolic::{binary, call, SymValue};
+    fn read(e: &Ex) -> Result<SymValue, String> {
+        let m = |x: crate::symbolic::SymError| x.message;
+        Ok(match &e.kind {
+            ExKind::Num(t) => SymValue::Scalar(Expr::num(
+                t.parse()
+                    .map_err(|_| format!("the number {t} is too large to be exact"))?,
+            )),
+            ExKind::Ident(n) if n == "pi" => SymValue::Scalar(Expr::pi()),
+            ExKind::Ident(n) => SymValue::Scalar(Expr::sym(n)),
+            ExKind::Unary("-", x) => {
+                binary("-", &SymValue::Scalar(Expr::zero()), &read(x)?, e.span).map_err(m)?
+            }
+            ExKind::Unary("+", x) => read(x)?,
+            ExKind::Binary(op, a, b) => binary(op, &read(a)?, &read(b)?, e.span).map_err(m)?,
+            ExKind::Call(f, args) => {
+                let ExKind::Ident(name) = &f.kind else {
+                    return Err("a function name is needed here".into());
+                };
+                let vals = args
+                    .iter()
+                    .map(|a| read(a).map(|v| (v, a.span)))
+                    .collect::<Result<Vec<_>, _>>()?;
+                call(name, &vals, e.span)
+                    .map_err(m)?
+                    .ok_or_else(|| format!("'{name}' cannot be used in an assumption"))?
+            }
+            _ => return Err("an assumption is made of numbers, names and operators".into()),
+        })
+    }
+    let prog =
+        crate::lang::parse(src).map_err(|e| format!("in '{}': {}", src.trim(), e.message))?;
+    let [Stmt {
+        kind: StmtKind::Expr(e),
+        ..
+    }] = prog.as_slice()
+    else {
+        return Err(format!("'{}' is not an expression", src.trim()));
+    };
+    match read(e)? {
+        SymValue::Scalar(x) => Ok(x),
+        _ => Err(format!("'{}' must be a scalar", src.trim())),
     }
 }
 

@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 pub mod assume;
+pub mod calculus;
 pub mod codegen;
 pub mod construct;
 pub mod derive;
@@ -28,8 +29,8 @@ pub mod poly;
 pub mod print;
 pub mod quat;
 pub mod rational;
-pub mod script;
 pub mod simplify;
+pub mod symbolic;
 
 pub use expr::{Expr, Func, Node, Symbol};
 pub use matrix::Matrix;

@@ -1,12 +1,12 @@
 //! The chapter's identities, derived by the simplifier: exact printed output, and every
 //! simplification checked numerically against the unsimplified input.
 
+use pose_sym::assume::parse_assumption;
 use pose_sym::assume::Assumptions;
 use pose_sym::construct::*;
 use pose_sym::eval::eval;
 use pose_sym::matrix::Matrix;
 use pose_sym::quat::Quaternion;
-use pose_sym::script::parse_assumption;
 use pose_sym::simplify::Simplifier;
 use pose_sym::{Expr, Symbol};
 use std::collections::BTreeMap;

@@ -9,11 +9,28 @@ use nalgebra::{DMatrix, Matrix2, Vector3, Vector4, Vector6};
 use pose_runtime::classic::{self as c, Twist2, Twist3};
 use pose_sym::lang::ast::{Ex, Span};
 
+/// How the error for a name that is neither a variable nor a function begins.
+pub(super) const UNKNOWN: &str = "unknown function or variable";
+
 impl Session {
     /// Calls a function by name. `nargout` is how many outputs the caller takes (0 when the
-    /// value is only displayed).
+    /// value is only displayed). A symbolic argument sends the call to its symbolic side.
     pub(super) fn call(&mut self, name: &str, args: &[Ex], s: Span, nargout: usize) -> R<Value> {
         let vals = self.eval_args(args)?;
+        if super::symbolic::is_session_function(name) || vals.iter().any(|(v, _)| v.is_symbolic()) {
+            return self.sym_call(name, vals, s, nargout);
+        }
+        self.call_values(name, vals, s, nargout)
+    }
+
+    /// Calls the numeric side of a function on evaluated arguments.
+    pub(super) fn call_values(
+        &mut self,
+        name: &str,
+        vals: Vec<(Value, Span)>,
+        s: Span,
+        nargout: usize,
+    ) -> R<Value> {
         let mut a = Args::new(name, s, vals);
         self.builtin(name, &mut a, nargout)
     }
@@ -748,11 +765,6 @@ impl Session {
                 };
                 scalar(ok as u8 as f64)
             }
-            "simplify" => {
-                // A numeric value is already as simple as it gets.
-                a.arity(&[1])?;
-                a.val(0).clone()
-            }
             "disp" => {
                 a.arity(&[1])?;
                 let text = match a.val(0) {
@@ -828,7 +840,7 @@ impl Session {
             "plot_point" => {
                 self.plot_point(std::mem::replace(a, Args::new(name, s, vec![])))?
             }
-            _ => return err(s, format!("unknown function or variable '{name}'")),
+            _ => return err(s, format!("{UNKNOWN} '{name}'")),
         })
     }
 

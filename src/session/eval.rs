@@ -1,10 +1,13 @@
 //! Numeric expressions: literals, names, operators, matrix literals, ranges, indexing and
 //! anonymous functions.
 
+use super::symbolic::{self as sym, constant, lift, sym_err};
 use super::value::{scalar, Lambda, Value};
 use super::{err, idents, Session, R};
 use nalgebra::DMatrix;
 use pose_sym::lang::ast::{Ex, ExKind, Span};
+use pose_sym::symbolic::{self as sy, SymValue};
+use pose_sym::{Expr, Matrix};
 use std::collections::{BTreeMap, BTreeSet};
 use std::rc::Rc;
 
@@ -25,6 +28,10 @@ impl Session {
     /// is only displayed, as `tr2angvec(R)` alone prints a sentence).
     pub(super) fn eval_n(&mut self, e: &Ex, nargout: usize) -> R<Value> {
         match &e.kind {
+            ExKind::Num(t) if self.exact => match t.parse::<pose_sym::Rat>() {
+                Ok(r) => Ok(Value::Sym(SymValue::Scalar(Expr::num(r)))),
+                Err(_) => err(e.span, format!("the number {t} is too large to be exact")),
+            },
             ExKind::Num(t) => match t.parse::<f64>() {
                 Ok(v) => Ok(scalar(v)),
                 Err(_) => err(e.span, format!("'{t}' is not a number")),
@@ -32,6 +39,14 @@ impl Session {
             ExKind::Str(s) => Ok(Value::Str(s.clone())),
             ExKind::Ident(n) => match self.vars.get(n) {
                 Some(v) => Ok(v.clone()),
+                None if self.exact && n == "pi" => Ok(Value::Sym(SymValue::Scalar(Expr::pi()))),
+                None if self.exact => match self.call(n, &[], e.span, nargout) {
+                    // pose simplify: every unknown name is a real symbol.
+                    Err(x) if x.message.starts_with(super::builtins::UNKNOWN) => {
+                        Ok(Value::Sym(SymValue::Scalar(Expr::sym(n))))
+                    }
+                    r => r,
+                },
                 None => self.call(n, &[], e.span, nargout),
             },
             ExKind::End => match self.vars.get(END) {
@@ -44,6 +59,15 @@ impl Session {
                 match (*op, v) {
                     ("+", v) => Ok(v),
                     ("-", Value::Num(m)) => Ok(Value::Num(-m)),
+                    ("-", Value::Sym(v)) => sy::scale(&v, &Expr::int(-1), e.span)
+                        .map(Value::Sym)
+                        .map_err(sym_err),
+                    ("~" | "!", Value::Sym(v)) => {
+                        let zero = SymValue::Scalar(Expr::zero());
+                        sy::binary("==", &v, &zero, e.span)
+                            .map(Value::Sym)
+                            .map_err(sym_err)
+                    }
                     ("~" | "!", Value::Num(m)) => {
                         Ok(Value::Num(m.map(|a| if a == 0.0 { 1.0 } else { 0.0 })))
                     }
@@ -57,6 +81,8 @@ impl Session {
                 Value::Num(m) => Ok(Value::Num(m.transpose())),
                 // MATLAB's ' on complex values is the conjugate transpose.
                 Value::Complex(m) => Ok(Value::Complex(m.adjoint())),
+                Value::Sym(SymValue::Matrix(m)) => Ok(Value::Sym(SymValue::Matrix(m.transpose()))),
+                v @ Value::Sym(SymValue::Scalar(_)) => Ok(v),
                 v => err(e.span, format!("a {} cannot be transposed", v.type_name())),
             },
             ExKind::Binary(op, a, b) => {
@@ -71,6 +97,13 @@ impl Session {
                 self.binary(op, x, y, e.span)
             }
             ExKind::Matrix(rows) => self.matrix_literal(rows),
+            ExKind::Range(a, s, b) if self.exact => {
+                let mut ends = Vec::new();
+                for x in [Some(a), s.as_ref(), Some(b)].into_iter().flatten() {
+                    ends.push((self.eval(x)?, x.span));
+                }
+                exact_range(&ends, e.span)
+            }
             ExKind::Range(a, s, b) => {
                 let start = self.scalar_of(a, "a range's start")?;
                 let step = match s {
@@ -112,6 +145,7 @@ impl Session {
                         // A property indexed: T.R(2, 3), tw.S(4).
                         return match self.property(&o, method, f.span)? {
                             Value::Num(m) => self.index(&m, args, e.span),
+                            Value::Sym(v) => self.index_sym(&v, args, e.span),
                             other => err(
                                 e.span,
                                 format!(
@@ -132,6 +166,7 @@ impl Session {
                             self.apply(&l, vals, e.span)
                         }
                         Value::Num(m) => self.index(&m, args, e.span),
+                        Value::Sym(v) => self.index_sym(&v, args, e.span),
                         other => err(
                             f.span,
                             format!("a {} cannot be called or indexed", other.type_name()),
@@ -140,6 +175,7 @@ impl Session {
                 };
                 match self.vars.get(name).cloned() {
                     Some(Value::Num(m)) => self.index(&m, args, e.span),
+                    Some(Value::Sym(v)) => self.index_sym(&v, args, e.span),
                     Some(Value::Complex(m)) => self.index_complex(&m, args, e.span),
                     Some(Value::Func(l)) => {
                         let vals = self.eval_args(args)?;
@@ -158,6 +194,10 @@ impl Session {
     fn scalar_of(&mut self, e: &Ex, what: &str) -> R<f64> {
         match self.eval(e)? {
             Value::Num(m) if m.len() == 1 => Ok(m[(0, 0)]),
+            Value::Sym(v) => match constant(&v) {
+                Some(m) if m.len() == 1 => Ok(m[(0, 0)]),
+                _ => sym::needs_numbers(e.span, what, &v),
+            },
             v => err(
                 e.span,
                 format!("{what} must be a number, not a {}", v.type_name()),
@@ -206,13 +246,24 @@ impl Session {
     }
 
     fn matrix_literal(&mut self, rows: &[Vec<Ex>]) -> R<Value> {
-        let mut out: Option<DMatrix<f64>> = None;
+        let mut vals: Vec<Vec<(Value, Span)>> = Vec::with_capacity(rows.len());
         for row in rows {
-            let mut r: Option<DMatrix<f64>> = None;
+            let mut r = Vec::with_capacity(row.len());
             for el in row {
-                let m = match self.eval(el)? {
+                r.push((self.eval(el)?, el.span));
+            }
+            vals.push(r);
+        }
+        if vals.iter().flatten().any(|(v, _)| v.is_symbolic()) {
+            return sym_literal(&vals);
+        }
+        let mut out: Option<DMatrix<f64>> = None;
+        for (row, ex) in vals.into_iter().zip(rows) {
+            let mut r: Option<DMatrix<f64>> = None;
+            for (v, at) in row {
+                let m = match v {
                     Value::Num(m) => m,
-                    v => return err(el.span, format!("a {} cannot go inside [ ]", v.type_name())),
+                    v => return err(at, format!("a {} cannot go inside [ ]", v.type_name())),
                 };
                 if m.is_empty() {
                     continue;
@@ -227,7 +278,7 @@ impl Session {
                     }
                     Some(p) => {
                         return err(
-                            el.span,
+                            at,
                             format!(
                                 "horizontal concatenation: this element has {} rows, the ones before it {}",
                                 m.nrows(),
@@ -248,7 +299,7 @@ impl Session {
                     }
                     Some(p) => {
                         return err(
-                            row[0].span,
+                            ex[0].span,
                             format!(
                             "vertical concatenation: this row has {} columns, the rows above {}",
                             r.ncols(),
@@ -271,6 +322,10 @@ impl Session {
         }
         let m = match self.with_end(dim, a)? {
             Value::Num(m) => m,
+            Value::Sym(v) => match constant(&v) {
+                Some(m) => m,
+                None => return sym::needs_numbers(a.span, "an index", &v),
+            },
             v => {
                 return err(
                     a.span,
@@ -307,16 +362,17 @@ impl Session {
         v
     }
 
-    fn index_lists(&mut self, m: &DMatrix<f64>, args: &[Ex], s: Span) -> R<Vec<Vec<usize>>> {
+    /// The positions `A(k)` or `A(i, j)` picks in a matrix of `shape`.
+    fn index_lists(&mut self, shape: (usize, usize), args: &[Ex], s: Span) -> R<Vec<Vec<usize>>> {
         if args.is_empty() || args.len() > 2 {
             return err(s, "use one or two indexes: A(k) or A(i, j)");
         }
         let mut ix = Vec::new();
         for (k, a) in args.iter().enumerate() {
             let dim = match (args.len(), k) {
-                (1, _) => m.len(),
-                (_, 0) => m.nrows(),
-                _ => m.ncols(),
+                (1, _) => shape.0 * shape.1,
+                (_, 0) => shape.0,
+                _ => shape.1,
             };
             ix.push(self.positions(a, dim)?);
         }
@@ -330,153 +386,138 @@ impl Session {
         args: &[Ex],
         s: Span,
     ) -> R<Value> {
-        let re = m.map(|z| z.re);
-        let ix = self.index_lists(&re, args, s)?;
-        Ok(Value::Complex(match ix.as_slice() {
-            [k] => {
-                let vals: Vec<_> = k
-                    .iter()
-                    .map(|i| m[((i - 1) % m.nrows(), (i - 1) / m.nrows())])
-                    .collect();
-                DMatrix::from_vec(vals.len(), 1, vals)
-            }
-            [a, b] => DMatrix::from_fn(a.len(), b.len(), |i, j| m[(a[i] - 1, b[j] - 1)]),
-            _ => unreachable!("one or two index lists"),
-        }))
+        let ix = self.index_lists(m.shape(), args, s)?;
+        Ok(Value::Complex(pick(
+            m.shape(),
+            &ix,
+            |i, j| m[(i, j)],
+            |r, c, d| DMatrix::from_row_slice(r, c, &d),
+        )))
     }
 
     pub(super) fn index(&mut self, m: &DMatrix<f64>, args: &[Ex], s: Span) -> R<Value> {
-        let ix = self.index_lists(m, args, s)?;
-        Ok(Value::Num(match ix.as_slice() {
-            [k] => {
-                let vals: Vec<f64> = k
-                    .iter()
-                    .map(|i| m[((i - 1) % m.nrows(), (i - 1) / m.nrows())])
-                    .collect();
-                if m.nrows() == 1 {
-                    DMatrix::from_row_slice(1, vals.len(), &vals)
-                } else {
-                    DMatrix::from_row_slice(vals.len(), 1, &vals)
-                }
-            }
-            [a, b] => DMatrix::from_fn(a.len(), b.len(), |i, j| m[(a[i] - 1, b[j] - 1)]),
-            _ => unreachable!("one or two index lists"),
-        }))
+        let ix = self.index_lists(m.shape(), args, s)?;
+        Ok(Value::Num(pick(
+            m.shape(),
+            &ix,
+            |i, j| m[(i, j)],
+            |r, c, d| DMatrix::from_row_slice(r, c, &d),
+        )))
     }
 
-    /// `A(i, j) = v`: assigns into a numeric variable (growing a new one from empty).
-    pub(super) fn assign_index(&mut self, name: &str, idx: &[Ex], v: Value, s: Span) -> R<()> {
-        let Value::Num(src) = v else {
-            return err(s, format!("only numbers can be assigned into '{name}(…)'"));
+    /// Indexing a symbolic matrix: the same positions as a numeric one.
+    pub(super) fn index_sym(&mut self, v: &SymValue, args: &[Ex], s: Span) -> R<Value> {
+        let Some(m) = v.to_matrix() else {
+            return err(s, "a string cannot be indexed");
         };
-        let mut m = match self.vars.get(name) {
-            Some(Value::Num(m)) => m.clone(),
-            None => DMatrix::zeros(0, 0),
-            Some(other) => {
+        let ix = self.index_lists(m.shape(), args, s)?;
+        let out = pick(m.shape(), &ix, |i, j| m.entry(i, j).clone(), Matrix::new);
+        Ok(Value::Sym(SymValue::from_matrix(out)))
+    }
+
+    /// `A(i, j) = v`: assigns into a variable (growing a new one from empty); a symbolic
+    /// value or target makes the result symbolic.
+    pub(super) fn assign_index(&mut self, name: &str, idx: &[Ex], v: Value, s: Span) -> R<()> {
+        let cur = self.vars.get(name).cloned();
+        if let Some(
+            other @ (Value::Str(_)
+            | Value::Complex(_)
+            | Value::Quat(_)
+            | Value::Pose(_)
+            | Value::Twist2(_)
+            | Value::Twist3(_)
+            | Value::Line(_)
+            | Value::Func(_)
+            | Value::List(_)
+            | Value::Nothing),
+        ) = &cur
+        {
+            return err(
+                s,
+                format!("'{name}' is a {}: it cannot be indexed", other.type_name()),
+            );
+        }
+        let symbolic = v.is_symbolic() || cur.as_ref().is_some_and(Value::is_symbolic);
+        if !symbolic {
+            let Value::Num(src) = v else {
                 return err(
                     s,
-                    format!("'{name}' is a {}: it cannot be indexed", other.type_name()),
-                )
-            }
+                    format!("only numbers and symbols can be assigned into '{name}(…)'"),
+                );
+            };
+            let m = match cur {
+                Some(Value::Num(m)) => m,
+                _ => DMatrix::zeros(0, 0),
+            };
+            let grid = Grid::of_num(&m);
+            let want = self.assign_positions(grid.shape(), idx)?;
+            let out = assign(grid, &want, Grid::of_num(&src), 0.0, s)?;
+            let m = DMatrix::from_vec(out.rows, out.cols, out.data);
+            self.vars.insert(name.to_string(), Value::Num(m));
+            return Ok(());
+        }
+        let src = lift(&v, s)?.to_matrix().ok_or_else(|| super::Error {
+            line: s.line,
+            col: s.col,
+            message: "a string cannot be assigned into a matrix".into(),
+        })?;
+        let m = match &cur {
+            Some(c) => lift(c, s)?
+                .to_matrix()
+                .unwrap_or_else(|| Matrix::zeros(0, 0)),
+            None => Matrix::zeros(0, 0),
         };
-        // Indexes may reach past the end: the matrix grows, as MATLAB's does.
+        let grid = Grid::of_sym(&m);
+        let want = self.assign_positions(grid.shape(), idx)?;
+        let out = assign(grid, &want, Grid::of_sym(&src), Expr::zero(), s)?;
+        let rows: Vec<Expr> = (0..out.rows)
+            .flat_map(|i| (0..out.cols).map(move |j| (i, j)))
+            .map(|(i, j)| out.data[i + j * out.rows].clone())
+            .collect();
+        let m = Matrix::new(out.rows, out.cols, rows);
+        self.vars
+            .insert(name.to_string(), Value::Sym(SymValue::from_matrix(m)));
+        Ok(())
+    }
+
+    /// The positions of an indexed assignment (`None` for `:`); they may reach past the end.
+    fn assign_positions(
+        &mut self,
+        shape: (usize, usize),
+        idx: &[Ex],
+    ) -> R<Vec<Option<Vec<usize>>>> {
         let mut want = Vec::new();
         for (d, a) in idx.iter().enumerate() {
             // `end` is the current size of this dimension (A(end + 1) = x appends).
             let dim = match (idx.len(), d) {
-                (1, _) => m.len(),
-                (_, 0) => m.nrows(),
-                _ => m.ncols(),
+                (1, _) => shape.0 * shape.1,
+                (_, 0) => shape.0,
+                _ => shape.1,
             };
             let v = match a.kind {
                 ExKind::Colon => None,
-                _ => match self.with_end(dim, a)? {
-                    Value::Num(k)
-                        if k.iter().all(|x| x.fract() == 0.0 && *x >= 1.0 && *x < 1e6) =>
-                    {
-                        Some(k.iter().map(|x| *x as usize).collect::<Vec<_>>())
+                _ => {
+                    let k = match self.with_end(dim, a)? {
+                        Value::Num(k) => Some(k),
+                        Value::Sym(v) => constant(&v),
+                        _ => None,
+                    };
+                    match k {
+                        Some(k) if k.iter().all(|x| x.fract() == 0.0 && *x >= 1.0 && *x < 1e6) => {
+                            Some(k.iter().map(|x| *x as usize).collect::<Vec<_>>())
+                        }
+                        _ => {
+                            return err(
+                                a.span,
+                                "an index must be a positive integer (indexes start at 1)",
+                            )
+                        }
                     }
-                    _ => {
-                        return err(
-                            a.span,
-                            "an index must be a positive integer (indexes start at 1)",
-                        )
-                    }
-                },
+                }
             };
             want.push(v);
         }
-        match want.as_slice() {
-            [Some(k)] => {
-                let top = *k.iter().max().unwrap_or(&0);
-                if m.is_empty() {
-                    m = DMatrix::zeros(1, top);
-                } else if top > m.len() {
-                    if m.nrows() == 1 {
-                        m = m.resize_horizontally(top, 0.0);
-                    } else if m.ncols() == 1 {
-                        m = m.resize_vertically(top, 0.0);
-                    } else {
-                        return err(s, format!("index {top} is out of range 1..{}", m.len()));
-                    }
-                }
-                if src.len() != 1 && src.len() != k.len() {
-                    return err(s, format!("{} indexes but {} values", k.len(), src.len()));
-                }
-                let rows = m.nrows();
-                for (n, i) in k.iter().enumerate() {
-                    let x = if src.len() == 1 { src[0] } else { src[n] };
-                    m[((i - 1) % rows, (i - 1) / rows)] = x;
-                }
-            }
-            [a, b] => {
-                let a = a.clone().unwrap_or_else(|| (1..=m.nrows()).collect());
-                let b = b.clone().unwrap_or_else(|| (1..=m.ncols()).collect());
-                let (r, c) = (
-                    m.nrows().max(*a.iter().max().unwrap_or(&0)),
-                    m.ncols().max(*b.iter().max().unwrap_or(&0)),
-                );
-                if (r, c) != m.shape() {
-                    let mut g = DMatrix::zeros(r, c);
-                    g.view_mut((0, 0), m.shape()).copy_from(&m);
-                    m = g;
-                }
-                if src.len() != 1 && src.shape() != (a.len(), b.len()) {
-                    return err(
-                        s,
-                        format!(
-                            "assigning {}x{} values into {}x{} places",
-                            src.nrows(),
-                            src.ncols(),
-                            a.len(),
-                            b.len()
-                        ),
-                    );
-                }
-                for (ii, i) in a.iter().enumerate() {
-                    for (jj, j) in b.iter().enumerate() {
-                        m[(i - 1, j - 1)] = if src.len() == 1 {
-                            src[0]
-                        } else {
-                            src[(ii, jj)]
-                        };
-                    }
-                }
-            }
-            [None] => {
-                if src.len() != m.len() && src.len() != 1 {
-                    return err(s, "A(:) = v needs as many values as A has elements");
-                }
-                let n = m.len();
-                for k in 0..n {
-                    let r = m.nrows();
-                    m[(k % r, k / r)] = if src.len() == 1 { src[0] } else { src[k] };
-                }
-            }
-            _ => return err(s, "use one or two indexes: A(k) = v or A(i, j) = v"),
-        }
-        self.vars.insert(name.to_string(), Value::Num(m));
-        Ok(())
+        Ok(want)
     }
 
     /// Numeric binary operators, elementwise with scalar expansion where MATLAB has it.
@@ -593,4 +634,242 @@ fn range(start: f64, step: f64, stop: f64, s: Span) -> R<Value> {
     Ok(Value::Num(DMatrix::from_fn(1, n, |_, k| {
         start + k as f64 * step
     })))
+}
+
+/// A matrix as column-major entries, numeric or symbolic alike (what indexed assignment
+/// works on).
+struct Grid<T> {
+    rows: usize,
+    cols: usize,
+    data: Vec<T>,
+}
+
+impl<T> Grid<T> {
+    fn shape(&self) -> (usize, usize) {
+        (self.rows, self.cols)
+    }
+}
+
+impl Grid<f64> {
+    fn of_num(m: &DMatrix<f64>) -> Grid<f64> {
+        Grid {
+            rows: m.nrows(),
+            cols: m.ncols(),
+            data: m.as_slice().to_vec(),
+        }
+    }
+}
+
+impl Grid<Expr> {
+    fn of_sym(m: &Matrix) -> Grid<Expr> {
+        let (r, c) = m.shape();
+        Grid {
+            rows: r,
+            cols: c,
+            data: (0..r * c).map(|k| m.entry(k % r, k / r).clone()).collect(),
+        }
+    }
+}
+
+impl<T: Clone> Grid<T> {
+    /// The matrix grown to `rows × cols`, new places `zero`.
+    fn grow(self, rows: usize, cols: usize, zero: &T) -> Grid<T> {
+        if (rows, cols) == (self.rows, self.cols) {
+            return self;
+        }
+        let mut data = vec![zero.clone(); rows * cols];
+        for j in 0..self.cols {
+            for i in 0..self.rows {
+                data[i + j * rows] = self.data[i + j * self.rows].clone();
+            }
+        }
+        Grid { rows, cols, data }
+    }
+}
+
+/// `m(want) = src`, MATLAB's rules: a scalar fills every place, a matrix must match, and the
+/// target grows to take indexes past its end.
+fn assign<T: Clone>(
+    mut m: Grid<T>,
+    want: &[Option<Vec<usize>>],
+    src: Grid<T>,
+    zero: T,
+    s: Span,
+) -> R<Grid<T>> {
+    let one = src.data.len() == 1;
+    match want {
+        [Some(k)] => {
+            let top = *k.iter().max().unwrap_or(&0);
+            if m.data.is_empty() {
+                m = Grid {
+                    rows: 1,
+                    cols: 0,
+                    data: vec![],
+                }
+                .grow(1, top, &zero);
+            } else if top > m.data.len() {
+                if m.rows == 1 {
+                    m = m.grow(1, top, &zero);
+                } else if m.cols == 1 {
+                    m = m.grow(top, 1, &zero);
+                } else {
+                    return err(
+                        s,
+                        format!("index {top} is out of range 1..{}", m.data.len()),
+                    );
+                }
+            }
+            if !one && src.data.len() != k.len() {
+                return err(
+                    s,
+                    format!("{} indexes but {} values", k.len(), src.data.len()),
+                );
+            }
+            for (n, i) in k.iter().enumerate() {
+                m.data[i - 1] = src.data[if one { 0 } else { n }].clone();
+            }
+        }
+        [a, b] => {
+            let a = a.clone().unwrap_or_else(|| (1..=m.rows).collect());
+            let b = b.clone().unwrap_or_else(|| (1..=m.cols).collect());
+            let (r, c) = (
+                m.rows.max(*a.iter().max().unwrap_or(&0)),
+                m.cols.max(*b.iter().max().unwrap_or(&0)),
+            );
+            m = m.grow(r, c, &zero);
+            if !one && src.shape() != (a.len(), b.len()) && src.data.len() != a.len() * b.len() {
+                return err(
+                    s,
+                    format!(
+                        "assigning {}x{} values into {}x{} places",
+                        src.rows,
+                        src.cols,
+                        a.len(),
+                        b.len()
+                    ),
+                );
+            }
+            for (jj, j) in b.iter().enumerate() {
+                for (ii, i) in a.iter().enumerate() {
+                    let x = if one { 0 } else { ii + jj * a.len() };
+                    m.data[(i - 1) + (j - 1) * m.rows] = src.data[x].clone();
+                }
+            }
+        }
+        [None] => {
+            if !one && src.data.len() != m.data.len() {
+                return err(s, "A(:) = v needs as many values as A has elements");
+            }
+            for k in 0..m.data.len() {
+                m.data[k] = src.data[if one { 0 } else { k }].clone();
+            }
+        }
+        _ => return err(s, "use one or two indexes: A(k) = v or A(i, j) = v"),
+    }
+    Ok(m)
+}
+
+/// The entries `ix` picks from a matrix of `shape` (`get(i, j)`, 0-based), built row-major
+/// by `make(rows, cols, data)`: `A(k)` keeps a row vector's orientation, else a column.
+fn pick<T, M>(
+    shape: (usize, usize),
+    ix: &[Vec<usize>],
+    get: impl Fn(usize, usize) -> T,
+    make: impl Fn(usize, usize, Vec<T>) -> M,
+) -> M {
+    match ix {
+        [k] => {
+            let vals: Vec<T> = k
+                .iter()
+                .map(|i| get((i - 1) % shape.0, (i - 1) / shape.0))
+                .collect();
+            let n = vals.len();
+            if shape.0 == 1 {
+                make(1, n, vals)
+            } else {
+                make(n, 1, vals)
+            }
+        }
+        [a, b] => {
+            let mut d = Vec::with_capacity(a.len() * b.len());
+            for i in a {
+                for j in b {
+                    d.push(get(i - 1, j - 1));
+                }
+            }
+            make(a.len(), b.len(), d)
+        }
+        _ => unreachable!("one or two index lists"),
+    }
+}
+
+/// A matrix literal with a symbolic element: every element lifted, concatenated exactly.
+fn sym_literal(vals: &[Vec<(Value, Span)>]) -> R<Value> {
+    let mut acc: Option<Matrix> = None;
+    for row in vals {
+        let mut r: Option<Matrix> = None;
+        for (v, at) in row {
+            let Some(m) = lift(v, *at)?.to_matrix() else {
+                return err(*at, "a string cannot be a matrix element");
+            };
+            if m.entries().is_empty() {
+                continue;
+            }
+            r = Some(match r {
+                None => m,
+                Some(p) => p.hcat(&m).or_else(|x| err(*at, x.to_string()))?,
+            });
+        }
+        if let (Some(r), Some((_, at))) = (r, row.first()) {
+            acc = Some(match acc {
+                None => r,
+                Some(p) => p.vcat(&r).or_else(|x| err(*at, x.to_string()))?,
+            });
+        }
+    }
+    Ok(Value::Sym(match acc {
+        Some(m) => SymValue::from_matrix(m),
+        None => SymValue::Matrix(Matrix::zeros(0, 0)),
+    }))
+}
+
+/// `a:b` or `a:s:b` in `pose simplify`: exact rational steps.
+fn exact_range(ends: &[(Value, Span)], s: Span) -> R<Value> {
+    let mut r = Vec::with_capacity(3);
+    for (v, at) in ends {
+        let x = match v {
+            Value::Sym(SymValue::Scalar(e)) => e.as_num(),
+            Value::Num(m) if m.len() == 1 => m[0].to_string().parse().ok(),
+            _ => None,
+        };
+        match x {
+            Some(x) => r.push(x),
+            None => return err(*at, "a range needs numeric ends"),
+        }
+    }
+    let (lo, st, hi) = match r.as_slice() {
+        [a, b] => (*a, pose_sym::Rat::ONE, *b),
+        [a, st, b] => (*a, *st, *b),
+        _ => unreachable!("two or three ends"),
+    };
+    if st.is_zero() {
+        return Ok(Value::Sym(SymValue::Matrix(Matrix::zeros(1, 0))));
+    }
+    let mut v = Vec::new();
+    let mut x = lo;
+    while (st > pose_sym::Rat::ZERO && x <= hi) || (st < pose_sym::Rat::ZERO && x >= hi) {
+        v.push(Expr::num(x));
+        if v.len() > 100_000 {
+            return err(s, "the range has more than 100000 elements");
+        }
+        x = match x.checked_add(st) {
+            Some(n) => n,
+            None => break,
+        };
+    }
+    Ok(Value::Sym(SymValue::from_matrix(Matrix::new(
+        1,
+        v.len(),
+        v,
+    ))))
 }

@@ -1,10 +1,12 @@
 //! The `pose` interpreter: the chapter's MATLAB sessions, run as written.
 //!
-//! Numbers go through pose-runtime (the Toolbox's classic functions and the pose objects),
-//! symbols through pose-sym: a statement that mentions a symbolic variable (one made by `syms`
-//! or computed from one) is evaluated by [`pose_sym::script::Session`], any numbers it uses
-//! handed over exactly. Every statement without a `;` prints its value in MATLAB's short
-//! format, `name =` first. An error names its line and column, and the session — every
+//! One evaluator for numbers, symbols and objects. A value is numeric or symbolic by itself:
+//! numbers go through pose-runtime (the Toolbox's classic functions and the pose objects); an
+//! operator or function with a symbolic operand (one made by `syms`, or computed from one)
+//! computes with pose-sym, the numbers beside it lifted exactly; `subs` of numbers folds a
+//! result back to a number. Every construct — loops, `if`, lambdas, indexing with `end`,
+//! indexed assignment, `fprintf`, plots — is the same for both. Every statement without a `;`
+//! prints its value in MATLAB's short format, `name =` first. An error names its line and column, and the session — every
 //! variable — is as it was before the statement.
 //!
 //! ```
@@ -26,11 +28,15 @@ mod eval;
 mod objects;
 pub mod plot;
 mod printf;
+mod symbolic;
 pub mod text;
 pub mod value;
 
+use pose_sym::assume::Assumptions;
 use pose_sym::lang::ast::{Ex, ExKind, Span, Stmt, StmtKind, Target};
 use pose_sym::lang::parse;
+use pose_sym::simplify::Report;
+use pose_sym::symbolic::SymValue;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::path::PathBuf;
@@ -79,7 +85,12 @@ enum Flow {
 /// text printed since the last [`Session::take_output`].
 pub struct Session {
     vars: BTreeMap<String, Value>,
-    sym: pose_sym::script::Session,
+    /// What `syms x positive`, `assume` and `--assume` said about the symbols.
+    assumptions: Assumptions,
+    /// The result and report of the latest `simplify`.
+    last_simplified: Option<(SymValue, Report)>,
+    /// `pose simplify`'s reading: numbers are exact and unknown names are symbols.
+    exact: bool,
     out: String,
     plots: plot::Plots,
     depth: usize,
@@ -104,7 +115,9 @@ impl Session {
     pub fn with_plot_dir(dir: PathBuf) -> Session {
         Session {
             vars: BTreeMap::new(),
-            sym: pose_sym::script::Session::new(),
+            assumptions: Assumptions::new(),
+            last_simplified: None,
+            exact: false,
             out: String::new(),
             plots: plot::Plots::new(dir),
             depth: 0,
@@ -138,10 +151,10 @@ impl Session {
 
     /// Runs one parsed statement. On error the variables are as they were before it.
     pub fn exec(&mut self, st: &Stmt) -> Result<(), Error> {
-        let saved = self.vars.clone();
+        let saved = (self.vars.clone(), self.assumptions.clone());
         let r = self.stmt(st);
         if r.is_err() {
-            self.vars = saved;
+            (self.vars, self.assumptions) = saved;
         }
         r.map(|_| ())
     }
@@ -217,37 +230,9 @@ impl Session {
         Ok(Flow::Normal)
     }
 
-    fn is_symbolic(&self, st: &Stmt) -> bool {
-        let mut names = BTreeSet::new();
-        stmt_idents(st, &mut names);
-        names
-            .iter()
-            .any(|n| matches!(self.vars.get(n), Some(Value::Sym(_))))
-    }
-
     fn stmt(&mut self, st: &Stmt) -> R<Flow> {
         if let StmtKind::Command(name, words) = &st.kind {
             self.command(name, words, st.span)?;
-            return Ok(Flow::Normal);
-        }
-        if self.is_symbolic(st) {
-            // disp(x) of a symbolic x: pose-sym evaluates x, the session prints it.
-            if let StmtKind::Expr(e) = &st.kind {
-                if let ExKind::Call(f, args) = &e.kind {
-                    if matches!(&f.kind, ExKind::Ident(n) if n == "disp") && args.len() == 1 {
-                        let arg = Stmt {
-                            kind: StmtKind::Expr(args[0].clone()),
-                            span: args[0].span,
-                            print: false,
-                        };
-                        let v = self.sym_value(&arg)?;
-                        self.out.push_str(&v.display());
-                        self.out.push('\n');
-                        return Ok(Flow::Normal);
-                    }
-                }
-            }
-            self.sym_stmt(st)?;
             return Ok(Flow::Normal);
         }
         match &st.kind {
@@ -277,6 +262,23 @@ impl Session {
                 let parts = match v {
                     Value::Nothing => return err(e.span, "this call returns no value to assign"),
                     Value::List(items) if items.len() >= targets.len() => items,
+                    // [a, b, c] = v splits a symbolic vector into its entries.
+                    Value::Sym(v) if targets.len() > 1 => match v.to_matrix() {
+                        Some(m) if m.is_vector() && m.entries().len() >= targets.len() => m
+                            .entries()
+                            .iter()
+                            .map(|e| Value::Sym(SymValue::Scalar(e.clone())))
+                            .collect(),
+                        _ => {
+                            return err(
+                                e.span,
+                                format!(
+                                    "this value cannot be split into {} outputs",
+                                    targets.len()
+                                ),
+                            )
+                        }
+                    },
                     Value::List(items) if targets.len() > 1 => {
                         return err(
                             e.span,
@@ -311,6 +313,15 @@ impl Session {
                         .map(|j| Value::Num(m.columns(j, 1).into_owned()))
                         .collect(),
                     Value::List(v) => v.clone(),
+                    Value::Sym(v) if v.to_matrix().is_some() => {
+                        let m = v.to_matrix().expect("a matrix");
+                        (0..m.cols())
+                            .map(|j| {
+                                let col = m.block(0, j, m.rows(), 1).expect("in range");
+                                Value::Sym(SymValue::from_matrix(col))
+                            })
+                            .collect()
+                    }
                     other => {
                         return err(
                             range.span,
@@ -359,6 +370,13 @@ impl Session {
         match self.eval(c)? {
             Value::Num(m) => Ok(!m.is_empty() && m.iter().all(|x| *x != 0.0)),
             Value::Str(s) => Ok(!s.is_empty()),
+            Value::Sym(v) => {
+                let simple = self.simplify_sym(&v);
+                match symbolic::constant(&simple) {
+                    Some(m) => Ok(!m.is_empty() && m.iter().all(|x| *x != 0.0)),
+                    None => symbolic::needs_numbers(c.span, "a condition", &simple),
+                }
+            }
             other => err(
                 c.span,
                 format!("a condition must be numeric, not a {}", other.type_name()),
@@ -386,24 +404,29 @@ impl Session {
     fn command(&mut self, name: &str, words: &[String], span: Span) -> R<()> {
         match name {
             "syms" => {
-                let src = format!("syms {}", words.join(" "));
-                let prog = parse(&src).map_err(|e| Error {
-                    line: span.line,
-                    col: span.col + e.col - 1,
-                    message: e.message,
-                })?;
-                self.sym.exec(&prog[0]).map_err(|e| Error {
-                    line: span.line,
-                    col: span.col,
-                    message: e.message,
-                })?;
+                let mut names: Vec<String> = Vec::new();
                 for w in words {
-                    if w == "real" || w == "positive" {
-                        continue;
+                    match w.as_str() {
+                        "real" | "positive" => {
+                            if names.is_empty() {
+                                return err(
+                                    span,
+                                    format!("syms: '{w}' comes after the names: syms x y {w}"),
+                                );
+                            }
+                            for n in &names {
+                                self.assume_word(n, &Value::Str(w.clone()), span, true)?;
+                            }
+                        }
+                        _ => names.push(self.symbol_name(w, span)?),
                     }
-                    if let Some(v) = self.sym.var(w) {
-                        self.vars.insert(w.clone(), Value::Sym(v.clone()));
-                    }
+                }
+                if names.is_empty() {
+                    return err(span, "syms needs names: syms theta");
+                }
+                for n in names {
+                    let v = Value::Sym(SymValue::Scalar(pose_sym::Expr::sym(&n)));
+                    self.vars.insert(n, v);
                 }
                 Ok(())
             }
@@ -424,11 +447,11 @@ impl Session {
             "clear" => {
                 if words.is_empty() || words == ["all"] {
                     self.vars.clear();
-                    self.sym = pose_sym::script::Session::new();
+                    self.assumptions = Assumptions::new();
                 } else {
                     for w in words {
                         self.vars.remove(w);
-                        self.sym.remove_var(w);
+                        self.assumptions.forget(w);
                     }
                 }
                 Ok(())
@@ -445,74 +468,50 @@ impl Session {
             _ => err(span, format!("unknown command '{name}'")),
         }
     }
+}
 
-    /// A statement with symbolic values: the numbers it uses are handed to pose-sym exactly,
-    /// and the names it assigns become symbolic.
-    fn sym_stmt(&mut self, st: &Stmt) -> R<()> {
-        let shown = self.sym_exec(st)?;
-        let mut assigned = BTreeSet::new();
-        stmt_targets(st, &mut assigned);
-        if matches!(st.kind, StmtKind::Expr(_)) {
-            assigned.insert("ans".to_string());
-        }
-        for n in assigned {
-            if let Some(v) = self.sym.var(&n) {
-                self.vars.insert(n, Value::Sym(v.clone()));
-            }
-        }
-        if let (true, Some((name, v))) = (st.print, shown) {
-            self.show(&name, &Value::Sym(v));
-        }
-        Ok(())
-    }
+/// The last value of a script as `pose simplify` gives it, simplified.
+#[derive(Clone, Debug)]
+pub struct Simplified {
+    /// The name it was assigned to, or `ans`.
+    pub name: String,
+    /// The simplified value.
+    pub value: SymValue,
+    /// What the simplifier did.
+    pub report: Report,
+}
 
-    /// The value of an expression statement evaluated by pose-sym, assigning nothing here.
-    fn sym_value(&mut self, st: &Stmt) -> R<Value> {
-        match self.sym_exec(st)? {
-            Some((_, v)) => Ok(Value::Sym(v)),
-            None => err(st.span, "this has no value to display"),
+/// Runs a script as `pose simplify` reads it — numbers exact (`0.3` is 3/10), every unknown
+/// name a real symbol — and returns its last value simplified under `assumptions` (a script
+/// that ends in `simplify(…)` is not simplified twice: the report is that call's).
+///
+/// ```
+/// use pose::session::simplify_script;
+/// let out = simplify_script("R = rot2(theta); R*R'", Default::default()).unwrap();
+/// assert_eq!(out.value.one_line(), "[1, 0; 0, 1]");
+/// ```
+pub fn simplify_script(src: &str, assumptions: Assumptions) -> Result<Simplified, Error> {
+    let mut s = Session::new();
+    s.exact = true;
+    s.assumptions = assumptions;
+    let (name, v) = s.eval_last(src)?;
+    let value = match v {
+        Value::Sym(x) => x,
+        other => symbolic::lift(&other, Span { line: 1, col: 1 })?,
+    };
+    let (value, report) = match s.last_simplified.take() {
+        Some((x, r)) if x == value => (x, r),
+        _ => {
+            let x = s.simplify_sym(&value);
+            let r = s.last_simplified.take().map(|p| p.1).unwrap_or_default();
+            (x, r)
         }
-    }
-
-    /// Hands the numbers and symbols a statement uses to pose-sym and runs it there.
-    fn sym_exec(&mut self, st: &Stmt) -> R<Option<(String, pose_sym::script::Value)>> {
-        let mut names = BTreeSet::new();
-        stmt_idents(st, &mut names);
-        for n in &names {
-            match self.vars.get(n) {
-                Some(Value::Num(m)) => {
-                    let v = exact(m).ok_or_else(|| Error {
-                        line: st.span.line,
-                        col: st.span.col,
-                        message: format!(
-                            "'{n}' holds a number with no exact form for symbolic use"
-                        ),
-                    })?;
-                    self.sym.set_var(n, v);
-                }
-                Some(Value::Sym(v)) => self.sym.set_var(n, v.clone()),
-                Some(other) => {
-                    return err(
-                        st.span,
-                        format!(
-                            "'{n}' is a {}: symbolic statements take numbers and symbols only",
-                            other.type_name()
-                        ),
-                    )
-                }
-                None => {}
-            }
-        }
-        let quiet = Stmt {
-            print: false,
-            ..st.clone()
-        };
-        self.sym.exec(&quiet).map_err(|e| Error {
-            line: e.line,
-            col: e.col,
-            message: e.message,
-        })
-    }
+    };
+    Ok(Simplified {
+        name,
+        value,
+        report,
+    })
 }
 
 /// Parses a script, errors as the session's.
@@ -576,31 +575,6 @@ fn about(name: &str, v: &Value) -> String {
     }
 }
 
-/// A numeric matrix as exact symbolic numbers (each double's shortest decimal).
-fn exact(m: &nalgebra::DMatrix<f64>) -> Option<pose_sym::script::Value> {
-    use pose_sym::expr::Expr;
-    use pose_sym::rational::Rat;
-    let entries: Option<Vec<Expr>> = (0..m.nrows())
-        .flat_map(|i| (0..m.ncols()).map(move |j| (i, j)))
-        .map(|(i, j)| {
-            let x = m[(i, j)];
-            x.is_finite()
-                .then(|| format!("{x}").parse::<Rat>().ok().map(Expr::num))
-                .flatten()
-        })
-        .collect();
-    let entries = entries?;
-    Some(if entries.len() == 1 {
-        pose_sym::script::Value::Scalar(entries[0].clone())
-    } else {
-        pose_sym::script::Value::Matrix(pose_sym::matrix::Matrix::new(
-            m.nrows(),
-            m.ncols(),
-            entries,
-        ))
-    })
-}
-
 /// Every name an expression mentions.
 pub(crate) fn idents(e: &Ex, out: &mut BTreeSet<String>) {
     match &e.kind {
@@ -630,55 +604,5 @@ pub(crate) fn idents(e: &Ex, out: &mut BTreeSet<String>) {
             idents(body, &mut inner);
             out.extend(inner.into_iter().filter(|n| !params.contains(n)));
         }
-    }
-}
-
-fn stmt_idents(st: &Stmt, out: &mut BTreeSet<String>) {
-    match &st.kind {
-        StmtKind::Expr(e) => idents(e, out),
-        StmtKind::Assign(t, e) => {
-            idents(e, out);
-            for t in t {
-                if let Target::Index(_, ix, _) = t {
-                    ix.iter().for_each(|x| idents(x, out));
-                }
-            }
-        }
-        StmtKind::Command(..) | StmtKind::Break | StmtKind::Continue => {}
-        StmtKind::For(_, e, body) | StmtKind::While(e, body) => {
-            idents(e, out);
-            body.iter().for_each(|s| stmt_idents(s, out));
-        }
-        StmtKind::If(arms, other) => {
-            for (c, b) in arms {
-                idents(c, out);
-                b.iter().for_each(|s| stmt_idents(s, out));
-            }
-            other.iter().for_each(|s| stmt_idents(s, out));
-        }
-    }
-}
-
-fn stmt_targets(st: &Stmt, out: &mut BTreeSet<String>) {
-    match &st.kind {
-        StmtKind::Assign(t, _) => {
-            for t in t {
-                if let Target::Name(n, _) | Target::Index(n, _, _) = t {
-                    out.insert(n.clone());
-                }
-            }
-        }
-        StmtKind::For(v, _, body) => {
-            out.insert(v.clone());
-            body.iter().for_each(|s| stmt_targets(s, out));
-        }
-        StmtKind::While(_, body) => body.iter().for_each(|s| stmt_targets(s, out)),
-        StmtKind::If(arms, other) => {
-            arms.iter()
-                .flat_map(|(_, b)| b)
-                .chain(other)
-                .for_each(|s| stmt_targets(s, out));
-        }
-        _ => {}
     }
 }

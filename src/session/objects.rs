@@ -9,6 +9,7 @@ use pose_runtime::classic::{self as c, Twist2, Twist3};
 use pose_runtime::kernels as k;
 use pose_runtime::plucker::Plucker;
 use pose_sym::lang::ast::Span;
+use pose_sym::symbolic::SymValue;
 
 /// The classes with static constructors.
 pub(super) fn is_class(name: &str) -> bool {
@@ -127,6 +128,7 @@ impl Session {
     pub(super) fn binary(&mut self, op: &str, x: Value, y: Value, s: Span) -> R<Value> {
         match (op, x, y) {
             (_, Value::Num(a), Value::Num(b)) => self.num_binary(op, a, b, s),
+            (_, x, y) if x.is_symbolic() || y.is_symbolic() => self.sym_binary(op, &x, &y, s),
             ("*", Value::Pose(a), Value::Pose(b)) if a.kind == b.kind => Ok(Value::Pose(Pose {
                 kind: a.kind,
                 m: &a.m * &b.m,
@@ -195,6 +197,14 @@ impl Session {
         let mut a = Args::new(name, s, vals);
         let no_args = |a: &Args| a.count(&[0]);
         match (o, name) {
+            (Value::Sym(SymValue::Quat(q)), "s") => {
+                no_args(&a).map(|_| Value::Sym(SymValue::Scalar(q.s.clone())))
+            }
+            (Value::Sym(SymValue::Quat(q)), "v") => no_args(&a)
+                .map(|_| Value::Sym(SymValue::Matrix(pose_sym::Matrix::new(1, 3, q.v.to_vec())))),
+            (Value::Sym(SymValue::Quat(q)), "R") => {
+                no_args(&a).map(|_| Value::Sym(SymValue::Matrix(q.to_rotation())))
+            }
             (Value::Quat(q), "s") => no_args(&a).map(|_| scalar(q[0])),
             (Value::Quat(q), "v") => no_args(&a).map(|_| rows(1, 3, &q[1..])),
             (Value::Quat(q), "R") => no_args(&a).map(|_| fixed(&c::q2r(&qv(q)))),

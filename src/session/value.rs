@@ -101,7 +101,7 @@ pub enum Value {
     /// A complex matrix (what `eig` returns).
     Complex(DMatrix<nalgebra::Complex<f64>>),
     /// A symbolic scalar or matrix (from `syms`).
-    Sym(pose_sym::script::Value),
+    Sym(pose_sym::symbolic::SymValue),
     /// A unit quaternion `[s, x, y, z]`, s ≥ 0 at construction.
     Quat([f64; 4]),
     /// A 2D twist.
@@ -165,6 +165,11 @@ pub fn twist3_text(t: &Twist3) -> String {
 }
 
 impl Value {
+    /// Whether the value holds symbols (or exact symbolic numbers).
+    pub fn is_symbolic(&self) -> bool {
+        matches!(self, Value::Sym(_))
+    }
+
     /// What kind of value this is, for error messages and `about`.
     pub fn type_name(&self) -> &'static str {
         match self {

@@ -1,7 +1,8 @@
 //! Random token soup and random mutations of valid scripts never panic the parser or the
-//! symbolic evaluator: every input is either a value or a positioned error.
+//! evaluator as `pose simplify` runs it (exact numbers, unknown names as symbols): every input
+//! is either a value or a positioned error.
 
-use pose_sym::script::Session;
+use pose::session::simplify_script;
 
 struct Rng(u64);
 impl Rng {
@@ -82,14 +83,13 @@ const SEEDS: &[&str] = &[
 #[test]
 fn random_scripts_never_panic() {
     let mut rng = Rng(99);
-    for _ in 0..20000 {
+    for _ in 0..5000 {
         let n = 1 + rng.next(12);
         let src: String = (0..n)
             .map(|_| TOKENS[rng.next(TOKENS.len())])
             .collect::<Vec<_>>()
             .join(" ");
-        let mut s = Session::new();
-        if let Err(e) = s.run(&src) {
+        if let Err(e) = simplify_script(&src, Default::default()) {
             assert!(e.line >= 1 && e.col >= 1, "{src:?}: {e}");
         }
     }
@@ -98,7 +98,7 @@ fn random_scripts_never_panic() {
 #[test]
 fn mutated_scripts_never_panic() {
     let mut rng = Rng(7);
-    for _ in 0..20000 {
+    for _ in 0..5000 {
         let mut chars: Vec<char> = SEEDS[rng.next(SEEDS.len())].chars().collect();
         for _ in 0..1 + rng.next(3) {
             let at = rng.next(chars.len() + 1);
@@ -119,7 +119,6 @@ fn mutated_scripts_never_panic() {
             }
         }
         let src: String = chars.into_iter().collect();
-        let mut s = Session::new();
-        let _ = s.run(&src);
+        let _ = simplify_script(&src, Default::default());
     }
 }

@@ -1,0 +1,651 @@
+//! Symbolic values in the one evaluator: how a number meets a symbol, and the Symbolic Math
+//! Toolbox functions people reach for (`subs`, `diff`, `jacobian`, `double`, `expand`,
+//! `taylor`, `latex`, `char`, `simplify`, `assume`, `rustcode`).
+//!
+//! A value is numeric or symbolic by itself, not by the statement it is in: an operator or a
+//! function with a symbolic operand lifts the numeric ones exactly (each double's shortest
+//! decimal as a rational) and computes with pose-sym; `subs` of numbers folds a result back to
+//! a number.
+
+use super::value::Value;
+use super::{err, Error, Session, R};
+use nalgebra::DMatrix;
+use pose_sym::calculus;
+use pose_sym::expr::Expr;
+use pose_sym::lang::ast::Span;
+use pose_sym::rational::Rat;
+use pose_sym::symbolic::{self as sy, SymValue};
+use pose_sym::{Matrix, Symbol};
+use std::collections::BTreeMap;
+
+/// The functions whose symbolic side is the session's own (they take numbers too).
+const SESSION_FUNCTIONS: &[&str] = &[
+    "simplify",
+    "subs",
+    "diff",
+    "jacobian",
+    "double",
+    "expand",
+    "taylor",
+    "latex",
+    "char",
+    "rustcode",
+    "assume",
+    "assumeAlso",
+    "sym",
+    "disp",
+    "display",
+    "size",
+    "numel",
+    "length",
+    "isempty",
+    "class",
+];
+
+/// Whether `name` is one of the functions this module answers for every argument kind.
+pub(super) fn is_session_function(name: &str) -> bool {
+    SESSION_FUNCTIONS.contains(&name)
+}
+
+pub(super) fn sym_err(e: sy::SymError) -> Error {
+    Error {
+        line: e.line,
+        col: e.col,
+        message: e.message,
+    }
+}
+
+/// A double as an exact rational: its shortest decimal (0.3 is 3/10).
+pub(super) fn exact_number(x: f64) -> Option<Expr> {
+    x.is_finite()
+        .then(|| format!("{x}").parse::<Rat>().ok().map(Expr::num))
+        .flatten()
+}
+
+/// A numeric matrix as exact symbolic numbers.
+pub(super) fn exact(m: &DMatrix<f64>) -> Option<SymValue> {
+    let entries: Option<Vec<Expr>> = (0..m.nrows())
+        .flat_map(|i| (0..m.ncols()).map(move |j| (i, j)))
+        .map(|(i, j)| exact_number(m[(i, j)]))
+        .collect();
+    Some(SymValue::from_matrix(Matrix::new(
+        m.nrows(),
+        m.ncols(),
+        entries?,
+    )))
+}
+
+/// A value as a symbolic one, where it has a symbolic form.
+pub(super) fn lift(v: &Value, s: Span) -> R<SymValue> {
+    match v {
+        Value::Sym(x) => Ok(x.clone()),
+        Value::Str(t) => Ok(SymValue::Str(t.clone())),
+        Value::Num(m) => exact(m).ok_or_else(|| Error {
+            line: s.line,
+            col: s.col,
+            message: "an Inf or NaN has no exact symbolic form".into(),
+        }),
+        Value::Quat(q) => {
+            let e: Option<Vec<Expr>> = q.iter().map(|x| exact_number(*x)).collect();
+            let e = e.ok_or_else(|| Error {
+                line: s.line,
+                col: s.col,
+                message: "the quaternion has no exact form".into(),
+            })?;
+            Ok(SymValue::Quat(pose_sym::quat::Quaternion::new(
+                e[0].clone(),
+                e[1].clone(),
+                e[2].clone(),
+                e[3].clone(),
+            )))
+        }
+        Value::Pose(p) => lift(&Value::Num(p.m.clone()), s),
+        other => err(
+            s,
+            format!(
+                "a {} cannot be combined with symbols: use its matrix (T.T, q.R)",
+                other.type_name()
+            ),
+        ),
+    }
+}
+
+/// The numbers of a symbolic value without symbols (`None` if it has any, or is a string).
+pub(super) fn constant(v: &SymValue) -> Option<DMatrix<f64>> {
+    let m = v.to_matrix()?;
+    let env = BTreeMap::new();
+    let mut out = DMatrix::zeros(m.rows(), m.cols());
+    for i in 0..m.rows() {
+        for j in 0..m.cols() {
+            out[(i, j)] = pose_sym::eval::eval(m.entry(i, j), &env).ok()?;
+        }
+    }
+    Some(out)
+}
+
+fn names(v: &SymValue) -> String {
+    v.free_symbols()
+        .iter()
+        .map(|s| s.name().to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The error for a symbolic value where a number is needed.
+pub(super) fn needs_numbers<T>(s: Span, what: &str, v: &SymValue) -> R<T> {
+    let n = names(v);
+    let first = n.split(", ").next().unwrap_or("x").to_string();
+    err(
+        s,
+        format!(
+            "{what} needs numbers, but this holds the symbols {n}: substitute values first, e.g. subs(expr, {first}, 0.5)"
+        ),
+    )
+}
+
+/// The symbols of an argument such as `x`, `[x y z]` or `th`.
+fn symbols_of(v: &Value, s: Span, what: &str) -> R<Vec<Symbol>> {
+    let Value::Sym(x) = v else {
+        return err(s, format!("{what} must be symbols (made by syms)"));
+    };
+    let Some(m) = x.to_matrix() else {
+        return err(s, format!("{what} must be symbols (made by syms)"));
+    };
+    m.entries()
+        .iter()
+        .map(|e| match e.node() {
+            pose_sym::Node::Sym(sym) => Ok(sym.clone()),
+            _ => err(
+                s,
+                format!("{what} must be symbols, but '{e}' is an expression"),
+            ),
+        })
+        .collect()
+}
+
+impl Session {
+    /// A binary operator with a symbolic operand.
+    pub(super) fn sym_binary(&self, op: &str, x: &Value, y: &Value, s: Span) -> R<Value> {
+        let (a, b) = (lift(x, s)?, lift(y, s)?);
+        sy::binary(op, &a, &b, s)
+            .map(|v| self.settle(v))
+            .map_err(sym_err)
+    }
+
+    /// A symbolic result as the session keeps it.
+    pub(super) fn settle(&self, v: SymValue) -> Value {
+        Value::Sym(v)
+    }
+
+    /// Simplifies under the session's assumptions, remembering the report for
+    /// `pose simplify --json`.
+    pub(super) fn simplify_sym(&mut self, v: &SymValue) -> SymValue {
+        let s = pose_sym::simplify::Simplifier::with_assumptions(self.assumptions.clone());
+        let (out, report) = match v {
+            SymValue::Scalar(e) => {
+                let r = s.simplify_all(std::slice::from_ref(e));
+                (SymValue::Scalar(r.exprs[0].clone()), r.report)
+            }
+            SymValue::Matrix(m) => {
+                let r = s.simplify_matrix(m);
+                (SymValue::Matrix(r.matrix), r.report)
+            }
+            SymValue::Quat(q) => {
+                let r = s.simplify_all(&q.to_vec());
+                let e = r.exprs;
+                (
+                    SymValue::Quat(pose_sym::quat::Quaternion::new(
+                        e[0].clone(),
+                        e[1].clone(),
+                        e[2].clone(),
+                        e[3].clone(),
+                    )),
+                    r.report,
+                )
+            }
+            SymValue::Str(_) => (v.clone(), Default::default()),
+        };
+        self.last_simplified = Some((out.clone(), report));
+        out
+    }
+
+    /// A function called with a symbolic argument, or one of the session's symbolic
+    /// functions.
+    pub(super) fn sym_call(
+        &mut self,
+        name: &str,
+        vals: Vec<(Value, Span)>,
+        s: Span,
+        nargout: usize,
+    ) -> R<Value> {
+        if is_session_function(name) {
+            return self.session_function(name, vals, s);
+        }
+        let mut args = Vec::with_capacity(vals.len());
+        for (v, sp) in &vals {
+            args.push((lift(v, *sp)?, *sp));
+        }
+        if let Some(v) = sy::call(name, &args, s).map_err(sym_err)? {
+            return Ok(self.settle(v));
+        }
+        // No symbolic side: a symbolic value without symbols is a number.
+        let mut nums = Vec::with_capacity(vals.len());
+        for ((v, sp), (x, _)) in vals.into_iter().zip(&args) {
+            nums.push(match v {
+                Value::Sym(_) => match constant(x) {
+                    Some(m) => (Value::Num(m), sp),
+                    None => return needs_numbers(sp, &format!("'{name}'"), x),
+                },
+                v => (v, sp),
+            });
+        }
+        self.call_values(name, nums, s, nargout)
+    }
+
+    fn session_function(&mut self, name: &str, vals: Vec<(Value, Span)>, s: Span) -> R<Value> {
+        let arity = |ok: &[usize]| -> R<()> {
+            if ok.contains(&vals.len()) {
+                Ok(())
+            } else {
+                let want: Vec<String> = ok.iter().map(usize::to_string).collect();
+                err(
+                    s,
+                    format!(
+                        "{name} takes {} argument(s), got {}",
+                        want.join(" or "),
+                        vals.len()
+                    ),
+                )
+            }
+        };
+        let sym_at = |i: usize| -> R<SymValue> { lift(&vals[i].0, vals[i].1) };
+        match name {
+            "sym" => {
+                arity(&[1, 2])?;
+                match &vals[0].0 {
+                    Value::Str(n) => {
+                        let n = self.symbol_name(n, vals[0].1)?;
+                        if vals.len() == 2 {
+                            self.assume_word(&n, &vals[1].0, vals[1].1, true)?;
+                        }
+                        Ok(Value::Sym(SymValue::Scalar(Expr::sym(&n))))
+                    }
+                    v => Ok(Value::Sym(lift(v, vals[0].1)?)),
+                }
+            }
+            "simplify" => {
+                arity(&[1])?;
+                match &vals[0].0 {
+                    Value::Sym(v) => {
+                        let out = self.simplify_sym(v);
+                        Ok(Value::Sym(out))
+                    }
+                    // A numeric value is already as simple as it gets.
+                    v => Ok(v.clone()),
+                }
+            }
+            "double" => {
+                arity(&[1])?;
+                match &vals[0].0 {
+                    Value::Sym(v) => match constant(v) {
+                        Some(m) => Ok(Value::Num(m)),
+                        None => needs_numbers(vals[0].1, "double", v),
+                    },
+                    Value::Num(m) => Ok(Value::Num(m.clone())),
+                    other => err(
+                        vals[0].1,
+                        format!("double of a {} is not defined", other.type_name()),
+                    ),
+                }
+            }
+            "subs" => self.subs(&vals, s),
+            "diff" => self.diff(&vals, s),
+            "jacobian" => {
+                arity(&[1, 2])?;
+                let f = sym_at(0)?;
+                let Some(fm) = f
+                    .to_matrix()
+                    .filter(|m| m.is_vector() || m.shape() == (1, 1))
+                else {
+                    return err(
+                        vals[0].1,
+                        "jacobian needs a scalar or a vector of expressions",
+                    );
+                };
+                let xs = match vals.get(1) {
+                    Some((v, sp)) => symbols_of(v, *sp, "jacobian's second argument")?,
+                    None => f.free_symbols().into_iter().collect(),
+                };
+                let n = fm.entries().len();
+                let mut d = Vec::with_capacity(n * xs.len());
+                for e in fm.entries() {
+                    for x in &xs {
+                        d.push(calculus::diff(e, x));
+                    }
+                }
+                Ok(Value::Sym(SymValue::from_matrix(Matrix::new(
+                    n,
+                    xs.len(),
+                    d,
+                ))))
+            }
+            "expand" => {
+                arity(&[1])?;
+                Ok(Value::Sym(sym_at(0)?.map(calculus::expand)))
+            }
+            "taylor" => self.taylor(&vals, s),
+            "latex" | "char" => {
+                arity(&[1])?;
+                let v = sym_at(0)?;
+                Ok(Value::Str(if name == "latex" {
+                    v.latex()
+                } else {
+                    v.one_line()
+                }))
+            }
+            "rustcode" => {
+                arity(&[1])?;
+                let v = sym_at(0)?;
+                let Some(m) = v.to_matrix() else {
+                    return err(vals[0].1, "rustcode needs an expression, not a string");
+                };
+                let text = pose_sym::codegen::expression_source("f", m.entries());
+                Ok(Value::Str(text))
+            }
+            "assume" | "assumeAlso" => {
+                arity(&[1, 2])?;
+                let v = sym_at(0)?;
+                if vals.len() == 2 {
+                    for x in symbols_of(&vals[0].0, vals[0].1, "assume's first argument")? {
+                        if name == "assume" {
+                            self.assumptions.forget(x.name());
+                        }
+                        self.assume_word(x.name(), &vals[1].0, vals[1].1, false)?;
+                    }
+                    return Ok(Value::Nothing);
+                }
+                let SymValue::Scalar(e) = &v else {
+                    return err(vals[0].1, "assume takes one condition such as x > 0");
+                };
+                if name == "assume" {
+                    for x in e.free_symbols() {
+                        self.assumptions.forget(x.name());
+                    }
+                }
+                self.assumptions.assume_fact(e).map_err(|m| Error {
+                    line: vals[0].1.line,
+                    col: vals[0].1.col,
+                    message: m,
+                })?;
+                Ok(Value::Nothing)
+            }
+            "disp" | "display" => {
+                arity(&[1])?;
+                let text = match &vals[0].0 {
+                    Value::Str(t) => t.clone(),
+                    v => v.display(),
+                };
+                self.out.push_str(&text);
+                self.out.push('\n');
+                Ok(Value::Nothing)
+            }
+            "class" => {
+                arity(&[1])?;
+                Ok(Value::Str(
+                    match &vals[0].0 {
+                        Value::Sym(_) => "sym",
+                        Value::Num(_) => "double",
+                        Value::Str(_) => "char",
+                        Value::Func(_) => "function_handle",
+                        other => other.type_name(),
+                    }
+                    .into(),
+                ))
+            }
+            // The shape functions: a symbolic value's shape, else the numeric builtin's.
+            _ => {
+                let shape = |v: &Value| match v {
+                    Value::Sym(x) => x.to_matrix().map(|m| m.shape()),
+                    _ => None,
+                };
+                match vals.first().and_then(|(v, _)| shape(v)) {
+                    Some((r, c)) if vals.len() == 1 => {
+                        let n = (r * c) as f64;
+                        Ok(match name {
+                            "size" => super::value::rows(1, 2, &[r as f64, c as f64]),
+                            "numel" => super::value::scalar(n),
+                            "length" => {
+                                super::value::scalar(if n == 0.0 { 0.0 } else { r.max(c) as f64 })
+                            }
+                            _ => super::value::scalar((n == 0.0) as u8 as f64),
+                        })
+                    }
+                    _ => self.call_values(name, vals, s, 1),
+                }
+            }
+        }
+    }
+
+    /// `subs(f)`, `subs(f, old, new)`: symbols replaced by values (numbers or expressions),
+    /// elementwise for vectors of symbols; a result without symbols is a number again.
+    fn subs(&mut self, vals: &[(Value, Span)], s: Span) -> R<Value> {
+        let f = match vals.first() {
+            Some((v, sp)) => lift(v, *sp)?,
+            None => return err(s, "subs needs an expression: subs(f, x, 1)"),
+        };
+        let mut map: BTreeMap<Symbol, Expr> = BTreeMap::new();
+        match vals.len() {
+            1 => {
+                // subs(f): every symbol that names a variable holding a number or expression.
+                for x in f.free_symbols() {
+                    match self.vars.get(x.name()) {
+                        Some(Value::Sym(SymValue::Scalar(e))) if *e == Expr::symbol(&x) => {}
+                        Some(v @ (Value::Num(_) | Value::Sym(_))) => {
+                            let SymValue::Scalar(e) = lift(v, s)? else {
+                                return err(s, format!("subs: '{}' holds a matrix", x.name()));
+                            };
+                            map.insert(x, e);
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            3 => {
+                let olds = symbols_of(&vals[1].0, vals[1].1, "subs' second argument")?;
+                let new = lift(&vals[2].0, vals[2].1)?;
+                let Some(nm) = new.to_matrix() else {
+                    return err(vals[2].1, "subs needs values, not a string");
+                };
+                let news: Vec<Expr> = if nm.entries().len() == olds.len() {
+                    nm.entries().to_vec()
+                } else if olds.len() == 1 && nm.shape() == (1, 1) {
+                    vec![nm.entry(0, 0).clone()]
+                } else {
+                    return err(
+                        vals[2].1,
+                        format!(
+                            "subs: {} symbols but {} values",
+                            olds.len(),
+                            nm.entries().len()
+                        ),
+                    );
+                };
+                map.extend(olds.into_iter().zip(news));
+            }
+            n => {
+                return err(
+                    s,
+                    format!("subs takes (f), or (f, old, new), got {n} arguments"),
+                )
+            }
+        }
+        let out = f.map(|e| e.subs(&map));
+        Ok(self.fold(out))
+    }
+
+    /// A symbolic value with no symbols left as a number (outside `pose simplify`, whose
+    /// numbers stay exact).
+    pub(super) fn fold(&self, v: SymValue) -> Value {
+        if !self.exact && v.free_symbols().is_empty() {
+            if let Some(m) = constant(&v) {
+                return Value::Num(m);
+            }
+        }
+        Value::Sym(v)
+    }
+
+    /// `diff(f)`, `diff(f, x)`, `diff(f, x, n)`; on numbers, MATLAB's differences.
+    fn diff(&mut self, vals: &[(Value, Span)], s: Span) -> R<Value> {
+        let Some((first, fs)) = vals.first() else {
+            return err(s, "diff needs an expression: diff(f, x)");
+        };
+        if let Value::Num(m) = first {
+            if vals.len() != 1 {
+                return err(
+                    s,
+                    "diff of numbers takes one argument (the differences of a vector)",
+                );
+            }
+            let v: Vec<f64> = m.iter().copied().collect();
+            let d: Vec<f64> = v.windows(2).map(|w| w[1] - w[0]).collect();
+            let (r, c) = if m.nrows() == 1 {
+                (1, d.len())
+            } else {
+                (d.len(), 1)
+            };
+            return Ok(Value::Num(DMatrix::from_vec(r, c, d)));
+        }
+        let f = lift(first, *fs)?;
+        let mut order = 1usize;
+        let mut var: Option<Symbol> = None;
+        for (v, sp) in &vals[1..] {
+            match v {
+                Value::Num(m) if m.len() == 1 && m[0].fract() == 0.0 && m[0] >= 0.0 => {
+                    if m[0] > 64.0 {
+                        return err(*sp, "diff: the order can be at most 64");
+                    }
+                    order = m[0] as usize;
+                }
+                _ => {
+                    let x = symbols_of(v, *sp, "diff's variable")?;
+                    if x.len() != 1 || var.is_some() {
+                        return err(*sp, "diff takes one variable: diff(f, x) or diff(f, x, n)");
+                    }
+                    var = x.into_iter().next();
+                }
+            }
+        }
+        let x = match var {
+            Some(x) => x,
+            None => {
+                let fsyms = f.free_symbols();
+                match fsyms.len() {
+                    0 => Symbol::new("x"),
+                    1 => fsyms.into_iter().next().expect("one symbol"),
+                    _ => {
+                        return err(
+                            s,
+                            format!(
+                                "diff: {} has the symbols {}: say which, diff(f, x)",
+                                "the expression",
+                                names(&f)
+                            ),
+                        )
+                    }
+                }
+            }
+        };
+        let mut out = f;
+        for _ in 0..order {
+            out = out.map(|e| calculus::diff(e, &x));
+        }
+        Ok(Value::Sym(out))
+    }
+
+    /// `taylor(f, x)`, `taylor(f, x, a)`, with `'Order', n` (default 6, as MATLAB's).
+    fn taylor(&mut self, vals: &[(Value, Span)], s: Span) -> R<Value> {
+        let mut pos = Vec::new();
+        let mut order = 6usize;
+        let mut i = 0;
+        while i < vals.len() {
+            match &vals[i].0 {
+                Value::Str(k) if k.eq_ignore_ascii_case("order") => {
+                    let Some((Value::Num(m), sp)) = vals.get(i + 1) else {
+                        return err(vals[i].1, "'Order' needs a positive integer after it");
+                    };
+                    if m.len() != 1 || m[0].fract() != 0.0 || m[0] < 1.0 || m[0] > 64.0 {
+                        return err(*sp, "'Order' must be an integer from 1 to 64");
+                    }
+                    order = m[0] as usize;
+                    i += 2;
+                }
+                Value::Str(k) => {
+                    return err(
+                        vals[i].1,
+                        format!("taylor does not take the option '{k}' (it takes 'Order', n)"),
+                    )
+                }
+                _ => {
+                    pos.push(&vals[i]);
+                    i += 1;
+                }
+            }
+        }
+        let Some((fv, fs)) = pos.first() else {
+            return err(s, "taylor needs an expression: taylor(f, x, 'Order', 3)");
+        };
+        let f = lift(fv, *fs)?;
+        let x = match pos.get(1) {
+            Some((v, sp)) => {
+                let xs = symbols_of(v, *sp, "taylor's variable")?;
+                if xs.len() != 1 {
+                    return err(*sp, "taylor takes one variable");
+                }
+                xs[0].clone()
+            }
+            None => match f.free_symbols().into_iter().next() {
+                Some(x) if f.free_symbols().len() == 1 => x,
+                _ => return err(s, "taylor: say which variable, taylor(f, x)"),
+            },
+        };
+        let at = match pos.get(2) {
+            Some((v, sp)) => match lift(v, *sp)? {
+                SymValue::Scalar(e) => e,
+                _ => return err(*sp, "taylor's expansion point must be a scalar"),
+            },
+            None => Expr::zero(),
+        };
+        if pos.len() > 3 {
+            return err(pos[3].1, "taylor takes (f, x, a) and 'Order', n");
+        }
+        Ok(Value::Sym(f.map(|e| calculus::taylor(e, &x, &at, order))))
+    }
+
+    /// A name for a new symbol, checked.
+    pub(super) fn symbol_name(&self, n: &str, s: Span) -> R<String> {
+        let ok = n.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+            && n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        if ok {
+            Ok(n.to_string())
+        } else {
+            err(s, format!("'{n}' is not a valid symbol name"))
+        }
+    }
+
+    /// `'real'`, `'positive'` for a symbol (from `syms x positive`, `sym('x', 'positive')`,
+    /// `assume(x, 'positive')`).
+    pub(super) fn assume_word(&mut self, n: &str, w: &Value, s: Span, _new: bool) -> R<()> {
+        match w {
+            Value::Str(k) if k == "real" => Ok(()),
+            Value::Str(k) if k == "positive" => {
+                self.assumptions.assume_positive(n);
+                Ok(())
+            }
+            Value::Str(k) => err(
+                s,
+                format!("unknown assumption '{k}': use 'real' or 'positive', or assume(x > 0)"),
+            ),
+            _ => err(s, "the assumption must be 'real' or 'positive'"),
+        }
+    }
+}
