@@ -74,8 +74,12 @@ pub fn run(args: &[String]) -> ExitCode {
         }
     };
     let mut s = Session::with_plot_dir(o.plot_dir);
+    s.define(&prog);
     let mut out = std::io::stdout();
     for st in &prog {
+        if s.stopped() {
+            break;
+        }
         let r = s.exec(st);
         let _ = out.write_all(s.take_output().as_bytes());
         let _ = out.flush();

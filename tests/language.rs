@@ -213,3 +213,58 @@ fn eig_gives_complex_values_that_index_and_convert() {
         "ans =\n    -1     1\n"
     );
 }
+
+#[test]
+fn local_functions_in_a_script() {
+    let script = "[a, b] = two(3);\nfprintf('%g %g %g\\n', a, b, fact(5));\nfprintf('%d %d\\n', count(), count(1, 2));\nsyms t\ng = two(t)\nfunction [x, y] = two(v)\n  x = v * 2;\n  y = v + 1;\nend\nfunction r = fact(n)\n  if n <= 1\n    r = 1;\n    return\n  end\n  r = n * fact(n - 1);\nend\nfunction n = count(p, q)\n  n = nargin;\nend\n";
+    assert_eq!(out(script), "6 4 120\n0 2\ng =\n    2*t\n");
+    // MATLAB's other style: no `end`, each function runs to the next.
+    assert_eq!(
+        out("disp(sq(4))\nfunction y = sq(x)\n y = x^2;\nfunction z = unused(x)\n z = x;\n"),
+        "    16\n"
+    );
+    // A variable of the caller is not seen inside; a function's own are not left behind.
+    let mut s = Session::new();
+    let e = s
+        .run("k = 5;\ny = f(1)\nfunction y = f(x)\n y = x + k;\nend")
+        .unwrap_err();
+    assert!(e.message.contains("'k'"), "{e}");
+    assert!(s
+        .run("z = g(2);\nfunction y = g(x)\n w = x;\n y = w;\nend")
+        .is_ok());
+    assert!(s.var("w").is_none());
+}
+
+#[test]
+fn bad_function_calls_are_positioned_errors() {
+    let mut s = Session::new();
+    let cases = [
+        (
+            "y = f(1, 2)\nfunction y = f(x)\n y = x;\nend",
+            "takes at most 1 input",
+        ),
+        (
+            "[a, b] = f(1)\nfunction y = f(x)\n y = x;\nend",
+            "gives 1 outputs, not 2",
+        ),
+        (
+            "y = f(1)\nfunction y = f(x)\n z = x;\nend",
+            "'y' was never assigned",
+        ),
+        (
+            "y = f(1)\nfunction y = f(x)\n y = f(x);\nend",
+            "called itself more than 64 deep",
+        ),
+        ("function = f(x)\nend", "the function's name"),
+    ];
+    for (src, want) in cases {
+        let e = s.run(src).unwrap_err();
+        assert!(e.message.contains(want), "{src}: {e}");
+        assert!(e.line >= 1 && e.col >= 1);
+    }
+    // `return` at the top level ends the script.
+    let mut s = Session::new();
+    s.run("x = 1;\nreturn\nx = 2;").unwrap();
+    assert!(s.stopped());
+    assert_eq!(s.take_output(), "");
+}

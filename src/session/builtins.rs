@@ -17,6 +17,9 @@ impl Session {
     /// value is only displayed). A symbolic argument sends the call to its symbolic side.
     pub(super) fn call(&mut self, name: &str, args: &[Ex], s: Span, nargout: usize) -> R<Value> {
         let vals = self.eval_args(args)?;
+        if let Some(f) = self.functions.get(name).cloned() {
+            return self.call_function(&f, vals, s, nargout);
+        }
         if super::symbolic::is_session_function(name) || vals.iter().any(|(v, _)| v.is_symbolic()) {
             return self.sym_call(name, vals, s, nargout);
         }

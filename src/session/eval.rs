@@ -5,7 +5,7 @@ use super::symbolic::{self as sym, constant, lift, sym_err};
 use super::value::{scalar, Lambda, Value};
 use super::{err, idents, Session, R};
 use nalgebra::DMatrix;
-use pose_sym::lang::ast::{Ex, ExKind, Span};
+use pose_sym::lang::ast::{Ex, ExKind, FunctionDef, Span};
 use pose_sym::symbolic::{self as sy, SymValue};
 use pose_sym::{Expr, Matrix};
 use std::collections::{BTreeMap, BTreeSet};
@@ -243,6 +243,82 @@ impl Session {
         self.depth -= 1;
         self.vars = outer;
         r
+    }
+
+    /// Calls a script's `function`: its inputs, `nargin` and `nargout` in a scope of its
+    /// own; its outputs back (several as a list, for `[a, b] = f(x)`).
+    pub(super) fn call_function(
+        &mut self,
+        f: &FunctionDef,
+        args: Vec<(Value, Span)>,
+        s: Span,
+        nargout: usize,
+    ) -> R<Value> {
+        if args.len() > f.params.len() {
+            return err(
+                s,
+                format!(
+                    "{} takes at most {} input{}, got {}",
+                    f.name,
+                    f.params.len(),
+                    if f.params.len() == 1 { "" } else { "s" },
+                    args.len()
+                ),
+            );
+        }
+        if nargout > f.outputs.len().max(1) {
+            return err(
+                s,
+                format!(
+                    "{} gives {} outputs, not {nargout}",
+                    f.name,
+                    f.outputs.len()
+                ),
+            );
+        }
+        if self.depth >= MAX_DEPTH {
+            return err(
+                s,
+                format!(
+                    "{} called itself more than {MAX_DEPTH} deep: stopped",
+                    f.name
+                ),
+            );
+        }
+        let mut scope = BTreeMap::new();
+        let nargin = args.len();
+        for (p, (v, _)) in f.params.iter().zip(args) {
+            if p != "~" {
+                scope.insert(p.clone(), v);
+            }
+        }
+        scope.insert("nargin".to_string(), scalar(nargin as f64));
+        scope.insert("nargout".to_string(), scalar(nargout as f64));
+        let outer = std::mem::replace(&mut self.vars, scope);
+        self.depth += 1;
+        let r = self.block(&f.body);
+        self.depth -= 1;
+        let inner = std::mem::replace(&mut self.vars, outer);
+        r?;
+        let want = nargout.max(1).min(f.outputs.len());
+        let mut outs = Vec::with_capacity(want);
+        for o in &f.outputs[..want] {
+            match inner.get(o) {
+                Some(v) => outs.push(v.clone()),
+                None if nargout == 0 && outs.is_empty() => return Ok(Value::Nothing),
+                None => {
+                    return err(
+                        s,
+                        format!("{}: the output '{o}' was never assigned", f.name),
+                    )
+                }
+            }
+        }
+        Ok(match outs.len() {
+            0 => Value::Nothing,
+            1 => outs.pop().expect("one output"),
+            _ => Value::List(outs),
+        })
     }
 
     fn matrix_literal(&mut self, rows: &[Vec<Ex>]) -> R<Value> {

@@ -33,13 +33,14 @@ pub mod text;
 pub mod value;
 
 use pose_sym::assume::Assumptions;
-use pose_sym::lang::ast::{Ex, ExKind, Span, Stmt, StmtKind, Target};
+use pose_sym::lang::ast::{Ex, ExKind, FunctionDef, Span, Stmt, StmtKind, Target};
 use pose_sym::lang::parse;
 use pose_sym::simplify::Report;
 use pose_sym::symbolic::SymValue;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::path::PathBuf;
+use std::rc::Rc;
 pub use value::Value;
 
 /// An error at a place in the script.
@@ -79,6 +80,7 @@ enum Flow {
     Normal,
     Break,
     Continue,
+    Return,
 }
 
 /// An interpreter session: variables, the symbolic engine, the figures drawn so far and the
@@ -91,6 +93,10 @@ pub struct Session {
     last_simplified: Option<(SymValue, Report)>,
     /// `pose simplify`'s reading: numbers are exact and unknown names are symbols.
     exact: bool,
+    /// The script's local `function` blocks.
+    functions: BTreeMap<String, Rc<FunctionDef>>,
+    /// A `return` outside any function stopped the script.
+    stopped: bool,
     out: String,
     plots: plot::Plots,
     depth: usize,
@@ -118,6 +124,8 @@ impl Session {
             assumptions: Assumptions::new(),
             last_simplified: None,
             exact: false,
+            functions: BTreeMap::new(),
+            stopped: false,
             out: String::new(),
             plots: plot::Plots::new(dir),
             depth: 0,
@@ -143,10 +151,36 @@ impl Session {
     /// runtime error stops the script at that statement, whose effects are undone.
     pub fn run(&mut self, src: &str) -> Result<(), Error> {
         let prog = parse_script(src)?;
+        self.define(&prog);
         for st in &prog {
             self.exec(st)?;
+            if self.stopped() {
+                break;
+            }
         }
         Ok(())
+    }
+
+    /// Makes a script's local `function` blocks callable before any statement runs (MATLAB
+    /// puts them at the end of the file).
+    ///
+    /// ```
+    /// use pose::session::Session;
+    /// let mut s = Session::new();
+    /// s.run("y = twice(3)\nfunction r = twice(x)\n  r = 2 * x;\nend").unwrap();
+    /// assert_eq!(s.take_output(), "y =\n    6\n");
+    /// ```
+    pub fn define(&mut self, prog: &[Stmt]) {
+        for st in prog {
+            if let StmtKind::Function(f) = &st.kind {
+                self.functions.insert(f.name.clone(), f.clone());
+            }
+        }
+    }
+
+    /// Whether a `return` at the top level ended the script.
+    pub fn stopped(&self) -> bool {
+        self.stopped
     }
 
     /// Runs one parsed statement. On error the variables are as they were before it.
@@ -334,8 +368,10 @@ impl Session {
                 };
                 for c in cols {
                     self.vars.insert(var.clone(), c);
-                    if let Flow::Break = self.block(body)? {
-                        break;
+                    match self.block(body)? {
+                        Flow::Break => break,
+                        Flow::Return => return Ok(Flow::Return),
+                        Flow::Normal | Flow::Continue => {}
                     }
                 }
             }
@@ -346,8 +382,10 @@ impl Session {
                     if n > MAX_ITERATIONS {
                         return err(cond.span, "the while loop ran a million times: stopped");
                     }
-                    if let Flow::Break = self.block(body)? {
-                        break;
+                    match self.block(body)? {
+                        Flow::Break => break,
+                        Flow::Return => return Ok(Flow::Return),
+                        Flow::Normal | Flow::Continue => {}
                     }
                 }
             }
@@ -361,6 +399,15 @@ impl Session {
             }
             StmtKind::Break => return Ok(Flow::Break),
             StmtKind::Continue => return Ok(Flow::Continue),
+            StmtKind::Return => {
+                if self.depth == 0 {
+                    self.stopped = true;
+                }
+                return Ok(Flow::Return);
+            }
+            StmtKind::Function(f) => {
+                self.functions.insert(f.name.clone(), f.clone());
+            }
             StmtKind::Command(..) => unreachable!("handled above"),
         }
         Ok(Flow::Normal)

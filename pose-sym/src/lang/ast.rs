@@ -90,4 +90,22 @@ pub enum StmtKind {
     Break,
     /// `continue`.
     Continue,
+    /// `return` (from a function, or the rest of a script).
+    Return,
+    /// A local `function` block: defined when the script is loaded, callable from anywhere
+    /// in it.
+    Function(std::rc::Rc<FunctionDef>),
+}
+
+/// `function [out1, out2] = name(in1, in2) … end`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FunctionDef {
+    /// Its name.
+    pub name: String,
+    /// The input names, in order.
+    pub params: Vec<String>,
+    /// The output names, in order.
+    pub outputs: Vec<String>,
+    /// The statements.
+    pub body: Vec<Stmt>,
 }

@@ -35,8 +35,8 @@ pub struct Token {
     pub space_before: bool,
 }
 
-const KEYWORDS: [&str; 9] = [
-    "for", "if", "elseif", "else", "while", "end", "break", "continue", "function",
+const KEYWORDS: [&str; 10] = [
+    "for", "if", "elseif", "else", "while", "end", "break", "continue", "function", "return",
 ];
 
 const OPS: [&str; 30] = [

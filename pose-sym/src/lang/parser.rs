@@ -234,6 +234,14 @@ impl Parser {
                 self.next();
                 StmtKind::Continue
             }
+            Tok::Kw("return") => {
+                self.next();
+                StmtKind::Return
+            }
+            Tok::Kw("function") => {
+                self.next();
+                StmtKind::Function(std::rc::Rc::new(self.function(span)?))
+            }
             Tok::Kw(k) => {
                 return Err(self.err_here(&format!("'{k}' without a matching block")));
             }
@@ -303,7 +311,7 @@ impl Parser {
             }
         };
         let print = match kind {
-            StmtKind::For(..) | StmtKind::While(..) | StmtKind::If(..) => {
+            StmtKind::For(..) | StmtKind::While(..) | StmtKind::If(..) | StmtKind::Function(_) => {
                 if self.is_op(";") || self.is_op(",") {
                     self.next();
                 }
@@ -312,6 +320,77 @@ impl Parser {
             _ => self.terminator()?,
         };
         Ok(Stmt { kind, span, print })
+    }
+
+    /// After `function`: `name`, `name(a, b)`, `y = name(a)` or `[y, z] = name(a)`, then the
+    /// body up to its `end` (or, MATLAB's other style, up to the next `function` or the end
+    /// of the file).
+    fn function(&mut self, start: Span) -> Result<FunctionDef, ParseError> {
+        let name_at = |p: &mut Parser, what: &str| -> Result<String, ParseError> {
+            match p.next().tok {
+                Tok::Ident(n) => Ok(n),
+                t => Err(ParseError::new(
+                    start.line,
+                    start.col,
+                    &format!(
+                        "expected {what} in the function line, found {}",
+                        describe(&t)
+                    ),
+                )),
+            }
+        };
+        let mut outputs = Vec::new();
+        if self.is_op("[") {
+            self.next();
+            loop {
+                match self.next().tok {
+                    Tok::Ident(n) => outputs.push(n),
+                    Tok::Op(",") => {}
+                    Tok::Op("]") => break,
+                    t => {
+                        return Err(self
+                            .err_here(&format!("expected an output name, found {}", describe(&t))))
+                    }
+                }
+            }
+            self.expect_op("=", None)?;
+        }
+        let mut name = name_at(self, "the function's name")?;
+        if outputs.is_empty() && self.is_op("=") {
+            self.next();
+            outputs.push(name);
+            name = name_at(self, "the function's name")?;
+        }
+        let mut params = Vec::new();
+        if self.is_op("(") {
+            let open = self.span();
+            self.next();
+            loop {
+                match self.next().tok {
+                    Tok::Ident(n) => params.push(n),
+                    Tok::Op(",") => {}
+                    Tok::Op(")") => break,
+                    Tok::Op("~") => params.push("~".into()),
+                    t => {
+                        return Err(ParseError::new(
+                            open.line,
+                            open.col,
+                            &format!("expected a parameter name, found {}", describe(&t)),
+                        ))
+                    }
+                }
+            }
+        }
+        let body = self.block(&["end", "function"])?;
+        if self.is_kw("end") {
+            self.next();
+        }
+        Ok(FunctionDef {
+            name,
+            params,
+            outputs,
+            body,
+        })
     }
 
     fn command_follows(&self) -> bool {
