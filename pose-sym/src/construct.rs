@@ -410,7 +410,7 @@ pub fn angvec2r(theta: &Expr, v: &[Expr]) -> Result<Matrix, ArgError> {
     Ok(rodrigues(theta, &u))
 }
 
-/// Eq. 2.18 for a unit axis `u`: R = I + sin θ [u]× + (1 − cos θ)[u]×².
+/// Eq. 2.18 for a unit axis `u`: R = I + sin θ \[u\]× + (1 − cos θ)\[u\]×².
 pub fn rodrigues(theta: &Expr, u: &[Expr]) -> Matrix {
     let k = skew(u).expect("a 3-vector");
     let k2 = &k * &k;
@@ -454,7 +454,7 @@ pub fn exp_so2(theta: &Expr) -> Matrix {
 }
 
 /// The exponential of so(3) for a rotation vector `w` (θ = |w| ≠ 0):
-/// R = I + (sin θ/θ)[w]× + ((1 − cos θ)/θ²)[w]×², Eq. 2.18 with v̂ = w/θ.
+/// R = I + (sin θ/θ)\[w\]× + ((1 − cos θ)/θ²)\[w\]×², Eq. 2.18 with v̂ = w/θ.
 pub fn exp_so3(w: &[Expr; 3]) -> Matrix {
     let theta = norm(w);
     let u: Vec<Expr> = w.iter().map(|x| x / &theta).collect();
@@ -475,7 +475,7 @@ pub fn exp_se2(v: &[Expr; 2], w: &Expr) -> Matrix {
 }
 
 /// The exponential of se(3) for a twist (v, ω) with ω ≠ 0 (Sect. 2.3.3): θ = |ω|, unit axis
-/// ŵ = ω/θ, rotation by Eq. 2.18, translation (Iθ + (1 − cos θ)[ŵ]× + (θ − sin θ)[ŵ]×²)·v/θ.
+/// ŵ = ω/θ, rotation by Eq. 2.18, translation (Iθ + (1 − cos θ)\[ŵ\]× + (θ − sin θ)\[ŵ\]×²)·v/θ.
 pub fn exp_se3(v: &[Expr; 3], w: &[Expr; 3]) -> Matrix {
     let theta = norm(w);
     let u: Vec<Expr> = w.iter().map(|x| x / &theta).collect();

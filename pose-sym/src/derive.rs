@@ -3,7 +3,7 @@
 //!
 //! For a sequence `R = R_a(θ₁) R_b(θ₂) R_c(θ₃)` the simplified matrix has one entry that is
 //! `±sin θ₂` (Cardanian) or `±cos θ₂` (Eulerian), and for each outer angle a row or column pair
-//! `(g·sin θᵢ, g·cos θᵢ)` with a common factor `g` in θ₂ alone. [`derive`] finds these entries
+//! `(g·sin θᵢ, g·cos θᵢ)` with a common factor `g` in θ₂ alone. [`derive()`] finds these entries
 //! by their normal forms, writes `θᵢ = atan2(±R_ij, ±R_kl)` and the middle angle with the
 //! accurate atan2-over-norm form, and then *proves* each formula: substituting the symbolic
 //! matrix and simplifying under the stated assumptions must give back exactly θᵢ. The singular

@@ -1377,7 +1377,7 @@ fn se2_log(a: &[Expr]) -> Body {
 }
 
 /// The rotation matrix of a unit quaternion in the shared-doubling form
-/// (t = 2v; R = I + s[t]× + [v]×[t]×), whose products share `2x`, `2y`, `2z`.
+/// (t = 2v; R = I + s\[t\]× + \[v\]×\[t\]×), whose products share `2x`, `2y`, `2z`.
 pub fn quat_to_matrix(a: &[Expr]) -> Vec<Expr> {
     let (s, x, y, z) = (&a[0], &a[1], &a[2], &a[3]);
     let two = Expr::int(2);

@@ -1,7 +1,7 @@
 //! The chapter's MATLAB-like language: lexer, syntax tree and parser.
 //!
-//! Shared by `pose simplify` (evaluated symbolically by [`crate::script`]) and the `pose`
-//! interpreter. The grammar is MATLAB's: `;` suppresses display, `'` transposes after a value
+//! One parser for everything the `pose` command reads (its session, `pose run`, `pose eval`,
+//! `pose simplify`). The grammar is MATLAB's: `;` suppresses display, `'` transposes after a value
 //! and quotes a string elsewhere, whitespace separates matrix elements (`[a -b]` has two),
 //! `-2^2` is `-(2^2)`, `end` and `:` work inside indexes.
 
