@@ -183,10 +183,6 @@ fn interactive(s: &mut Session) -> ExitCode {
         let prompt = if pending.is_empty() { ">> " } else { ".. " };
         match rl.readline(prompt) {
             Ok(line) => {
-                if pending.is_empty() && line.trim() == "help" {
-                    print!("{}", crate::USAGE);
-                    continue;
-                }
                 if pending.is_empty() && matches!(line.trim(), "exit" | "quit") {
                     break;
                 }

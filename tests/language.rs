@@ -268,3 +268,28 @@ fn bad_function_calls_are_positioned_errors() {
     assert!(s.stopped());
     assert_eq!(s.take_output(), "");
 }
+
+#[test]
+fn help_prints_a_functions_documentation() {
+    let h = out("help tr2rpy");
+    assert!(h.contains("rpy = tr2rpy(R)"), "{h}");
+    assert!(
+        h.contains("Options: 'deg', 'rad', 'zyx', 'xyz', 'yxz'"),
+        "{h}"
+    );
+    assert!(h.contains("Eq. 2.15"), "{h}");
+    let all = out("help");
+    for name in [
+        "rot2",
+        "tr2rpy",
+        "subs",
+        "jacobian",
+        "trplot",
+        "UnitQuaternion",
+    ] {
+        assert!(
+            all.contains(&format!("   {name} ")),
+            "{name} missing from help"
+        );
+    }
+}

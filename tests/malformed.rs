@@ -222,6 +222,15 @@ const BAD: &[(&str, &str)] = &[
     ("double(theta)", "substitute values first"),
     ("assume(theta)", "is not a comparison"),
     ("syms 2x", "not a valid symbol name"),
+    // Options checked against each function's declaration.
+    (
+        "det(R, 'deg')",
+        "det: unknown option 'deg' (it takes no options)",
+    ),
+    ("rotx('deg', 30)", "must come after the values"),
+    ("tr2rpy(R, 'xyz', 'zyx')", "two orders, 'xyz' and 'zyx'"),
+    ("rotxx(1)", "(did you mean rotx?)"),
+    ("help rotxx", "did you mean rotx?"),
     // Loops and conditions.
     ("while 1\nend", "a million times"),
     (

@@ -20,6 +20,13 @@ impl Session {
         if let Some(f) = self.functions.get(name).cloned() {
             return self.call_function(&f, vals, s, nargout);
         }
+        let Some(f) = super::registry::lookup(name) else {
+            let hint = super::registry::nearest(name)
+                .map(|n| format!(" (did you mean {n}?)"))
+                .unwrap_or_default();
+            return err(s, format!("{UNKNOWN} '{name}'{hint}"));
+        };
+        super::registry::check_options(f, &vals, s)?;
         if super::symbolic::is_session_function(name) || vals.iter().any(|(v, _)| v.is_symbolic()) {
             return self.sym_call(name, vals, s, nargout);
         }
@@ -583,6 +590,31 @@ impl Session {
             "transpose" => {
                 a.count(&[1])?;
                 Value::Num(a.mat(0)?.transpose())
+            }
+            "conj" => {
+                a.arity(&[1])?;
+                match a.val(0) {
+                    Value::Quat(q) => Value::Quat([q[0], -q[1], -q[2], -q[3]]),
+                    _ => Value::Num(a.mat(0)?),
+                }
+            }
+            "imag" => {
+                a.count(&[1])?;
+                Value::Num(a.mat(0)?.map(|_| 0.0))
+            }
+            "seq2r" => {
+                let Some(seq) = a.take_str() else {
+                    return err(s, "seq2r needs a sequence such as 'ZYX' or 'ZXZ' after the angles");
+                };
+                let Some(q) = pose_runtime::types::Sequence::ALL
+                    .iter()
+                    .find(|q| format!("{q:?}").eq_ignore_ascii_case(&seq))
+                else {
+                    return err(s, format!("seq2r: '{seq}' is not one of the twelve sequences (XYX … ZYX)"));
+                };
+                let v = a.nums(3)?;
+                let m = q.matrix(&[ang(v[0]), ang(v[1]), ang(v[2])]);
+                rows(3, 3, &m)
             }
             "sqrt" | "sin" | "cos" | "tan" | "asin" | "acos" | "atan" | "exp" | "log" | "abs"
             | "round" | "floor" | "ceil" | "fix" | "sign" | "deg2rad" | "rad2deg" | "real" => {

@@ -28,6 +28,7 @@ mod eval;
 mod objects;
 pub mod plot;
 mod printf;
+pub mod registry;
 mod symbolic;
 pub mod text;
 pub mod value;
@@ -475,6 +476,23 @@ impl Session {
                     let v = Value::Sym(SymValue::Scalar(pose_sym::Expr::sym(&n)));
                     self.vars.insert(n, v);
                 }
+                Ok(())
+            }
+            "help" => {
+                let text = match words {
+                    [] => registry::help_index(),
+                    [w] => match registry::help(w) {
+                        Some(t) => t,
+                        None => {
+                            let hint = registry::nearest(w)
+                                .map(|n| format!(" (did you mean {n}?)"))
+                                .unwrap_or_default();
+                            return err(span, format!("help: no function '{w}'{hint}"));
+                        }
+                    },
+                    _ => return err(span, "help takes one name: help rotx"),
+                };
+                self.out.push_str(&text);
                 Ok(())
             }
             "about" => {

@@ -19,7 +19,7 @@ use pose_sym::{Matrix, Symbol};
 use std::collections::BTreeMap;
 
 /// The functions whose symbolic side is the session's own (they take numbers too).
-const SESSION_FUNCTIONS: &[&str] = &[
+pub(super) const SESSION_FUNCTIONS: &[&str] = &[
     "simplify",
     "subs",
     "diff",

@@ -5,9 +5,9 @@ use super::lexer::{lex, Tok, Token};
 use super::ParseError;
 
 /// Words that take command syntax (`syms a b`, `hold on`).
-const COMMANDS: [&str; 12] = [
+const COMMANDS: [&str; 13] = [
     "syms", "format", "clear", "clc", "close", "hold", "figure", "grid", "axis", "more", "clf",
-    "about",
+    "about", "help",
 ];
 
 struct Parser {
