@@ -201,3 +201,81 @@ fn plot_commands_reject_bad_input() {
         assert!(e.message.contains(want), "{line}: {}", e.message);
     }
 }
+
+/// The points of every `<polyline class="plot">`, in page coordinates.
+fn polylines(svg: &str) -> Vec<Vec<(f64, f64)>> {
+    svg.lines()
+        .filter(|l| l.starts_with("<polyline class=\"plot\""))
+        .map(|l| {
+            let pts = l
+                .split("points=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
+            pts.split(' ')
+                .map(|p| {
+                    let (x, y) = p.split_once(',').unwrap();
+                    (x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn plot3_line_hold_and_the_figures_dressing() {
+    let svg = figures(
+        "plot3",
+        "plot3([0 1 2], [0 1 0], [0 0 1], 'r--')\nhold on\nline([0 0], [0 2], [0 0])\nplot3([0 1], [0 0], [1 1], 'ko')\nxlabel('east'); ylabel('north'); zlabel('up'); title('path')\ngrid off\nview(0, 90)\naxis([-1 3 -1 3 -1 2])",
+    );
+    assert_eq!(svg.len(), 1);
+    let f = &svg[0];
+    well_formed(f);
+    let lines = polylines(f);
+    // The dashed red path and the line; the marker-only plot draws no polyline.
+    assert_eq!(lines.len(), 2, "{f}");
+    assert!(f.contains("stroke=\"#d00000\"") && f.contains("stroke-dasharray"));
+    assert_eq!(f.matches("class=\"marker\"").count(), 2);
+    for t in [">east<", ">north<", ">up<", "class=\"title\""] {
+        assert!(f.contains(t), "{t}");
+    }
+    assert!(!f.contains("#e4e4e4"), "grid off");
+    // Seen from above (view(0, 90)), x runs right and y up the page: the path's first
+    // segment (0,0) → (1,1) goes right and up, its second (1,1) → (2,0) right and down.
+    let p = &lines[0];
+    assert!(p[1].0 > p[0].0 && p[1].1 < p[0].1, "{p:?}");
+    assert!(p[2].0 > p[1].0 && p[2].1 > p[1].1, "{p:?}");
+    // Equal scale: one unit of x is one unit of y on the page.
+    let (dx, dy) = (p[1].0 - p[0].0, p[0].1 - p[1].1);
+    assert!((dx - dy).abs() < 0.05, "{dx} vs {dy}");
+}
+
+#[test]
+fn without_hold_plot_replaces_the_figure() {
+    let svg = figures(
+        "replace",
+        "plot([0 1], [0 1])\nplot([0 2], [1 0], 'g')\nline([0 1], [1 1])",
+    );
+    let lines = polylines(&svg[0]);
+    assert_eq!(lines.len(), 2, "the first plot was replaced, line adds");
+    // Columns of a matrix are separate lines.
+    let svg = figures("columns", "X = [0 0; 1 1]; Y = [0 1; 0 1]; plot(X, Y)");
+    assert_eq!(polylines(&svg[0]).len(), 2);
+    let mut s = Session::with_plot_dir(dir("bad"));
+    for (src, want) in [
+        ("plot3([0 1], [0 1])", "takes 3 coordinate vectors"),
+        ("plot([0 1], [0 1 2])", "one shape"),
+        ("plot([0 1], [0 1], 'q')", "not a line style"),
+        ("axis([1 0 0 1])", "below its maximum"),
+        ("view(1)", "view(2)"),
+        (
+            "syms t\nplot3([0 t], [0 1], [0 1])",
+            "substitute values first",
+        ),
+    ] {
+        let e = s.run(src).unwrap_err();
+        assert!(e.message.contains(want), "{src}: {e}");
+    }
+}

@@ -872,6 +872,25 @@ impl Session {
             "tranimate" | "tranimate2" => {
                 self.tranimate(std::mem::replace(a, Args::new(name, s, vec![])), name == "tranimate2")?
             }
+            "plot" | "plot3" | "line" => {
+                self.plot_lines(std::mem::replace(a, Args::new(name, s, vec![])), name)?
+            }
+            "axis" => match a.len() {
+                1 => match a.val(0).clone() {
+                    Value::Str(w) => {
+                        self.figure_command("axis", &[w]).map_err(|m| super::Error {
+                            line: s.line,
+                            col: s.col,
+                            message: m,
+                        })?;
+                        Value::Nothing
+                    }
+                    _ => self.axis_limits(a)?,
+                },
+                _ => return err(s, "axis takes [xmin xmax ymin ymax (zmin zmax)] or a setting such as 'equal'"),
+            },
+            "view" => self.view(a)?,
+            "xlabel" | "ylabel" | "zlabel" | "title" => self.label(a, name)?,
             "plot_point" => {
                 self.plot_point(std::mem::replace(a, Args::new(name, s, vec![])))?
             }

@@ -529,7 +529,12 @@ impl Session {
                 self.plots.clear();
                 Ok(())
             }
-            "format" | "clc" | "close" | "hold" | "grid" | "axis" | "more" => Ok(()),
+            "hold" | "grid" | "axis" => self.figure_command(name, words).map_err(|m| Error {
+                line: span.line,
+                col: span.col,
+                message: m,
+            }),
+            "format" | "clc" | "close" | "more" => Ok(()),
             _ => err(span, format!("unknown command '{name}'")),
         }
     }

@@ -2,6 +2,7 @@
 //! `q.plot()`. Each session draws into its current figure, written as an SVG file (see
 //! [`svg`]) after every plot command; the path is printed the first time.
 
+mod lines;
 pub mod svg;
 
 use super::args::Args;
@@ -62,6 +63,34 @@ pub enum Item {
         /// Its width.
         width: f64,
     },
+    /// A polyline through points (`plot`, `plot3`, `line`), with markers if styled so.
+    Polyline {
+        /// The points, in order.
+        pts: Vec<[f64; 3]>,
+        /// Its colour.
+        color: String,
+        /// An SVG dash pattern, if not solid.
+        dash: Option<String>,
+        /// Its width.
+        width: f64,
+        /// Whether the points are joined (a style of markers alone, `'ko'`, is not).
+        joined: bool,
+        /// The marker at each point, if any (MATLAB's `o + * . x s d ^ v`).
+        marker: Option<char>,
+    },
+}
+
+/// Text around the axes: `xlabel`, `ylabel`, `zlabel`, `title`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Labels {
+    /// The x-axis label (default `X`).
+    pub x: Option<String>,
+    /// The y-axis label (default `Y`).
+    pub y: Option<String>,
+    /// The z-axis label (default `Z`).
+    pub z: Option<String>,
+    /// The title above the axes.
+    pub title: Option<String>,
 }
 
 /// An animation: frames shown one after another.
@@ -88,6 +117,12 @@ pub struct Figure {
     pub items: Vec<Item>,
     /// Its animations.
     pub animations: Vec<Animation>,
+    /// The 3D viewpoint, azimuth and elevation in degrees (MATLAB's default −37.5, 30).
+    pub view: [f64; 2],
+    /// The axis labels and title.
+    pub labels: Labels,
+    /// Whether the grid is drawn (`grid on/off`).
+    pub grid: bool,
 }
 
 /// The figures of a session.
@@ -96,6 +131,8 @@ pub struct Plots {
     figures: Vec<Figure>,
     current: Option<usize>,
     written: Vec<PathBuf>,
+    /// `hold on`: `plot` and `plot3` add to the figure instead of replacing what it shows.
+    hold: bool,
 }
 
 impl Plots {
@@ -106,6 +143,7 @@ impl Plots {
             figures: Vec::new(),
             current: None,
             written: Vec::new(),
+            hold: false,
         }
     }
 
@@ -135,6 +173,9 @@ impl Plots {
             bounds,
             items: Vec::new(),
             animations: Vec::new(),
+            view: [-37.5, 30.0],
+            labels: Labels::default(),
+            grid: true,
         });
         self.current = Some(id - 1);
         id - 1

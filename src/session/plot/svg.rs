@@ -33,6 +33,7 @@ pub fn bounds(f: &Figure) -> [f64; 6] {
                 pts.push(*a);
                 pts.push(*b);
             }
+            Item::Polyline { pts: p, .. } => pts.extend(p.iter().copied()),
         }
     }
     for an in &f.animations {
@@ -68,6 +69,8 @@ fn tip(fr: &Frame, k: usize) -> [f64; 3] {
 /// Maps world points to the page.
 struct View {
     three_d: bool,
+    az: f64,
+    el: f64,
     scale: f64,
     u0: f64,
     v0: f64,
@@ -78,15 +81,17 @@ impl View {
         if !self.three_d {
             return (p[0], p[1]);
         }
-        let (az, el) = ((-37.5f64).to_radians(), 30f64.to_radians());
+        let (az, el) = (self.az, self.el);
         let u = az.cos() * p[0] + az.sin() * p[1];
         let v = -el.sin() * az.sin() * p[0] + el.sin() * az.cos() * p[1] + el.cos() * p[2];
         (u, v)
     }
 
-    fn new(three_d: bool, b: &[f64; 6]) -> View {
+    fn new(three_d: bool, b: &[f64; 6], view: [f64; 2]) -> View {
         let mut v = View {
             three_d,
+            az: view[0].to_radians(),
+            el: view[1].to_radians(),
             scale: 1.0,
             u0: 0.0,
             v0: 0.0,
@@ -96,7 +101,9 @@ impl View {
             .collect();
         let (umin, umax) = minmax(corners.iter().map(|c| c.0));
         let (vmin, vmax) = minmax(corners.iter().map(|c| c.1));
-        v.scale = ((W - 2.0 * MARGIN) / (umax - umin)).min((H - 2.0 * MARGIN) / (vmax - vmin));
+        let span = |lo: f64, hi: f64| (hi - lo).max(1e-9);
+        v.scale =
+            ((W - 2.0 * MARGIN) / span(umin, umax)).min((H - 2.0 * MARGIN) / span(vmin, vmax));
         v.u0 = W / 2.0 - v.scale * (umin + umax) / 2.0;
         v.v0 = H / 2.0 + v.scale * (vmin + vmax) / 2.0;
         v
@@ -152,7 +159,8 @@ fn num(x: f64) -> String {
     }
 }
 
-fn axes(out: &mut String, v: &View, b: &[f64; 6], three_d: bool) {
+fn axes(out: &mut String, v: &View, b: &[f64; 6], f: &Figure) {
+    let three_d = f.three_d;
     let line = |out: &mut String, p: [f64; 3], q: [f64; 3], style: &str| {
         let (a, c) = (v.page(p), v.page(q));
         let _ = writeln!(
@@ -161,7 +169,11 @@ fn axes(out: &mut String, v: &View, b: &[f64; 6], three_d: bool) {
             a.0, a.1, c.0, c.1
         );
     };
-    let grid = r##"stroke="#e4e4e4" stroke-width="1""##;
+    let grid = if f.grid {
+        r##"stroke="#e4e4e4" stroke-width="1""##
+    } else {
+        r##"stroke="none""##
+    };
     let edge = r##"stroke="#808080" stroke-width="1""##;
     out.push_str("<g class=\"axes\">\n");
     let z0 = if three_d { b[4] } else { 0.0 };
@@ -206,10 +218,22 @@ fn axes(out: &mut String, v: &View, b: &[f64; 6], three_d: bool) {
         }
     }
     let mid = |lo: f64, hi: f64| (lo + hi) / 2.0;
-    label(out, [mid(b[0], b[1]), b[2], z0], 0.0, 34.0, "X", "middle");
-    label(out, [b[0], mid(b[2], b[3]), z0], -30.0, 4.0, "Y", "end");
+    let l = &f.labels;
+    let x = l.x.as_deref().unwrap_or("X");
+    let y = l.y.as_deref().unwrap_or("Y");
+    label(out, [mid(b[0], b[1]), b[2], z0], 0.0, 34.0, x, "middle");
+    label(out, [b[0], mid(b[2], b[3]), z0], -30.0, 4.0, y, "end");
     if three_d {
-        label(out, [b[0], b[3], mid(b[4], b[5])], -30.0, 4.0, "Z", "end");
+        let z = l.z.as_deref().unwrap_or("Z");
+        label(out, [b[0], b[3], mid(b[4], b[5])], -30.0, 4.0, z, "end");
+    }
+    if let Some(t) = &l.title {
+        let _ = writeln!(
+            out,
+            r##"<text class="title" x="{:.2}" y="24" font-size="15" fill="#202020" text-anchor="middle">{}</text>"##,
+            W / 2.0,
+            esc(t)
+        );
     }
     out.push_str("</g>\n");
 }
@@ -273,10 +297,67 @@ fn frame(out: &mut String, v: &View, fr: &Frame, three_d: bool) {
     out.push_str("</g>\n");
 }
 
+/// A `plot`/`plot3` line: a `<polyline>`, and its markers.
+#[allow(clippy::too_many_arguments)]
+fn polyline(
+    out: &mut String,
+    v: &View,
+    pts: &[[f64; 3]],
+    color: &str,
+    dash: Option<&str>,
+    width: f64,
+    joined: bool,
+    marker: Option<char>,
+) {
+    let page: Vec<(f64, f64)> = pts.iter().map(|p| v.page(*p)).collect();
+    if joined && page.len() > 1 {
+        let d: Vec<String> = page
+            .iter()
+            .map(|q| format!("{:.2},{:.2}", q.0, q.1))
+            .collect();
+        let dash = dash
+            .map(|d| format!(r#" stroke-dasharray="{d}""#))
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            r#"<polyline class="plot" points="{}" fill="none" stroke="{color}" stroke-width="{width}"{dash}/>"#,
+            d.join(" ")
+        );
+    }
+    if let Some(m) = marker {
+        for q in &page {
+            let _ = match m {
+                '.' => writeln!(
+                    out,
+                    r#"<circle class="marker" cx="{:.2}" cy="{:.2}" r="1.5" fill="{color}"/>"#,
+                    q.0, q.1
+                ),
+                's' => writeln!(
+                    out,
+                    r#"<rect class="marker" x="{:.2}" y="{:.2}" width="7" height="7" fill="none" stroke="{color}"/>"#,
+                    q.0 - 3.5,
+                    q.1 - 3.5
+                ),
+                '+' | 'x' | '*' => writeln!(
+                    out,
+                    r#"<text class="marker" x="{:.2}" y="{:.2}" font-size="12" fill="{color}" text-anchor="middle">{m}</text>"#,
+                    q.0,
+                    q.1 + 4.0
+                ),
+                _ => writeln!(
+                    out,
+                    r#"<circle class="marker" cx="{:.2}" cy="{:.2}" r="3.5" fill="none" stroke="{color}"/>"#,
+                    q.0, q.1
+                ),
+            };
+        }
+    }
+}
+
 /// The SVG text of a figure.
 pub fn render(f: &Figure) -> String {
     let b = bounds(f);
-    let v = View::new(f.three_d, &b);
+    let v = View::new(f.three_d, &b, f.view);
     let mut colors: Vec<String> = Vec::new();
     let mut note = |c: &String| {
         if !colors.contains(c) {
@@ -310,7 +391,7 @@ pub fn render(f: &Figure) -> String {
     out.push_str("</defs>\n");
     out.push_str(r#"<rect width="100%" height="100%" fill="white"/>"#);
     out.push('\n');
-    axes(&mut out, &v, &b, f.three_d);
+    axes(&mut out, &v, &b, f);
     for it in &f.items {
         match it {
             Item::Frame(fr) => frame(&mut out, &v, fr, f.three_d),
@@ -355,6 +436,23 @@ pub fn render(f: &Figure) -> String {
                     p.0, p.1, q.0, q.1
                 );
             }
+            Item::Polyline {
+                pts,
+                color,
+                dash,
+                width,
+                joined,
+                marker,
+            } => polyline(
+                &mut out,
+                &v,
+                pts,
+                color,
+                dash.as_deref(),
+                *width,
+                *joined,
+                *marker,
+            ),
         }
     }
     for an in &f.animations {
