@@ -395,6 +395,10 @@ fn random_and_mutated_scripts_never_panic() {
                 );
             }
             s.take_output();
+            // The same text as `pose simplify` reads it (exact numbers, unknown names symbols).
+            if let Err(e) = pose::session::simplify_script(&src, Default::default()) {
+                assert!(e.line >= 1 && e.col >= 1, "{src:?}: {e:?}");
+            }
             Ok(())
         })
         .unwrap();
