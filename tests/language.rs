@@ -293,3 +293,32 @@ fn help_prints_a_functions_documentation() {
         );
     }
 }
+
+#[test]
+fn objects_compose_and_act_as_nalgebra_multiplies() {
+    use nalgebra::{Matrix4, Vector4};
+    let mut s = Session::new();
+    s.run("A = SE3.rpy(0.1, 0.2, 0.3) * SE3(1, 2, 3);\nB = SE3.Rx(-0.7) * SE3(0.5, 0, -1);\nC = A * B / A;\nM = C.T;\nMa = A.T; Mb = B.T;\np = C * [1; 2; 3];\nh = C * [1; 2; 3; 2];\nabout C").unwrap();
+    let get = |n: &str| match s.var(n) {
+        Some(pose::session::Value::Num(m)) => m.clone(),
+        other => panic!("{n}: {other:?}"),
+    };
+    let m4 = |n: &str| {
+        let m = get(n);
+        Matrix4::from_fn(|i, j| m[(i, j)])
+    };
+    let (a, b) = (m4("Ma"), m4("Mb"));
+    let c = a * b * a.try_inverse().unwrap();
+    assert!((m4("M") - c).abs().max() < 1e-14);
+    let p = c * Vector4::new(1.0, 2.0, 3.0, 1.0);
+    let h = c * Vector4::new(1.0, 2.0, 3.0, 2.0);
+    let (gp, gh) = (get("p"), get("h"));
+    for i in 0..3 {
+        assert!((gp[i] - p[i]).abs() < 1e-14 && (gh[i] - h[i]).abs() < 1e-14);
+    }
+    assert_eq!(gh[3], 2.0);
+    // The session holds the typed API's value.
+    assert!(s
+        .take_output()
+        .contains("C [pose_runtime::types::SE3] : 1x1 (96 bytes)"));
+}

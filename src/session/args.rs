@@ -177,7 +177,7 @@ impl Args {
     pub fn mat(&self, i: usize) -> R<DMatrix<f64>> {
         match self.items.get(i).map(|x| &x.0) {
             Some(Value::Num(m)) => Ok(m.clone()),
-            Some(Value::Pose(p)) => Ok(p.m.clone()),
+            Some(Value::Pose(p)) => Ok(p.m()),
             Some(v) => self.fail(
                 i,
                 format!(
@@ -313,7 +313,7 @@ impl Args {
         let dev = (0..n)
             .map(|j| (m[(n - 1, j)] - if j == n - 1 { 1.0 } else { 0.0 }).abs())
             .fold(0.0, f64::max);
-        if dev > 1e-9 || dev.is_nan() {
+        if dev > pose_runtime::group::ORTHONORMAL_TOLERANCE || dev.is_nan() {
             return self.fail(
                 i,
                 format!(

@@ -364,11 +364,10 @@ impl Session {
                 if m.nrows() == 4 {
                     fixed(&c::trinv(&a.transform3(0)?))
                 } else {
-                    let p = super::value::Pose {
-                        kind: PoseKind::SE2,
-                        m,
-                    };
-                    Value::Num(super::objects::pose_inverse(&p).m)
+                    let r = m.view((0, 0), (2, 2)).transpose();
+                    a.check_rotation(0, r.as_slice(), 2)?;
+                    let p = super::value::Pose::from_checked(PoseKind::SE2, &m);
+                    Value::Num(p.inverse().m())
                 }
             }
             "e2h" => {
@@ -558,7 +557,7 @@ impl Session {
                 a.count(&[1])?;
                 match a.val(0).clone() {
                     Value::Quat(q) => Value::Quat(super::objects::quat(&c::qinv(&Vector4::from(q)))),
-                    Value::Pose(p) => Value::Pose(super::objects::pose_inverse(&p)),
+                    Value::Pose(p) => Value::Pose(p.inverse()),
                     _ => {
                         let m = a.mat(0)?;
                         if m.nrows() != m.ncols() {
@@ -985,8 +984,10 @@ fn logm(a: &Args, m: &DMatrix<f64>) -> R<Value> {
     let n = m.nrows();
     let rot = |k: usize| m.view((0, 0), (k, k)).transpose();
     let is_rot = |k: usize| pose_runtime::group::check_rotation(rot(k).as_slice(), k).is_ok();
-    let bottom_ok =
-        (0..n).all(|j| (m[(n - 1, j)] - if j == n - 1 { 1.0 } else { 0.0 }).abs() < 1e-9);
+    let bottom_ok = (0..n).all(|j| {
+        (m[(n - 1, j)] - if j == n - 1 { 1.0 } else { 0.0 }).abs()
+            <= pose_runtime::group::ORTHONORMAL_TOLERANCE
+    });
     Ok(match n {
         2 if is_rot(2) => fixed(&c::trlog2(&Matrix2::from_fn(|i, j| m[(i, j)]))),
         3 if is_rot(3) => fixed(&c::trlog(&m3(m))),

@@ -623,7 +623,7 @@ fn about(name: &str, v: &Value) -> String {
             m.len() * 8
         ),
         Value::Pose(p) => {
-            let (t, size) = p.kind.rust_type();
+            let (t, size) = p.kind().rust_type();
             format!("{name} [{t}] : 1x1 ({size} bytes)")
         }
         Value::Quat(_) => format!(

@@ -40,62 +40,67 @@ fn qv(q: &[f64; 4]) -> Vector4<f64> {
 }
 
 pub(super) fn pose(kind: PoseKind, m: DMatrix<f64>) -> Value {
-    Value::Pose(Pose { kind, m })
-}
-
-/// The inverse of a pose object (the transpose of a rotation; Eq. 2.25 for a transform).
-pub(super) fn pose_inverse(p: &Pose) -> Pose {
-    let m = match p.kind {
-        PoseKind::SO2 | PoseKind::SO3 => p.m.transpose(),
-        PoseKind::SE2 => {
-            let a = [p.m[(0, 0)], p.m[(1, 0)], p.m[(0, 2)], p.m[(1, 2)]];
-            let i = k::se2_inverse(&a);
-            dm(&Matrix3::from_row_slice(&k::se2_to_matrix(&i)))
-        }
-        PoseKind::SE3 => dm(&c::trinv(&m4(&p.m))),
-    };
-    Pose { kind: p.kind, m }
+    Value::Pose(Pose::from_checked(kind, &m))
 }
 
 /// The rotation matrix of a pose object.
 fn rotation(p: &Pose) -> DMatrix<f64> {
-    let n = if p.kind.rigid() {
-        p.kind.dim() - 1
+    let n = if p.kind().rigid() {
+        p.kind().dim() - 1
     } else {
-        p.kind.dim()
+        p.kind().dim()
     };
-    p.m.view((0, 0), (n, n)).into_owned()
+    p.m().view((0, 0), (n, n)).into_owned()
 }
 
 fn translation(p: &Pose) -> Option<DMatrix<f64>> {
-    let n = p.kind.dim();
-    p.kind
+    let n = p.kind().dim();
+    p.kind()
         .rigid()
-        .then(|| p.m.view((0, n - 1), (n - 1, 1)).into_owned())
+        .then(|| p.m().view((0, n - 1), (n - 1, 1)).into_owned())
 }
 
-/// A pose acting on points: the columns of `v` (Euclidean, or homogeneous for a transform).
+/// A pose acting on points: the columns of `v` (Euclidean, or homogeneous for a transform),
+/// each through the typed API's action.
 fn act(p: &Pose, v: &DMatrix<f64>, s: Span) -> R<Value> {
-    let r = rotation(p);
-    let n = r.nrows();
+    let kind = p.kind();
+    let n = if kind.rigid() {
+        kind.dim() - 1
+    } else {
+        kind.dim()
+    };
     if v.nrows() == n {
-        let mut out = &r * v;
-        if let Some(t) = translation(p) {
-            for mut col in out.column_iter_mut() {
-                col += &t;
-            }
+        let mut out = DMatrix::zeros(n, v.ncols());
+        for (j, col) in v.column_iter().enumerate() {
+            let q = p.act(col.as_slice());
+            out.column_mut(j).copy_from_slice(&q);
         }
         return Ok(Value::Num(out));
     }
-    if p.kind.rigid() && v.nrows() == n + 1 {
-        return Ok(Value::Num(&p.m * v));
+    if kind.rigid() && v.nrows() == n + 1 {
+        // (x, w) ↦ (R x + t w, w): the rotation acts on x, the translation scales with w.
+        let t = translation(p).expect("a rigid pose");
+        let r = Pose::from_checked(
+            if n == 2 { PoseKind::SO2 } else { PoseKind::SO3 },
+            &rotation(p),
+        );
+        let mut out = DMatrix::zeros(n + 1, v.ncols());
+        for (j, col) in v.column_iter().enumerate() {
+            let w = col[n];
+            let q = r.act(&col.as_slice()[..n]);
+            for i in 0..n {
+                out[(i, j)] = q[i] + t[i] * w;
+            }
+            out[(n, j)] = w;
+        }
+        return Ok(Value::Num(out));
     }
     err(
         s,
         format!(
             "{} * v needs {n}-vector columns{}, got {}x{}",
-            p.kind.name(),
-            if p.kind.rigid() {
+            kind.name(),
+            if kind.rigid() {
                 format!(" (or homogeneous {}-vectors)", n + 1)
             } else {
                 String::new()
@@ -129,20 +134,18 @@ impl Session {
         match (op, x, y) {
             (_, Value::Num(a), Value::Num(b)) => self.num_binary(op, a, b, s),
             (_, x, y) if x.is_symbolic() || y.is_symbolic() => self.sym_binary(op, &x, &y, s),
-            ("*", Value::Pose(a), Value::Pose(b)) if a.kind == b.kind => Ok(Value::Pose(Pose {
-                kind: a.kind,
-                m: &a.m * &b.m,
-            })),
-            ("/", Value::Pose(a), Value::Pose(b)) if a.kind == b.kind => Ok(Value::Pose(Pose {
-                kind: a.kind,
-                m: &a.m * pose_inverse(&b).m,
-            })),
+            ("*", Value::Pose(a), Value::Pose(b)) if a.kind() == b.kind() => {
+                Ok(Value::Pose(a.compose(&b).expect("one class")))
+            }
+            ("/", Value::Pose(a), Value::Pose(b)) if a.kind() == b.kind() => {
+                Ok(Value::Pose(a.compose(&b.inverse()).expect("one class")))
+            }
             ("*" | "/", Value::Pose(a), Value::Pose(b)) => err(
                 s,
                 format!(
                     "'{op}' needs two poses of one class, got {} and {}",
-                    a.kind.name(),
-                    b.kind.name()
+                    a.kind().name(),
+                    b.kind().name()
                 ),
             ),
             ("*", Value::Pose(a), Value::Num(v)) => act(&a, &v, s),
@@ -291,69 +294,73 @@ impl Session {
             }
             (Value::Line(l), "plot") => self.plot_line(*l, a),
             (Value::Pose(p), "T") => no_args(&a).map(|_| {
-                Value::Num(if p.kind.rigid() {
-                    p.m.clone()
+                Value::Num(if p.kind().rigid() {
+                    p.m().clone()
                 } else {
-                    homogeneous(&p.m)
+                    homogeneous(&p.m())
                 })
             }),
             (Value::Pose(p), "R") => no_args(&a).map(|_| Value::Num(rotation(p))),
             (Value::Pose(p), "t") => match translation(p) {
                 Some(t) => no_args(&a).map(|_| Value::Num(t)),
-                None => err(s, format!("an {} has no translation", p.kind.name())),
+                None => err(s, format!("an {} has no translation", p.kind().name())),
             },
-            (Value::Pose(p), "double") => no_args(&a).map(|_| Value::Num(p.m.clone())),
-            (Value::Pose(p), "inv") => no_args(&a).map(|_| Value::Pose(pose_inverse(p))),
-            (Value::Pose(p), "theta" | "angle") if p.kind.dim() == 2 || p.kind == PoseKind::SE2 => {
+            (Value::Pose(p), "double") => no_args(&a).map(|_| Value::Num(p.m().clone())),
+            (Value::Pose(p), "inv") => no_args(&a).map(|_| Value::Pose(p.inverse())),
+            (Value::Pose(p), "theta" | "angle")
+                if p.kind().dim() == 2 || p.kind() == PoseKind::SE2 =>
+            {
                 no_args(&a)?;
                 let r = rotation(p);
                 Ok(scalar(r[(1, 0)].atan2(r[(0, 0)])))
             }
             (Value::Pose(p), "log") => {
                 no_args(&a)?;
-                Ok(Value::Num(match p.kind {
-                    PoseKind::SO2 => dm(&c::trlog2(&Matrix2::from_fn(|i, j| p.m[(i, j)]))),
-                    PoseKind::SE2 => dm(&c::trlog2_se2(&m3(&p.m))),
-                    PoseKind::SO3 => dm(&c::trlog(&m3(&p.m))),
-                    PoseKind::SE3 => dm(&c::trlog_se3(&m4(&p.m))),
+                Ok(Value::Num(match p.kind() {
+                    PoseKind::SO2 => dm(&c::trlog2(&Matrix2::from_fn(|i, j| p.m()[(i, j)]))),
+                    PoseKind::SE2 => dm(&c::trlog2_se2(&m3(&p.m()))),
+                    PoseKind::SO3 => dm(&c::trlog(&m3(&p.m()))),
+                    PoseKind::SE3 => dm(&c::trlog_se3(&m4(&p.m()))),
                 }))
             }
             (Value::Pose(p), "Twist") => {
                 no_args(&a)?;
-                match p.kind {
-                    PoseKind::SE2 => Ok(Value::Twist2(Twist2::from_matrix(&m3(&p.m)))),
-                    PoseKind::SE3 => Ok(Value::Twist3(Twist3::from_matrix(&m4(&p.m)))),
+                match p.kind() {
+                    PoseKind::SE2 => Ok(Value::Twist2(Twist2::from_matrix(&m3(&p.m())))),
+                    PoseKind::SE3 => Ok(Value::Twist3(Twist3::from_matrix(&m4(&p.m())))),
                     k => err(s, format!("an {} has no twist: use SE2 or SE3", k.name())),
                 }
             }
-            (Value::Pose(p), "UnitQuaternion") if p.kind.dim() >= 3 && p.kind != PoseKind::SE2 => {
+            (Value::Pose(p), "UnitQuaternion")
+                if p.kind().dim() >= 3 && p.kind() != PoseKind::SE2 =>
+            {
                 no_args(&a)?;
                 Ok(quat_of(&m3(&rotation(p))))
             }
             (Value::Pose(p), "toeul" | "torpy" | "toangvec")
-                if p.kind == PoseKind::SO3 || p.kind == PoseKind::SE3 =>
+                if p.kind() == PoseKind::SO3 || p.kind() == PoseKind::SE3 =>
             {
                 rotation_to(name, &m3(&rotation(p)), &mut a)
             }
-            (Value::Pose(p), "SO3") if p.kind == PoseKind::SE3 => {
+            (Value::Pose(p), "SO3") if p.kind() == PoseKind::SE3 => {
                 no_args(&a).map(|_| pose(PoseKind::SO3, rotation(p)))
             }
-            (Value::Pose(p), "SE3") if p.kind == PoseKind::SO3 => {
-                no_args(&a).map(|_| pose(PoseKind::SE3, homogeneous(&p.m)))
+            (Value::Pose(p), "SE3") if p.kind() == PoseKind::SO3 => {
+                no_args(&a).map(|_| pose(PoseKind::SE3, homogeneous(&p.m())))
             }
-            (Value::Pose(p), "SO2") if p.kind == PoseKind::SE2 => {
+            (Value::Pose(p), "SO2") if p.kind() == PoseKind::SE2 => {
                 no_args(&a).map(|_| pose(PoseKind::SO2, rotation(p)))
             }
-            (Value::Pose(p), "SE2") if p.kind == PoseKind::SO2 => {
-                no_args(&a).map(|_| pose(PoseKind::SE2, homogeneous(&p.m)))
+            (Value::Pose(p), "SE2") if p.kind() == PoseKind::SO2 => {
+                no_args(&a).map(|_| pose(PoseKind::SE2, homogeneous(&p.m())))
             }
             (Value::Pose(p), "plot") => {
-                let two_d = p.kind.dim() == 2 || p.kind == PoseKind::SE2;
-                let m = match p.kind {
-                    PoseKind::SO2 => lift2(&homogeneous(&p.m)),
-                    PoseKind::SE2 => lift2(&p.m),
-                    PoseKind::SO3 => homogeneous(&p.m),
-                    PoseKind::SE3 => p.m.clone(),
+                let two_d = p.kind().dim() == 2 || p.kind() == PoseKind::SE2;
+                let m = match p.kind() {
+                    PoseKind::SO2 => lift2(&homogeneous(&p.m())),
+                    PoseKind::SE2 => lift2(&p.m()),
+                    PoseKind::SO3 => homogeneous(&p.m()),
+                    PoseKind::SE3 => p.m().clone(),
                 };
                 self.plot_frame(m, two_d, a)
             }
@@ -362,13 +369,13 @@ impl Session {
                 let Value::Pose(q) = a.val(0).clone() else {
                     return a.fail(0, "interp takes another pose and a fraction in [0, 1]");
                 };
-                if q.kind != p.kind || p.kind != PoseKind::SE3 {
+                if q.kind() != p.kind() || p.kind() != PoseKind::SE3 {
                     return a.fail(0, "interp works between two SE3 poses");
                 }
                 let t = a.num(1)?;
                 Ok(pose(
                     PoseKind::SE3,
-                    dm(&interp_se3(&m4(&p.m), &m4(&q.m), t)),
+                    dm(&interp_se3(&m4(&p.m()), &m4(&q.m()), t)),
                 ))
             }
             (Value::Func(f), _) => err(

@@ -99,7 +99,7 @@ pub(super) fn lift(v: &Value, s: Span) -> R<SymValue> {
                 e[3].clone(),
             )))
         }
-        Value::Pose(p) => lift(&Value::Num(p.m.clone()), s),
+        Value::Pose(p) => lift(&Value::Num(p.m()), s),
         other => err(
             s,
             format!(

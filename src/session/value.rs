@@ -71,13 +71,99 @@ impl PoseKind {
     }
 }
 
-/// A pose object: its class and its (validated) matrix.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Pose {
-    /// The class.
-    pub kind: PoseKind,
-    /// The rotation or homogeneous matrix.
-    pub m: DMatrix<f64>,
+/// A pose object: a value of pose-runtime's typed API, so that composing, inverting and acting
+/// on points run the generated kernels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Pose {
+    /// `SO2`.
+    SO2(pose_runtime::types::SO2<f64>),
+    /// `SE2`.
+    SE2(pose_runtime::types::SE2<f64>),
+    /// `SO3`.
+    SO3(pose_runtime::types::SO3<f64>),
+    /// `SE3`.
+    SE3(pose_runtime::types::SE3<f64>),
+}
+
+impl Pose {
+    /// Its class.
+    pub fn kind(&self) -> PoseKind {
+        match self {
+            Pose::SO2(_) => PoseKind::SO2,
+            Pose::SE2(_) => PoseKind::SE2,
+            Pose::SO3(_) => PoseKind::SO3,
+            Pose::SE3(_) => PoseKind::SE3,
+        }
+    }
+
+    /// Its matrix: the rotation, or the homogeneous transform.
+    pub fn m(&self) -> DMatrix<f64> {
+        let n = self.kind().dim();
+        match self {
+            Pose::SO2(p) => DMatrix::from_row_slice(n, n, &p.matrix()),
+            Pose::SE2(p) => DMatrix::from_row_slice(n, n, &p.matrix()),
+            Pose::SO3(p) => DMatrix::from_row_slice(n, n, &p.matrix()),
+            Pose::SE3(p) => DMatrix::from_row_slice(n, n, &p.matrix()),
+        }
+    }
+
+    /// The object of a class from a matrix already checked to be one of its kind (a
+    /// rotation, or a rigid transform with its bottom row [0 … 0 1]).
+    pub fn from_checked(kind: PoseKind, m: &DMatrix<f64>) -> Pose {
+        use pose_runtime::types as t;
+        let at = |i: usize, j: usize| m[(i, j)];
+        match kind {
+            PoseKind::SO2 => Pose::SO2(t::SO2::from_array_unchecked([at(0, 0), at(1, 0)])),
+            PoseKind::SE2 => Pose::SE2(t::SE2::from_array_unchecked([
+                at(0, 0),
+                at(1, 0),
+                at(0, 2),
+                at(1, 2),
+            ])),
+            PoseKind::SO3 => Pose::SO3(t::SO3::from_matrix_unchecked(std::array::from_fn(|k| {
+                at(k / 3, k % 3)
+            }))),
+            PoseKind::SE3 => Pose::SE3(t::SE3::from_array_unchecked(std::array::from_fn(|k| {
+                if k < 9 {
+                    at(k / 3, k % 3)
+                } else {
+                    at(k - 9, 3)
+                }
+            }))),
+        }
+    }
+
+    /// `a * b` for two poses of one class, by the typed API (`None` for two classes).
+    pub fn compose(&self, o: &Pose) -> Option<Pose> {
+        Some(match (self, o) {
+            (Pose::SO2(a), Pose::SO2(b)) => Pose::SO2(*a * *b),
+            (Pose::SE2(a), Pose::SE2(b)) => Pose::SE2(*a * *b),
+            (Pose::SO3(a), Pose::SO3(b)) => Pose::SO3(*a * *b),
+            (Pose::SE3(a), Pose::SE3(b)) => Pose::SE3(*a * *b),
+            _ => return None,
+        })
+    }
+
+    /// The inverse (the transpose of a rotation; Eq. 2.25 for a transform).
+    pub fn inverse(&self) -> Pose {
+        use pose_runtime::group::LieGroup;
+        match self {
+            Pose::SO2(a) => Pose::SO2(a.inverse()),
+            Pose::SE2(a) => Pose::SE2(a.inverse()),
+            Pose::SO3(a) => Pose::SO3(a.inverse()),
+            Pose::SE3(a) => Pose::SE3(a.inverse()),
+        }
+    }
+
+    /// The pose acting on one point (2 or 3 coordinates, as its class).
+    pub fn act(&self, p: &[f64]) -> Vec<f64> {
+        match self {
+            Pose::SO2(a) => (*a * [p[0], p[1]]).to_vec(),
+            Pose::SE2(a) => (*a * [p[0], p[1]]).to_vec(),
+            Pose::SO3(a) => (*a * [p[0], p[1], p[2]]).to_vec(),
+            Pose::SE3(a) => (*a * [p[0], p[1], p[2]]).to_vec(),
+        }
+    }
 }
 
 /// An anonymous function `@(params) body` with the variables it captured.
@@ -182,7 +268,7 @@ impl Value {
             Value::Twist2(_) => "Twist (2D)",
             Value::Twist3(_) => "Twist (3D)",
             Value::Line(_) => "Plucker",
-            Value::Pose(p) => p.kind.name(),
+            Value::Pose(p) => p.kind().name(),
             Value::Func(_) => "function_handle",
             Value::List(_) => "list of outputs",
             Value::Nothing => "nothing",
@@ -209,7 +295,7 @@ impl Value {
             Value::Twist2(t) => twist2_text(t),
             Value::Twist3(t) => twist3_text(t),
             Value::Line(l) => l.to_string(),
-            Value::Pose(p) => format_short(&mat_rows(&p.m)),
+            Value::Pose(p) => format_short(&mat_rows(&p.m())),
             Value::Func(f) => format!(
                 "    @({}) {}",
                 f.params.join(", "),
@@ -257,7 +343,7 @@ impl Value {
                 json!({"S": t.s, "theta": t.theta(), "pitch": t.pitch(), "pole": [p[0], p[1], p[2]]})
             }
             Value::Line(l) => json!({"v": l.moment(), "w": l.direction()}),
-            Value::Pose(p) => json!({"type": p.kind.name(), "T": m_json(&p.m)}),
+            Value::Pose(p) => json!({"type": p.kind().name(), "T": m_json(&p.m())}),
             Value::Func(_) => json!(self.display().trim()),
             Value::List(v) => Json::Array(v.iter().map(Value::to_json).collect()),
             Value::Nothing => Json::Null,

@@ -284,7 +284,7 @@ impl Session {
         let (v, span) = a.shift().expect("checked non-empty");
         let m = match &v {
             Value::Num(m) => m.clone(),
-            Value::Pose(p) => p.m.clone(),
+            Value::Pose(p) => p.m(),
             Value::Quat(q) => {
                 let r = pose_runtime::classic::q2r(&nalgebra::Vector4::from(*q));
                 homogeneous(&super::objects::dm(&r))
@@ -319,7 +319,7 @@ impl Session {
             );
         }
         let planar = two_d
-            || matches!(v, Value::Pose(ref p) if p.kind.dim() == 2 || p.kind == super::value::PoseKind::SE2);
+            || matches!(v, Value::Pose(ref p) if p.kind().dim() == 2 || p.kind() == super::value::PoseKind::SE2);
         let (t, planar) = match (planar, m.shape()) {
             (true, (2, 2)) => (lift2(&homogeneous(&m)), true),
             (true, (3, 3)) => (lift2(&m), true),
@@ -511,7 +511,7 @@ impl Session {
         let as_pose = |v: &Value, s| -> R<Matrix4<f64>> {
             let m = match v {
                 Value::Num(m) => m.clone(),
-                Value::Pose(p) => p.m.clone(),
+                Value::Pose(p) => p.m(),
                 Value::Quat(q) => homogeneous(&super::objects::dm(&pose_runtime::classic::q2r(
                     &nalgebra::Vector4::from(*q),
                 ))),
@@ -590,7 +590,7 @@ fn check_pose(t: &DMatrix<f64>) -> Result<(), String> {
     let dev = (0..4)
         .map(|j| (t[(3, j)] - if j == 3 { 1.0 } else { 0.0 }).abs())
         .fold(0.0, f64::max);
-    if dev > 1e-9 || !t.iter().all(|x| x.is_finite()) {
+    if dev > pose_runtime::group::ORTHONORMAL_TOLERANCE || !t.iter().all(|x| x.is_finite()) {
         return Err(format!(
             "not a homogeneous transform: the bottom row is {dev:.3e} from [0 0 0 1]"
         ));
