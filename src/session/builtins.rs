@@ -20,6 +20,21 @@ impl Session {
         if let Some(f) = self.functions.get(name).cloned() {
             return self.call_function(&f, vals, s, nargout);
         }
+        // A method in functional form: toeul(R) for R.toeul (Table 2.3).
+        if super::registry::lookup(name).is_none() {
+            if let Some((
+                o @ (Value::Pose(_)
+                | Value::Quat(_)
+                | Value::Twist2(_)
+                | Value::Twist3(_)
+                | Value::Line(_)),
+                _,
+            )) = vals.first()
+            {
+                let o = o.clone();
+                return self.method(&o, name, vals[1..].to_vec(), s);
+            }
+        }
         let Some(f) = super::registry::lookup(name) else {
             let hint = super::registry::nearest(name)
                 .map(|n| format!(" (did you mean {n}?)"))
@@ -121,6 +136,8 @@ impl Session {
                 1 => {
                     let v = a.mat(0)?;
                     let v: Vec<f64> = match v.len() {
+                        // SE2(theta): a pure rotation (Table 2.1).
+                        1 => vec![0.0, 0.0, a.num(0)?],
                         2 => a.vecn(0, 2)?,
                         _ => a.vecn(0, 3)?,
                     };

@@ -21,7 +21,12 @@ const MAX_DEPTH: usize = 64;
 impl Session {
     /// Evaluates an expression for one output.
     pub(super) fn eval(&mut self, e: &Ex) -> R<Value> {
-        self.eval_n(e, 1)
+        // One output wanted: a call with several gives its first, as MATLAB's.
+        match self.eval_n(e, 1)? {
+            Value::List(mut v) if !v.is_empty() => Ok(v.swap_remove(0)),
+            Value::List(_) => err(e.span, "this call returns no value"),
+            v => Ok(v),
+        }
     }
 
     /// Evaluates an expression; a call at the top asks for `nargout` outputs (0 when the value
@@ -686,7 +691,7 @@ impl Session {
 /// rather than indexing a property (`T.R(2, 3)`).
 fn takes_arguments(o: &Value, name: &str) -> bool {
     match o {
-        Value::Twist2(_) | Value::Twist3(_) => matches!(name, "T" | "exp" | "SE2" | "SE3"),
+        Value::Twist2(_) | Value::Twist3(_) => matches!(name, "T" | "exp" | "SE2" | "SE3" | "SE"),
         Value::Func(_) => true,
         _ => matches!(
             name,

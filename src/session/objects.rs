@@ -246,9 +246,9 @@ impl Session {
             (Value::Twist2(t), "theta") => no_args(&a).map(|_| scalar(t.theta())),
             (Value::Twist2(t), "pole") => no_args(&a).map(|_| fixed(&t.pole())),
             (Value::Twist2(t), "se") => no_args(&a).map(|_| fixed(&t.se())),
-            (Value::Twist2(t), "T" | "exp" | "SE2") => {
+            (Value::Twist2(t), "T" | "exp" | "SE2" | "SE") => {
                 let m = fixed(&t.t(motion(&a)?));
-                Ok(if name == "SE2" {
+                Ok(if name.starts_with("SE") {
                     match m {
                         Value::Num(m) => pose(PoseKind::SE2, m),
                         v => v,
@@ -265,9 +265,9 @@ impl Session {
             (Value::Twist3(t), "pole") => no_args(&a).map(|_| fixed(&t.pole())),
             (Value::Twist3(t), "se") => no_args(&a).map(|_| fixed(&t.se())),
             (Value::Twist3(t), "line") => no_args(&a).map(|_| Value::Line(t.plucker())),
-            (Value::Twist3(t), "T" | "exp" | "SE3") => {
+            (Value::Twist3(t), "T" | "exp" | "SE3" | "SE") => {
                 let m = dm(&t.t(motion(&a)?));
-                Ok(if name == "SE3" {
+                Ok(if name.starts_with("SE") {
                     pose(PoseKind::SE3, m)
                 } else {
                     Value::Num(m)
@@ -301,7 +301,7 @@ impl Session {
                 })
             }),
             (Value::Pose(p), "R") => no_args(&a).map(|_| Value::Num(rotation(p))),
-            (Value::Pose(p), "t") => match translation(p) {
+            (Value::Pose(p), "t" | "transl") => match translation(p) {
                 Some(t) => no_args(&a).map(|_| Value::Num(t)),
                 None => err(s, format!("an {} has no translation", p.kind().name())),
             },
