@@ -143,3 +143,27 @@ fn every_construct_is_the_same_for_numbers_and_symbols() {
     assert!(s.run("G = G * [1 2 3]").is_err());
     assert!(matches!(s.var("G"), Some(Value::Sym(_))));
 }
+
+#[test]
+fn objects_over_symbols() {
+    let mut s = Session::new();
+    run(
+        &mut s,
+        "syms r p y x real\nT = SE3(rpy2tr(r, p, y)) * SE3(x, 0, 0);\nt = T.t;\nI = simplify(T * inv(T));\nA = SO3.Rx(r);\nN = double(subs(T, [r p y x], [0.1 0.2 0.3 2]));\nM = SE3.rpy(0.1, 0.2, 0.3) * SE3(2, 0, 0);\nMm = M.T;",
+    );
+    // The symbolic pose, substituted, is the numeric one.
+    let (n, m) = (num(&s, "N"), num(&s, "Mm"));
+    assert!((n - m).abs().max() < 1e-15);
+    // Its translation is R·(x, 0, 0): the first column times x.
+    let t = sym(&s, "t").to_matrix().unwrap();
+    assert_eq!(t.entry(2, 0).to_string(), "-x*sin(p)");
+    let i = sym(&s, "I").to_matrix().unwrap();
+    assert!((0..4).all(|k| i.entry(k, k).to_string() == "1"));
+    assert_eq!(
+        sym(&s, "A").to_matrix().unwrap().entry(1, 2).to_string(),
+        "-sin(r)"
+    );
+    // Where a class has no symbolic form the error says what to do.
+    let e = s.run("q = UnitQuaternion.rpy(r, p, y)").unwrap_err();
+    assert!(e.message.contains("substitute values first"), "{e}");
+}

@@ -197,6 +197,11 @@ impl Session {
         vals: Vec<(Value, Span)>,
         s: Span,
     ) -> R<Value> {
+        if let Value::Sym(v) = o {
+            if let Some(out) = self.sym_method(v, name, vals.clone(), s)? {
+                return Ok(out);
+            }
+        }
         let mut a = Args::new(name, s, vals);
         let no_args = |a: &Args| a.count(&[0]);
         match (o, name) {
@@ -400,6 +405,9 @@ impl Session {
         vals: Vec<(Value, Span)>,
         s: Span,
     ) -> R<Value> {
+        if vals.iter().any(|(v, _)| v.is_symbolic()) {
+            return self.sym_static(class, method, vals, s);
+        }
         let mut a = Args::new(&format!("{class}.{method}"), s, vals);
         let deg = a.flag("deg");
         let ang = |v: f64| if deg { v.to_radians() } else { v };

@@ -153,10 +153,10 @@ pub static FUNCTIONS: &[Function] = &[
     f!(QUAT, "qinv", "qi = qinv(q)", "the inverse of a unit quaternion as a vector", "Sect. 2.2.1.7", false),
     f!(QUAT, "qvmul", "v2 = qvmul(q, v)", "a vector rotated by a unit quaternion", "Sect. 2.2.1.7", false),
     f!(QUAT, "conj", "conj(q) | conj(z)", "the conjugate of a quaternion or complex value", "Sect. 2.2.1.7", true),
-    f!(OBJ, "SO2", "R = SO2(theta) | SO2(R)", "a 2D rotation object", "Sect. 2.1.1", deg, false),
-    f!(OBJ, "SE2", "T = SE2(x, y, theta) | SE2(T)", "a 2D pose object", "Sect. 2.1.2", deg, false),
-    f!(OBJ, "SO3", "R = SO3(R) | SO3.Rx(theta) | SO3.rpy(r, p, y) | SO3.eul(…)", "a 3D rotation object", "Sect. 2.2.1", deg, false),
-    f!(OBJ, "SE3", "T = SE3(x, y, z) | SE3(T) | SE3(R, t) | SE3.Rx(theta) | SE3.exp(S)", "a 3D pose object", "Sect. 2.2.2", deg, false),
+    f!(OBJ, "SO2", "R = SO2(theta) | SO2(R)", "a 2D rotation object", "Sect. 2.1.1", deg, true),
+    f!(OBJ, "SE2", "T = SE2(x, y, theta) | SE2(T)", "a 2D pose object", "Sect. 2.1.2", deg, true),
+    f!(OBJ, "SO3", "R = SO3(R) | SO3.Rx(theta) | SO3.rpy(r, p, y) | SO3.eul(…)", "a 3D rotation object", "Sect. 2.2.1", deg, true),
+    f!(OBJ, "SE3", "T = SE3(x, y, z) | SE3(T) | SE3(R, t) | SE3.Rx(theta) | SE3.exp(S)", "a 3D pose object", "Sect. 2.2.2", deg, true),
     f!(OBJ, "UnitQuaternion", "q = UnitQuaternion(R) | UnitQuaternion([s vx vy vz]) | UnitQuaternion.rpy(…)", "a unit quaternion object (s >= 0 at construction); symbolic over symbols", "Eq. 2.22", deg, true),
     f!(OBJ, "Quaternion", "q = Quaternion([s vx vy vz]) | Quaternion(s, v)", "a general quaternion", "Eq. 2.20", true),
     f!(TWIST, "Twist", "tw = Twist('R', C) | Twist('T', d) | Twist('R', a, q, pitch) | Twist(T)", "a 2D or 3D twist (revolute, prismatic, or the log of a pose)", "Sect. 2.1.2.3, 2.2.2.3", flags: &[], keys: &[], Data, false),
@@ -450,7 +450,11 @@ mod tests {
         }
         // The symbolic side is there exactly where it is declared.
         let at = Span { line: 1, col: 1 };
-        for f in FUNCTIONS.iter().filter(|f| !own.contains(f.name)) {
+        let classes = super::super::symbolic::SYMBOLIC_CLASSES;
+        for f in FUNCTIONS
+            .iter()
+            .filter(|f| !own.contains(f.name) && !classes.contains(&f.name))
+        {
             let has = !matches!(pose_sym::symbolic::call(f.name, &[], at), Ok(None));
             assert_eq!(has, f.symbolic, "'{}': symbolic side", f.name);
         }

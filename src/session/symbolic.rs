@@ -42,6 +42,9 @@ pub(super) const SESSION_FUNCTIONS: &[&str] = &[
     "class",
 ];
 
+/// The classes whose objects over symbols this module makes (marked symbolic matrices).
+pub(super) const SYMBOLIC_CLASSES: &[&str] = &["SO2", "SE2", "SO3", "SE3"];
+
 /// Whether `name` is one of the functions this module answers for every argument kind.
 pub(super) fn is_session_function(name: &str) -> bool {
     SESSION_FUNCTIONS.contains(&name)
@@ -220,6 +223,9 @@ impl Session {
     ) -> R<Value> {
         if is_session_function(name) {
             return self.session_function(name, vals, s);
+        }
+        if SYMBOLIC_CLASSES.contains(&name) {
+            return self.sym_object(name, &vals, s);
         }
         let mut args = Vec::with_capacity(vals.len());
         for (v, sp) in &vals {
@@ -647,5 +653,167 @@ impl Session {
             ),
             _ => err(s, "the assumption must be 'real' or 'positive'"),
         }
+    }
+}
+
+/// The classic function a static constructor stands for: `SE3.rpy` is `rpy2tr`.
+fn classic_of(class: &str, method: &str) -> Option<&'static str> {
+    let rigid = class == "SE3";
+    Some(match (method, rigid) {
+        ("Rx", false) => "rotx",
+        ("Ry", false) => "roty",
+        ("Rz", false) => "rotz",
+        ("Rx", true) => "trotx",
+        ("Ry", true) => "troty",
+        ("Rz", true) => "trotz",
+        ("rpy", false) => "rpy2r",
+        ("rpy", true) => "rpy2tr",
+        ("eul", false) => "eul2r",
+        ("eul", true) => "eul2tr",
+        ("angvec", false) => "angvec2r",
+        ("angvec", true) => "angvec2tr",
+        ("oa", false) => "oa2r",
+        ("oa", true) => "oa2tr",
+        ("exp", _) => "trexp",
+        _ => return None,
+    })
+}
+
+impl Session {
+    /// `SO2`, `SE2`, `SO3`, `SE3` of symbols: the matrix, marked as the rotation or rigid
+    /// transform it is, so that products stay one and `inv` is Eq. 2.25.
+    pub(super) fn sym_object(&mut self, class: &str, vals: &[(Value, Span)], s: Span) -> R<Value> {
+        use pose_sym::matrix::Kind;
+        let mut args = Vec::with_capacity(vals.len());
+        for (v, sp) in vals {
+            args.push((lift(v, *sp)?, *sp));
+        }
+        let call = |name: &str, args: &[(SymValue, Span)]| -> R<SymValue> {
+            sy::call(name, args, s)
+                .map_err(sym_err)?
+                .ok_or_else(|| Error {
+                    line: s.line,
+                    col: s.col,
+                    message: format!("{name} has no symbolic form"),
+                })
+        };
+        let shape = args
+            .first()
+            .and_then(|(v, _)| v.to_matrix())
+            .map(|m| m.shape());
+        let m = match (class, args.len(), shape) {
+            ("SO2", 1, Some((1, 1))) => call("rot2", &args)?,
+            ("SO2", 1, Some((2, 2))) | ("SO3", 1, Some((3, 3))) => args[0].0.clone(),
+            ("SO3", 1, Some((4, 4))) => call("t2r", &args)?,
+            ("SE2", 1, Some((3, 3))) | ("SE3", 1, Some((4, 4))) => args[0].0.clone(),
+            ("SE2", 1, Some((2, 2))) | ("SE3", 1, Some((3, 3))) => call("r2t", &args)?,
+            ("SE2", 1, Some((1, 1))) => call("trot2", &args)?,
+            ("SE2", 2 | 3, _) => {
+                let t = call("transl2", &args[..2])?;
+                let r = match args.get(2) {
+                    Some(th) => call("trot2", std::slice::from_ref(th))?,
+                    None => SymValue::Matrix(Matrix::identity(3)),
+                };
+                sy::binary("*", &t, &r, s).map_err(sym_err)?
+            }
+            ("SE3", 3, _) => call("transl", &args)?,
+            ("SE3", 2, Some((3, 3))) => {
+                let r = args[0].0.to_matrix().expect("a matrix");
+                let t = args[1].0.to_matrix().filter(|t| t.entries().len() == 3);
+                let Some(t) = t else {
+                    return err(args[1].1, "SE3(R, t) needs a 3-vector t");
+                };
+                SymValue::Matrix(Matrix::homogeneous(
+                    &r,
+                    &Matrix::column(t.entries().to_vec()),
+                ))
+            }
+            _ => {
+                return err(
+                    s,
+                    format!("{class} of symbols takes the forms of its numbers (help {class})"),
+                )
+            }
+        };
+        let Some(mat) = m.to_matrix() else {
+            return err(s, format!("{class} needs a matrix"));
+        };
+        let (n, rigid) = match class {
+            "SO2" => (2, false),
+            "SE2" => (3, true),
+            "SO3" => (3, false),
+            _ => (4, true),
+        };
+        if mat.shape() != (n, n) {
+            return err(
+                s,
+                format!(
+                    "{class} needs a {n}x{n} matrix, got {}x{}",
+                    mat.rows(),
+                    mat.cols()
+                ),
+            );
+        }
+        let kind = if rigid { Kind::Rigid } else { Kind::Rotation };
+        Ok(Value::Sym(SymValue::Matrix(mat.with_kind(kind))))
+    }
+
+    /// `SO3.Rx(theta)`, `SE3.rpy(r, p, y)` … of symbols: the classic function's symbolic side.
+    pub(super) fn sym_static(
+        &mut self,
+        class: &str,
+        method: &str,
+        vals: Vec<(Value, Span)>,
+        s: Span,
+    ) -> R<Value> {
+        let Some(f) = classic_of(class, method).filter(|_| class == "SO3" || class == "SE3") else {
+            return err(
+                s,
+                format!("{class}.{method} takes numbers only: substitute values first"),
+            );
+        };
+        let m = self.sym_call(f, vals, s, 1)?;
+        self.sym_object(class, &[(m, s)], s)
+    }
+
+    /// A property or method of a symbolic rotation or transform: `.R`, `.t`, `.T`, `.inv`,
+    /// `.torpy`, `.toeul`, `.SO3`, `.SE3`, `.double`.
+    pub(super) fn sym_method(
+        &mut self,
+        v: &SymValue,
+        name: &str,
+        vals: Vec<(Value, Span)>,
+        s: Span,
+    ) -> R<Option<Value>> {
+        use pose_sym::matrix::Kind;
+        let Some(m) = v.to_matrix() else {
+            return Ok(None);
+        };
+        let (r, c) = m.shape();
+        let homogeneous = r == c && (r == 3 || r == 4) && m.kind() == Kind::Rigid;
+        let mut args = vec![(Value::Sym(v.clone()), s)];
+        args.extend(vals);
+        let out = match name {
+            "R" if homogeneous => self.sym_call("t2r", args, s, 1)?,
+            "R" if m.kind() == Kind::Rotation => Value::Sym(v.clone()),
+            "t" | "transl" if homogeneous => {
+                let t = m.block(0, c - 1, r - 1, 1).map_err(|e| Error {
+                    line: s.line,
+                    col: s.col,
+                    message: e.to_string(),
+                })?;
+                Value::Sym(SymValue::from_matrix(t))
+            }
+            "T" if homogeneous => Value::Sym(v.clone()),
+            "T" if m.kind() == Kind::Rotation => self.sym_call("r2t", args, s, 1)?,
+            "inv" => self.sym_call("inv", args, s, 1)?,
+            "double" => self.session_function("double", args, s)?,
+            "torpy" => self.sym_call("tr2rpy", args, s, 1)?,
+            "toeul" => self.sym_call("tr2eul", args, s, 1)?,
+            "SO3" if (r, c) == (4, 4) => self.sym_object("SO3", &args, s)?,
+            "SE3" if (r, c) == (3, 3) => self.sym_object("SE3", &args, s)?,
+            _ => return Ok(None),
+        };
+        Ok(Some(out))
     }
 }
