@@ -16,6 +16,7 @@
 
 pub mod assume;
 pub mod calculus;
+#[cfg(feature = "codegen")]
 pub mod codegen;
 pub mod construct;
 pub mod derive;
