@@ -599,11 +599,15 @@ fn read_scalar(src: &str) -> Result<Expr, String> {
             )),
             ExKind::Ident(n) if n == "pi" => SymValue::Scalar(Expr::pi()),
             ExKind::Ident(n) => SymValue::Scalar(Expr::sym(n)),
-            ExKind::Unary("-", x) => {
-                binary("-", &SymValue::Scalar(Expr::zero()), &read(x)?, e.span).map_err(m)?
-            }
-            ExKind::Unary("+", x) => read(x)?,
-            ExKind::Binary(op, a, b) => binary(op, &read(a)?, &read(b)?, e.span).map_err(m)?,
+            ExKind::Unary(crate::lang::ast::UnOp::Neg, x) => binary(
+                crate::lang::ast::BinOp::Sub,
+                &SymValue::Scalar(Expr::zero()),
+                &read(x)?,
+                e.span,
+            )
+            .map_err(m)?,
+            ExKind::Unary(crate::lang::ast::UnOp::Plus, x) => read(x)?,
+            ExKind::Binary(op, a, b) => binary(*op, &read(a)?, &read(b)?, e.span).map_err(m)?,
             ExKind::Call(f, args) => {
                 let ExKind::Ident(name) = &f.kind else {
                     return Err("a function name is needed here".into());

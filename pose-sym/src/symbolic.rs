@@ -8,12 +8,12 @@
 //!
 //! ```
 //! use pose_sym::symbolic::{binary, call, SymValue};
-//! use pose_sym::lang::ast::Span;
+//! use pose_sym::lang::ast::{BinOp, Span};
 //! use pose_sym::Expr;
 //! let at = Span { line: 1, col: 1 };
 //! let th = SymValue::Scalar(Expr::sym("theta"));
 //! let r = call("rot2", &[(th, at)], at).unwrap().unwrap();
-//! let rr = binary("*", &r, &r, at).unwrap();
+//! let rr = binary(BinOp::Mul, &r, &r, at).unwrap();
 //! let SymValue::Matrix(m) = rr else { panic!() };
 //! assert_eq!(m.entry(0, 0).to_string(), "cos(theta)^2 - sin(theta)^2");
 //! assert!(call("fprintf", &[], at).unwrap().is_none()); // no symbolic side
@@ -246,7 +246,7 @@ pub fn elementwise(
 }
 
 /// A binary operator (`+ - * / \\ ^ .* ./ .^`, comparisons, `& |`) on symbolic values.
-pub fn binary(op: &str, x: &SymValue, y: &SymValue, span: Span) -> Result<SymValue, SymError> {
+pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymValue, SymError> {
     use SymValue::*;
     let mat_err = |e: crate::matrix::MatrixError| SymError {
         line: span.line,
@@ -254,42 +254,44 @@ pub fn binary(op: &str, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVal
         message: e.to_string(),
     };
     match (op, x, y) {
-        ("+", Quat(a), Quat(b)) => Ok(Quat(a.add(b))),
-        ("-", Quat(a), Quat(b)) => Ok(Quat(a.sub(b))),
-        ("*", Quat(a), Quat(b)) => Ok(Quat(a.mul(b))),
-        ("*", Quat(a), Scalar(k)) | ("*", Scalar(k), Quat(a)) => Ok(Quat(a.scale(k))),
-        ("*", Quat(q), Matrix(v)) if v.is_vector() && v.entries().len() == 3 => {
+        (BinOp::Add, Quat(a), Quat(b)) => Ok(Quat(a.add(b))),
+        (BinOp::Sub, Quat(a), Quat(b)) => Ok(Quat(a.sub(b))),
+        (BinOp::Mul, Quat(a), Quat(b)) => Ok(Quat(a.mul(b))),
+        (BinOp::Mul, Quat(a), Scalar(k)) | (BinOp::Mul, Scalar(k), Quat(a)) => Ok(Quat(a.scale(k))),
+        (BinOp::Mul, Quat(q), Matrix(v)) if v.is_vector() && v.entries().len() == 3 => {
             let e = v.entries();
             let r = q.rotate(&[e[0].clone(), e[1].clone(), e[2].clone()]);
             Ok(Matrix(crate::Matrix::column(r.to_vec())))
         }
-        ("/", Quat(a), Quat(b)) => Ok(Quat(a.mul(&b.inverse()))),
-        ("/", Quat(a), Scalar(k)) => Ok(Quat(a.scale(&k.recip()))),
+        (BinOp::Div, Quat(a), Quat(b)) => Ok(Quat(a.mul(&b.inverse()))),
+        (BinOp::Div, Quat(a), Scalar(k)) => Ok(Quat(a.scale(&k.recip()))),
         (_, Quat(_), _) | (_, _, Quat(_)) => err(
             span,
             format!("'{op}' is not defined for these quaternion operands"),
         ),
-        ("+", ..) => elementwise(x, y, span, |a, b| a + b),
-        ("-", ..) => elementwise(x, y, span, |a, b| a - b),
-        (".*", ..) => elementwise(x, y, span, |a, b| a * b),
-        ("./", ..) => elementwise(x, y, span, |a, b| a / b),
-        ("*", Matrix(a), Matrix(b)) => a.try_mul(b).map(SymValue::from_matrix).map_err(mat_err),
-        ("*", ..) => elementwise(x, y, span, |a, b| a * b),
-        ("/", _, Scalar(b)) => {
+        (BinOp::Add, ..) => elementwise(x, y, span, |a, b| a + b),
+        (BinOp::Sub, ..) => elementwise(x, y, span, |a, b| a - b),
+        (BinOp::ElMul, ..) => elementwise(x, y, span, |a, b| a * b),
+        (BinOp::ElDiv, ..) => elementwise(x, y, span, |a, b| a / b),
+        (BinOp::Mul, Matrix(a), Matrix(b)) => {
+            a.try_mul(b).map(SymValue::from_matrix).map_err(mat_err)
+        }
+        (BinOp::Mul, ..) => elementwise(x, y, span, |a, b| a * b),
+        (BinOp::Div, _, Scalar(b)) => {
             if b.is_zero() {
                 return err(span, "division by zero");
             }
             elementwise(x, y, span, |a, b| a / b)
         }
-        ("/", Matrix(a), Matrix(b)) => {
+        (BinOp::Div, Matrix(a), Matrix(b)) => {
             let inv = b.inverse().map_err(mat_err)?;
             a.try_mul(&inv).map(SymValue::from_matrix).map_err(mat_err)
         }
-        ("\\", Matrix(a), Matrix(b)) => {
+        (BinOp::LeftDiv, Matrix(a), Matrix(b)) => {
             let inv = a.inverse().map_err(mat_err)?;
             inv.try_mul(b).map(SymValue::from_matrix).map_err(mat_err)
         }
-        ("^", Matrix(m), Scalar(k)) => match k.as_num() {
+        (BinOp::Pow, Matrix(m), Scalar(k)) => match k.as_num() {
             Some(r) if r.is_integer() => {
                 m.pow(r.numer()).map(SymValue::from_matrix).map_err(mat_err)
             }
@@ -298,7 +300,7 @@ pub fn binary(op: &str, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVal
                 format!("a matrix power needs an integer exponent, got {k}"),
             ),
         },
-        ("^" | ".^", _, Scalar(k)) => {
+        (BinOp::Pow | BinOp::ElPow, _, Scalar(k)) => {
             let Some(r) = k.as_num() else {
                 return err(span, format!("the exponent {k} must be a number"));
             };
@@ -316,22 +318,22 @@ pub fn binary(op: &str, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVal
                 )
             }
         }
-        ("==" | "~=" | "<" | "<=" | ">" | ">=", ..) => {
+        (BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge, ..) => {
             let f = match op {
-                "==" => Func::Eq,
-                "~=" => Func::Ne,
-                "<" => Func::Lt,
-                "<=" => Func::Le,
-                ">" => Func::Gt,
+                BinOp::Eq => Func::Eq,
+                BinOp::Ne => Func::Ne,
+                BinOp::Lt => Func::Lt,
+                BinOp::Le => Func::Le,
+                BinOp::Gt => Func::Gt,
                 _ => Func::Ge,
             };
             elementwise(x, y, span, |a, b| Expr::call(f, vec![a.clone(), b.clone()]))
         }
-        ("&&" | "&", ..) => elementwise(x, y, span, |a, b| {
+        (BinOp::AndAnd | BinOp::And, ..) => elementwise(x, y, span, |a, b| {
             let nb = Expr::call(Func::Ne, vec![b.clone(), Expr::zero()]);
             Expr::call(Func::Select, vec![a.clone(), nb, Expr::zero()])
         }),
-        ("||" | "|", ..) => elementwise(x, y, span, |a, b| {
+        (BinOp::OrOr | BinOp::Or, ..) => elementwise(x, y, span, |a, b| {
             let nb = Expr::call(Func::Ne, vec![b.clone(), Expr::zero()]);
             Expr::call(Func::Select, vec![a.clone(), Expr::one(), nb])
         }),

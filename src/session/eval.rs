@@ -5,7 +5,7 @@ use super::symbolic::{self as sym, constant, lift, sym_err};
 use super::value::{scalar, Lambda, Value};
 use super::{err, idents, Session, R};
 use nalgebra::DMatrix;
-use pose_sym::lang::ast::{Ex, ExKind, FunctionDef, Span};
+use pose_sym::lang::ast::{BinOp, Ex, ExKind, FunctionDef, Span, UnOp};
 use pose_sym::symbolic::{self as sy, SymValue};
 use pose_sym::{Expr, Matrix};
 use std::collections::{BTreeMap, BTreeSet};
@@ -62,18 +62,18 @@ impl Session {
             ExKind::Unary(op, x) => {
                 let v = self.eval(x)?;
                 match (*op, v) {
-                    ("+", v) => Ok(v),
-                    ("-", Value::Num(m)) => Ok(Value::Num(-m)),
-                    ("-", Value::Sym(v)) => sy::scale(&v, &Expr::int(-1), e.span)
+                    (UnOp::Plus, v) => Ok(v),
+                    (UnOp::Neg, Value::Num(m)) => Ok(Value::Num(-m)),
+                    (UnOp::Neg, Value::Sym(v)) => sy::scale(&v, &Expr::int(-1), e.span)
                         .map(Value::Sym)
                         .map_err(sym_err),
-                    ("~" | "!", Value::Sym(v)) => {
+                    (UnOp::Not, Value::Sym(v)) => {
                         let zero = SymValue::Scalar(Expr::zero());
-                        sy::binary("==", &v, &zero, e.span)
+                        sy::binary(BinOp::Eq, &v, &zero, e.span)
                             .map(Value::Sym)
                             .map_err(sym_err)
                     }
-                    ("~" | "!", Value::Num(m)) => {
+                    (UnOp::Not, Value::Num(m)) => {
                         Ok(Value::Num(m.map(|a| if a == 0.0 { 1.0 } else { 0.0 })))
                     }
                     (op, v) => err(
@@ -91,15 +91,15 @@ impl Session {
                 v => err(e.span, format!("a {} cannot be transposed", v.type_name())),
             },
             ExKind::Binary(op, a, b) => {
-                if *op == "&&" || *op == "||" {
+                if matches!(op, BinOp::AndAnd | BinOp::OrOr) {
                     let x = self.truth(a)?;
-                    if (*op == "&&" && !x) || (*op == "||" && x) {
+                    if (*op == BinOp::AndAnd && !x) || (*op == BinOp::OrOr && x) {
                         return Ok(scalar(x as u8 as f64));
                     }
                     return Ok(scalar(self.truth(b)? as u8 as f64));
                 }
                 let (x, y) = (self.eval(a)?, self.eval(b)?);
-                self.binary(op, x, y, e.span)
+                self.binary(*op, x, y, e.span)
             }
             ExKind::Matrix(rows) => self.matrix_literal(rows),
             ExKind::Range(a, s, b) if self.exact => {
@@ -604,7 +604,7 @@ impl Session {
     /// Numeric binary operators, elementwise with scalar expansion where MATLAB has it.
     pub(super) fn num_binary(
         &self,
-        op: &str,
+        op: BinOp,
         x: DMatrix<f64>,
         y: DMatrix<f64>,
         s: Span,
@@ -634,35 +634,35 @@ impl Session {
         };
         let b = |c: bool| if c { 1.0 } else { 0.0 };
         match op {
-            "+" => ew(&|a, b| a + b),
-            "-" => ew(&|a, b| a - b),
-            ".*" => ew(&|a, b| a * b),
-            "./" => ew(&|a, b| a / b),
-            ".^" => ew(&f64::powf),
-            "==" => ew(&|p, q| b(p == q)),
-            "~=" | "!=" => ew(&|p, q| b(p != q)),
-            "<" => ew(&|p, q| b(p < q)),
-            "<=" => ew(&|p, q| b(p <= q)),
-            ">" => ew(&|p, q| b(p > q)),
-            ">=" => ew(&|p, q| b(p >= q)),
-            "&" => ew(&|p, q| b(p != 0.0 && q != 0.0)),
-            "|" => ew(&|p, q| b(p != 0.0 || q != 0.0)),
-            "*" if x.len() == 1 || y.len() == 1 => ew(&|a, b| a * b),
-            "*" if x.ncols() == y.nrows() => Ok(Value::Num(&x * &y)),
-            "*" => {
+            BinOp::Add => ew(&|a, b| a + b),
+            BinOp::Sub => ew(&|a, b| a - b),
+            BinOp::ElMul => ew(&|a, b| a * b),
+            BinOp::ElDiv => ew(&|a, b| a / b),
+            BinOp::ElPow => ew(&f64::powf),
+            BinOp::Eq => ew(&|p, q| b(p == q)),
+            BinOp::Ne => ew(&|p, q| b(p != q)),
+            BinOp::Lt => ew(&|p, q| b(p < q)),
+            BinOp::Le => ew(&|p, q| b(p <= q)),
+            BinOp::Gt => ew(&|p, q| b(p > q)),
+            BinOp::Ge => ew(&|p, q| b(p >= q)),
+            BinOp::And => ew(&|p, q| b(p != 0.0 && q != 0.0)),
+            BinOp::Or => ew(&|p, q| b(p != 0.0 || q != 0.0)),
+            BinOp::Mul if x.len() == 1 || y.len() == 1 => ew(&|a, b| a * b),
+            BinOp::Mul if x.ncols() == y.nrows() => Ok(Value::Num(&x * &y)),
+            BinOp::Mul => {
                 shape_err("'*' (matrix product: columns of the left must equal rows of the right)")
             }
-            "/" if y.len() == 1 => ew(&|a, b| a / b),
-            "/" => match y.clone().try_inverse() {
+            BinOp::Div if y.len() == 1 => ew(&|a, b| a / b),
+            BinOp::Div => match y.clone().try_inverse() {
                 Some(i) if x.ncols() == y.nrows() => Ok(Value::Num(&x * i)),
                 _ => shape_err("'/' (needs a square, invertible right operand)"),
             },
-            "\\" => match x.clone().try_inverse() {
+            BinOp::LeftDiv => match x.clone().try_inverse() {
                 Some(i) if x.nrows() == y.nrows() => Ok(Value::Num(i * &y)),
                 _ => shape_err("'\\' (needs a square, invertible left operand)"),
             },
-            "^" if x.len() == 1 && y.len() == 1 => ew(&f64::powf),
-            "^" if x.nrows() == x.ncols() && y.len() == 1 && y[(0, 0)].fract() == 0.0 => {
+            BinOp::Pow if x.len() == 1 && y.len() == 1 => ew(&f64::powf),
+            BinOp::Pow if x.nrows() == x.ncols() && y.len() == 1 && y[(0, 0)].fract() == 0.0 => {
                 let k = y[(0, 0)];
                 let base = if k < 0.0 {
                     match x.clone().try_inverse() {
@@ -678,7 +678,7 @@ impl Session {
                 }
                 Ok(Value::Num(r))
             }
-            "^" => err(
+            BinOp::Pow => err(
                 s,
                 "'^' needs a scalar, or a square matrix to an integer power",
             ),

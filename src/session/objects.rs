@@ -8,6 +8,7 @@ use nalgebra::{DMatrix, Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector4, Ve
 use pose_runtime::classic::{self as c, Twist2, Twist3};
 use pose_runtime::kernels as k;
 use pose_runtime::plucker::Plucker;
+use pose_sym::lang::ast::BinOp;
 use pose_sym::lang::ast::Span;
 use pose_sym::symbolic::SymValue;
 
@@ -130,17 +131,17 @@ pub(super) fn quat_of(r: &Matrix3<f64>) -> Value {
 
 impl Session {
     /// Any binary operator: numbers, then the objects' `*`, `/` and `.*`.
-    pub(super) fn binary(&mut self, op: &str, x: Value, y: Value, s: Span) -> R<Value> {
+    pub(super) fn binary(&mut self, op: BinOp, x: Value, y: Value, s: Span) -> R<Value> {
         match (op, x, y) {
             (_, Value::Num(a), Value::Num(b)) => self.num_binary(op, a, b, s),
             (_, x, y) if x.is_symbolic() || y.is_symbolic() => self.sym_binary(op, &x, &y, s),
-            ("*", Value::Pose(a), Value::Pose(b)) if a.kind() == b.kind() => {
+            (BinOp::Mul, Value::Pose(a), Value::Pose(b)) if a.kind() == b.kind() => {
                 Ok(Value::Pose(a.compose(&b).expect("one class")))
             }
-            ("/", Value::Pose(a), Value::Pose(b)) if a.kind() == b.kind() => {
+            (BinOp::Div, Value::Pose(a), Value::Pose(b)) if a.kind() == b.kind() => {
                 Ok(Value::Pose(a.compose(&b.inverse()).expect("one class")))
             }
-            ("*" | "/", Value::Pose(a), Value::Pose(b)) => err(
+            (BinOp::Mul | BinOp::Div, Value::Pose(a), Value::Pose(b)) => err(
                 s,
                 format!(
                     "'{op}' needs two poses of one class, got {} and {}",
@@ -148,25 +149,29 @@ impl Session {
                     b.kind().name()
                 ),
             ),
-            ("*", Value::Pose(a), Value::Num(v)) => act(&a, &v, s),
-            ("*", Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qmul(&a, &b))),
-            ("/", Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qmul(&a, &qinv(&b)))),
-            (".*", Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qunit(&qmul(&a, &b)))),
-            ("./", Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qunit(&qmul(&a, &qinv(&b))))),
-            ("*", Value::Quat(q), Value::Num(v)) if v.nrows() == 3 => {
+            (BinOp::Mul, Value::Pose(a), Value::Num(v)) => act(&a, &v, s),
+            (BinOp::Mul, Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qmul(&a, &b))),
+            (BinOp::Div, Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qmul(&a, &qinv(&b)))),
+            (BinOp::ElMul, Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qunit(&qmul(&a, &b)))),
+            (BinOp::ElDiv, Value::Quat(a), Value::Quat(b)) => {
+                Ok(Value::Quat(qunit(&qmul(&a, &qinv(&b)))))
+            }
+            (BinOp::Mul, Value::Quat(q), Value::Num(v)) if v.nrows() == 3 => {
                 let r = c::q2r(&qv(&q));
                 Ok(Value::Num(dm(&r) * v))
             }
-            ("*", Value::Twist3(a), Value::Twist3(b)) => Ok(Value::Twist3(a.compose(&b))),
-            ("*", Value::Twist2(a), Value::Twist2(b)) => Ok(Value::Twist2(a.compose(&b))),
-            ("*", Value::Num(k), Value::Twist3(t)) | ("*", Value::Twist3(t), Value::Num(k))
+            (BinOp::Mul, Value::Twist3(a), Value::Twist3(b)) => Ok(Value::Twist3(a.compose(&b))),
+            (BinOp::Mul, Value::Twist2(a), Value::Twist2(b)) => Ok(Value::Twist2(a.compose(&b))),
+            (BinOp::Mul, Value::Num(k), Value::Twist3(t))
+            | (BinOp::Mul, Value::Twist3(t), Value::Num(k))
                 if k.len() == 1 =>
             {
                 Ok(Value::Twist3(Twist3 {
                     s: t.s.map(|x| x * k[(0, 0)]),
                 }))
             }
-            ("*", Value::Num(k), Value::Twist2(t)) | ("*", Value::Twist2(t), Value::Num(k))
+            (BinOp::Mul, Value::Num(k), Value::Twist2(t))
+            | (BinOp::Mul, Value::Twist2(t), Value::Num(k))
                 if k.len() == 1 =>
             {
                 Ok(Value::Twist2(Twist2 {

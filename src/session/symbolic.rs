@@ -168,7 +168,13 @@ fn symbols_of(v: &Value, s: Span, what: &str) -> R<Vec<Symbol>> {
 
 impl Session {
     /// A binary operator with a symbolic operand.
-    pub(super) fn sym_binary(&self, op: &str, x: &Value, y: &Value, s: Span) -> R<Value> {
+    pub(super) fn sym_binary(
+        &self,
+        op: pose_sym::lang::ast::BinOp,
+        x: &Value,
+        y: &Value,
+        s: Span,
+    ) -> R<Value> {
         let (a, b) = (lift(x, s)?, lift(y, s)?);
         sy::binary(op, &a, &b, s)
             .map(|v| self.settle(v))
@@ -714,7 +720,7 @@ impl Session {
                     Some(th) => call("trot2", std::slice::from_ref(th))?,
                     None => SymValue::Matrix(Matrix::identity(3)),
                 };
-                sy::binary("*", &t, &r, s).map_err(sym_err)?
+                sy::binary(pose_sym::lang::ast::BinOp::Mul, &t, &r, s).map_err(sym_err)?
             }
             ("SE3", 3, _) => call("transl", &args)?,
             ("SE3", 2, Some((3, 3))) => {

@@ -31,10 +31,10 @@ pub enum ExKind {
     Colon,
     /// `end` inside an index (the last element).
     End,
-    /// A prefix operator: `-`, `+`, `~`.
-    Unary(&'static str, Box<Ex>),
+    /// A prefix operator.
+    Unary(UnOp, Box<Ex>),
     /// A binary operator.
-    Binary(&'static str, Box<Ex>, Box<Ex>),
+    Binary(BinOp, Box<Ex>, Box<Ex>),
     /// Transpose `'` (or `.'`).
     Transpose(Box<Ex>),
     /// `f(args)`: a call or an index, decided when evaluated.
@@ -108,4 +108,128 @@ pub struct FunctionDef {
     pub outputs: Vec<String>,
     /// The statements.
     pub body: Vec<Stmt>,
+}
+
+/// A prefix operator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UnOp {
+    /// `-x`.
+    Neg,
+    /// `+x`.
+    Plus,
+    /// `~x` (logical not).
+    Not,
+}
+
+/// A binary operator.
+///
+/// ```
+/// use pose_sym::lang::ast::BinOp;
+/// assert_eq!(BinOp::from_symbol(".*"), Some(BinOp::ElMul));
+/// assert_eq!(BinOp::ElMul.symbol(), ".*");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    /// `+`.
+    Add,
+    /// `-`.
+    Sub,
+    /// `*`: the matrix product.
+    Mul,
+    /// `/`: `a * inv(b)`.
+    Div,
+    /// `\`: `inv(a) * b`.
+    LeftDiv,
+    /// `^`: the matrix power.
+    Pow,
+    /// `.*`.
+    ElMul,
+    /// `./`.
+    ElDiv,
+    /// `.^`.
+    ElPow,
+    /// `==`.
+    Eq,
+    /// `~=` (or `!=`).
+    Ne,
+    /// `<`.
+    Lt,
+    /// `<=`.
+    Le,
+    /// `>`.
+    Gt,
+    /// `>=`.
+    Ge,
+    /// `&`, elementwise.
+    And,
+    /// `|`, elementwise.
+    Or,
+    /// `&&`, short-circuit.
+    AndAnd,
+    /// `||`, short-circuit.
+    OrOr,
+}
+
+impl UnOp {
+    /// The operator as written.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            UnOp::Neg => "-",
+            UnOp::Plus => "+",
+            UnOp::Not => "~",
+        }
+    }
+}
+
+impl BinOp {
+    const ALL: [(BinOp, &'static str); 19] = [
+        (BinOp::Add, "+"),
+        (BinOp::Sub, "-"),
+        (BinOp::Mul, "*"),
+        (BinOp::Div, "/"),
+        (BinOp::LeftDiv, "\\"),
+        (BinOp::Pow, "^"),
+        (BinOp::ElMul, ".*"),
+        (BinOp::ElDiv, "./"),
+        (BinOp::ElPow, ".^"),
+        (BinOp::Eq, "=="),
+        (BinOp::Ne, "~="),
+        (BinOp::Lt, "<"),
+        (BinOp::Le, "<="),
+        (BinOp::Gt, ">"),
+        (BinOp::Ge, ">="),
+        (BinOp::And, "&"),
+        (BinOp::Or, "|"),
+        (BinOp::AndAnd, "&&"),
+        (BinOp::OrOr, "||"),
+    ];
+
+    /// The operator as written.
+    pub fn symbol(self) -> &'static str {
+        BinOp::ALL
+            .iter()
+            .find(|(o, _)| *o == self)
+            .map(|(_, s)| *s)
+            .expect("every operator is listed")
+    }
+
+    /// The operator written `s` (`!=` is `~=`).
+    pub fn from_symbol(s: &str) -> Option<BinOp> {
+        if s == "!=" {
+            return Some(BinOp::Ne);
+        }
+        BinOp::ALL.iter().find(|(_, t)| *t == s).map(|(o, _)| *o)
+    }
+}
+
+impl std::fmt::Display for BinOp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.symbol())
+    }
+}
+
+impl std::fmt::Display for UnOp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.symbol())
+    }
 }

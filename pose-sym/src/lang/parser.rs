@@ -18,6 +18,19 @@ struct Parser {
     index_depth: usize,
 }
 
+/// The operator of a token the grammar takes as one.
+fn binop(o: &str) -> BinOp {
+    BinOp::from_symbol(o).expect("the grammar's operators are BinOps")
+}
+
+fn unop(o: &str) -> UnOp {
+    match o {
+        "-" => UnOp::Neg,
+        "+" => UnOp::Plus,
+        _ => UnOp::Not,
+    }
+}
+
 /// Parses a whole script.
 ///
 /// ```
@@ -442,7 +455,7 @@ impl Parser {
             self.next();
             let rhs = self.binary(level + 1)?;
             lhs = Ex {
-                kind: ExKind::Binary(o, Box::new(lhs), Box::new(rhs)),
+                kind: ExKind::Binary(binop(o), Box::new(lhs), Box::new(rhs)),
                 span,
             };
         }
@@ -499,7 +512,7 @@ impl Parser {
             self.next();
             let rhs = self.multiplicative()?;
             lhs = Ex {
-                kind: ExKind::Binary(o, Box::new(lhs), Box::new(rhs)),
+                kind: ExKind::Binary(binop(o), Box::new(lhs), Box::new(rhs)),
                 span,
             };
         }
@@ -513,7 +526,7 @@ impl Parser {
             self.next();
             let rhs = self.unary()?;
             lhs = Ex {
-                kind: ExKind::Binary(o, Box::new(lhs), Box::new(rhs)),
+                kind: ExKind::Binary(binop(o), Box::new(lhs), Box::new(rhs)),
                 span,
             };
         }
@@ -526,7 +539,7 @@ impl Parser {
             self.next();
             let e = self.unary()?;
             return Ok(Ex {
-                kind: ExKind::Unary(o, Box::new(e)),
+                kind: ExKind::Unary(unop(o), Box::new(e)),
                 span,
             });
         }
@@ -543,14 +556,14 @@ impl Parser {
                 self.next();
                 let e = self.postfix()?;
                 Ex {
-                    kind: ExKind::Unary(u, Box::new(e)),
+                    kind: ExKind::Unary(unop(u), Box::new(e)),
                     span: s,
                 }
             } else {
                 self.postfix()?
             };
             base = Ex {
-                kind: ExKind::Binary(o, Box::new(base), Box::new(exp)),
+                kind: ExKind::Binary(binop(o), Box::new(base), Box::new(exp)),
                 span,
             };
         }
@@ -759,10 +772,10 @@ mod tests {
 
     #[test]
     fn unary_minus_binds_looser_than_power() {
-        let ExKind::Unary("-", inner) = one("-2^2") else {
+        let ExKind::Unary(UnOp::Neg, inner) = one("-2^2") else {
             panic!()
         };
-        assert!(matches!(inner.kind, ExKind::Binary("^", ..)));
+        assert!(matches!(inner.kind, ExKind::Binary(BinOp::Pow, ..)));
     }
 
     #[test]
