@@ -39,7 +39,25 @@ commands:
   help  print this text.
 ";
 
+/// The stack the command runs on: deep enough for the parser's nesting limit and the longest
+/// chains it accepts, whatever the platform's default for the main thread.
+const STACK: usize = 256 << 20;
+
 fn main() -> ExitCode {
+    match std::thread::Builder::new()
+        .name("pose".into())
+        .stack_size(STACK)
+        .spawn(command)
+    {
+        Ok(h) => h.join().unwrap_or_else(|_| ExitCode::from(101)),
+        Err(e) => {
+            eprintln!("Error: cannot start: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn command() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(cmd) = args.first() else {
         return run_cmd::repl(&[]);

@@ -98,8 +98,23 @@ impl Session {
                     }
                     return Ok(scalar(self.truth(b)? as u8 as f64));
                 }
-                let (x, y) = (self.eval(a)?, self.eval(b)?);
-                self.binary(*op, x, y, e.span)
+                // A chain `a + b + c …` is a left spine: walked without recursion, so its
+                // length is bounded by the parser's chain limit, not by the stack.
+                let mut rights = vec![(*op, &**b, e.span)];
+                let mut left = &**a;
+                while let ExKind::Binary(o, l, r) = &left.kind {
+                    if matches!(o, BinOp::AndAnd | BinOp::OrOr) {
+                        break;
+                    }
+                    rights.push((*o, &**r, left.span));
+                    left = &**l;
+                }
+                let mut acc = self.eval(left)?;
+                for (o, r, at) in rights.into_iter().rev() {
+                    let y = self.eval(r)?;
+                    acc = self.binary(o, acc, y, at)?;
+                }
+                Ok(acc)
             }
             ExKind::Matrix(rows) => self.matrix_literal(rows),
             ExKind::Range(a, s, b) if self.exact => {

@@ -18,6 +18,57 @@ pub struct Ex {
     pub span: Span,
 }
 
+impl Ex {
+    /// Moves the kind out, leaving a leaf (`Ex` has a `Drop` of its own, so its fields cannot
+    /// be moved out by a pattern).
+    pub fn take_kind(&mut self) -> ExKind {
+        std::mem::replace(&mut self.kind, ExKind::Colon)
+    }
+}
+
+impl Drop for Ex {
+    /// Drops the tree without recursion: a chain of 100,000 operators is as deep as it is
+    /// long, deeper than a thread's stack would take recursively.
+    fn drop(&mut self) {
+        fn children(k: ExKind, out: &mut Vec<Ex>) {
+            match k {
+                ExKind::Unary(_, a) | ExKind::Transpose(a) | ExKind::Field(a, _) => out.push(*a),
+                ExKind::Lambda(_, a) => out.push(*a),
+                ExKind::Binary(_, a, b) => {
+                    out.push(*a);
+                    out.push(*b);
+                }
+                ExKind::Call(f, args) => {
+                    out.push(*f);
+                    out.extend(args);
+                }
+                ExKind::Matrix(rows) => out.extend(rows.into_iter().flatten()),
+                ExKind::Range(a, s, b) => {
+                    out.push(*a);
+                    out.extend(s.map(|s| *s));
+                    out.push(*b);
+                }
+                ExKind::Num(_)
+                | ExKind::Str(_)
+                | ExKind::Ident(_)
+                | ExKind::Colon
+                | ExKind::End => {}
+            }
+        }
+        if matches!(
+            self.kind,
+            ExKind::Num(_) | ExKind::Str(_) | ExKind::Ident(_) | ExKind::Colon | ExKind::End
+        ) {
+            return;
+        }
+        let mut stack = Vec::new();
+        children(self.take_kind(), &mut stack);
+        while let Some(mut e) = stack.pop() {
+            children(e.take_kind(), &mut stack);
+        }
+    }
+}
+
 /// The kinds of expression.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ExKind {

@@ -52,6 +52,7 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ParseError> {
     let mut out: Vec<Token> = Vec::new();
     let (mut i, mut line, mut col) = (0usize, 1usize, 1usize);
     let mut space = false;
+    let (mut brackets, mut counted) = (0i32, 0usize);
     while i < chars.len() {
         let c = chars[i];
         if c == ' ' || c == '\t' || c == '\r' {
@@ -101,11 +102,16 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ParseError> {
         // A quote right after a value transposes it — after a space too, outside [ ] and { }
         // (`vex(S) '`), unless a command word starts the line (`disp 'hi'`). Anywhere else it
         // opens a string.
-        let brackets = out.iter().fold(0i32, |d, t| match t.tok {
-            Tok::Op("[" | "{") => d + 1,
-            Tok::Op("]" | "}") => d - 1,
-            _ => d,
-        });
+        // The bracket depth, kept up to date with the tokens pushed since last time (a
+        // running count: lexing stays linear).
+        for t in &out[counted..] {
+            match t.tok {
+                Tok::Op("[" | "{") => brackets += 1,
+                Tok::Op("]" | "}") => brackets -= 1,
+                _ => {}
+            }
+        }
+        counted = out.len();
         let command_word = !out.is_empty()
             && matches!(out[out.len() - 1].tok, Tok::Ident(_))
             && (out.len() == 1

@@ -10,7 +10,14 @@ const COMMANDS: [&str; 13] = [
     "about", "help",
 ];
 
+/// How deeply parentheses, brackets, calls, prefix operators and blocks may nest.
+pub const MAX_NESTING: usize = 200;
+
+/// How many operands one chain of binary operators (`1 + 1 + … + 1`) may have.
+pub const MAX_CHAIN: usize = 100_000;
+
 struct Parser {
+    depth: usize,
     toks: Vec<Token>,
     pos: usize,
     /// For each open bracket, whether whitespace separates elements in it.
@@ -45,6 +52,7 @@ fn unop(o: &str) -> UnOp {
 pub fn parse(src: &str) -> Result<Vec<Stmt>, ParseError> {
     let toks = lex(src)?;
     let mut p = Parser {
+        depth: 0,
         toks,
         pos: 0,
         ctx: Vec::new(),
@@ -139,6 +147,10 @@ impl Parser {
 
     /// Statements until one of the keywords `stop` (not consumed) or the end of input.
     fn block(&mut self, stop: &[&str]) -> Result<Vec<Stmt>, ParseError> {
+        self.nested(|p| p.block_at(stop))
+    }
+
+    fn block_at(&mut self, stop: &[&str]) -> Result<Vec<Stmt>, ParseError> {
         let mut out = Vec::new();
         loop {
             self.skip_separators();
@@ -293,13 +305,13 @@ impl Parser {
                 StmtKind::Assign(targets, self.expr()?)
             }
             _ => {
-                let e = self.expr()?;
+                let mut e = self.expr()?;
                 if self.is_op("=") {
                     let eq = self.span();
                     self.next();
-                    let target = match e.kind {
+                    let target = match e.take_kind() {
                         ExKind::Ident(n) => Target::Name(n, e.span),
-                        ExKind::Call(f, args) => match f.kind {
+                        ExKind::Call(mut f, args) => match f.take_kind() {
                             ExKind::Ident(n) => Target::Index(n, args, e.span),
                             _ => {
                                 return Err(ParseError::new(
@@ -428,7 +440,34 @@ impl Parser {
 
     /// An expression.
     fn expr(&mut self) -> Result<Ex, ParseError> {
-        self.binary(0)
+        self.nested(|p| p.binary(0))
+    }
+
+    /// Runs `f` one level deeper, or fails at [`MAX_NESTING`].
+    fn nested<T>(
+        &mut self,
+        f: impl FnOnce(&mut Parser) -> Result<T, ParseError>,
+    ) -> Result<T, ParseError> {
+        if self.depth >= MAX_NESTING {
+            return Err(self.err_here(&format!(
+                "nesting deeper than {MAX_NESTING} levels (parentheses, brackets, calls, unary operators or blocks): split the expression with variables"
+            )));
+        }
+        self.depth += 1;
+        let r = f(self);
+        self.depth -= 1;
+        r
+    }
+
+    /// Counts one more operand of a chain, failing at [`MAX_CHAIN`].
+    fn chain(&self, n: &mut usize) -> Result<(), ParseError> {
+        *n += 1;
+        if *n >= MAX_CHAIN {
+            return Err(self.err_here(&format!(
+                "more than {MAX_CHAIN} operands in one expression: build it in a loop"
+            )));
+        }
+        Ok(())
     }
 
     fn binary(&mut self, level: usize) -> Result<Ex, ParseError> {
@@ -447,10 +486,12 @@ impl Parser {
             return self.range();
         }
         let mut lhs = self.binary(level + 1)?;
+        let mut n = 0;
         while let Tok::Op(o) = self.peek().tok {
             if !LEVELS[level].contains(&o) {
                 break;
             }
+            self.chain(&mut n)?;
             let span = self.span();
             self.next();
             let rhs = self.binary(level + 1)?;
@@ -504,10 +545,12 @@ impl Parser {
 
     fn additive(&mut self) -> Result<Ex, ParseError> {
         let mut lhs = self.multiplicative()?;
+        let mut n = 0;
         while let Tok::Op(o @ ("+" | "-")) = self.peek().tok {
             if self.element_boundary() {
                 break;
             }
+            self.chain(&mut n)?;
             let span = self.span();
             self.next();
             let rhs = self.multiplicative()?;
@@ -521,7 +564,9 @@ impl Parser {
 
     fn multiplicative(&mut self) -> Result<Ex, ParseError> {
         let mut lhs = self.unary()?;
+        let mut n = 0;
         while let Tok::Op(o @ ("*" | "/" | ".*" | "./" | "\\")) = self.peek().tok {
+            self.chain(&mut n)?;
             let span = self.span();
             self.next();
             let rhs = self.unary()?;
@@ -537,7 +582,7 @@ impl Parser {
         if let Tok::Op(o @ ("-" | "+" | "~")) = self.peek().tok {
             let span = self.span();
             self.next();
-            let e = self.unary()?;
+            let e = self.nested(|p| p.unary())?;
             return Ok(Ex {
                 kind: ExKind::Unary(unop(o), Box::new(e)),
                 span,
@@ -548,7 +593,9 @@ impl Parser {
 
     fn power(&mut self) -> Result<Ex, ParseError> {
         let mut base = self.postfix()?;
+        let mut n = 0;
         while let Tok::Op(o @ ("^" | ".^")) = self.peek().tok {
+            self.chain(&mut n)?;
             let span = self.span();
             self.next();
             let exp = if let Tok::Op(u @ ("-" | "+")) = self.peek().tok {
@@ -655,9 +702,12 @@ impl Parser {
                 let e = self.expr();
                 self.index_depth = saved;
                 self.ctx.pop();
-                let e = e?;
+                let mut e = e?;
                 self.expect_op(")", Some(("(", span)))?;
-                return Ok(Ex { kind: e.kind, span });
+                return Ok(Ex {
+                    kind: e.take_kind(),
+                    span,
+                });
             }
             Tok::Op(b @ ("[" | "{")) => {
                 let close = if b == "[" { "]" } else { "}" };
@@ -751,7 +801,7 @@ mod tests {
 
     fn one(src: &str) -> ExKind {
         match parse(src).unwrap().remove(0).kind {
-            StmtKind::Expr(e) => e.kind,
+            StmtKind::Expr(mut e) => e.take_kind(),
             k => panic!("not an expression: {k:?}"),
         }
     }
