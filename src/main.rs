@@ -44,6 +44,8 @@ commands:
 const STACK: usize = 256 << 20;
 
 fn main() -> ExitCode {
+    // A panic becomes the statement's error (the session catches it); say nothing more.
+    std::panic::set_hook(Box::new(|_| {}));
     match std::thread::Builder::new()
         .name("pose".into())
         .stack_size(STACK)

@@ -552,10 +552,14 @@ impl Session {
                         vec![a.num(0)?, a.num(1)?]
                     }
                 };
-                if d.iter().any(|x| x.fract() != 0.0 || *x < 0.0 || *x > 10_000.0) {
-                    return err(s, format!("{name}: sizes must be whole numbers from 0 to 10000"));
+                if d.iter().any(|x| x.fract() != 0.0 || *x < 0.0 || !x.is_finite()) {
+                    return err(s, format!("{name}: sizes must be whole numbers, not negative"));
+                }
+                if d.iter().any(|x| *x > super::limits::MAX_ELEMENTS as f64) {
+                    return err(s, format!("{name}: a size is more than {}, the session's limit", super::limits::MAX_ELEMENTS));
                 }
                 let (r, k) = (d[0] as usize, d[1] as usize);
+                super::limits::check(r, k, s)?;
                 Value::Num(match name {
                     "eye" => DMatrix::identity(r, k),
                     "zeros" => DMatrix::zeros(r, k),
@@ -684,7 +688,10 @@ impl Session {
                     Value::Quat(q) => scalar(q.iter().map(|x| x * x).sum::<f64>().sqrt()),
                     _ => {
                         let m = a.mat(0)?;
-                        if m.nrows() == 1 || m.ncols() == 1 {
+                        if m.is_empty() {
+                            // MATLAB: the norm of [] is 0.
+                            scalar(0.0)
+                        } else if m.nrows() == 1 || m.ncols() == 1 {
                             scalar(m.norm())
                         } else {
                             // The 2-norm of a matrix: its largest singular value.
@@ -720,7 +727,11 @@ impl Session {
             }
             "trace" => {
                 a.count(&[1])?;
-                scalar(a.mat(0)?.trace())
+                let m = a.mat(0)?;
+                if !m.is_square() {
+                    return a.fail(0, format!("trace needs a square matrix, got {}x{}", m.nrows(), m.ncols()));
+                }
+                scalar(m.trace())
             }
             "size" => {
                 a.arity(&[1, 2])?;
@@ -782,9 +793,11 @@ impl Session {
                 a.count(&[1])?;
                 let m = a.mat(0)?;
                 if m.nrows() == 1 || m.ncols() == 1 {
+                    super::limits::check(m.len(), m.len(), s)?;
                     Value::Num(DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(m.len(), m.iter().copied())))
                 } else {
-                    Value::Num(DMatrix::from_iterator(m.nrows().min(m.ncols()), 1, m.diagonal().iter().copied()))
+                    let n = m.nrows().min(m.ncols());
+                    Value::Num(DMatrix::from_fn(n, 1, |i, _| m[(i, i)]))
                 }
             }
             "linspace" => {

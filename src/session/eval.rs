@@ -253,6 +253,7 @@ impl Session {
                 "functions nested too deeply (a function calling itself?)",
             );
         }
+        self.step(s)?;
         let mut scope = f.captured.clone();
         for (p, (v, _)) in f.params.iter().zip(args) {
             scope.insert(p.clone(), v);
@@ -305,6 +306,7 @@ impl Session {
                 ),
             );
         }
+        self.step(s)?;
         let mut scope = BTreeMap::new();
         let nargin = args.len();
         for (p, (v, _)) in f.params.iter().zip(args) {
@@ -413,6 +415,9 @@ impl Session {
     fn positions(&mut self, a: &Ex, dim: usize) -> R<Vec<usize>> {
         match &a.kind {
             ExKind::Colon => return Ok((1..=dim).collect()),
+            ExKind::End if dim == 0 => {
+                return err(a.span, "index 'end' is 0: this dimension is empty")
+            }
             ExKind::End => return Ok(vec![dim]),
             _ => {}
         }
@@ -663,23 +668,35 @@ impl Session {
             BinOp::And => ew(&|p, q| b(p != 0.0 && q != 0.0)),
             BinOp::Or => ew(&|p, q| b(p != 0.0 || q != 0.0)),
             BinOp::Mul if x.len() == 1 || y.len() == 1 => ew(&|a, b| a * b),
-            BinOp::Mul if x.ncols() == y.nrows() => Ok(Value::Num(&x * &y)),
+            BinOp::Mul if x.ncols() == y.nrows() => {
+                super::limits::check(x.nrows(), y.ncols(), s)?;
+                Ok(Value::Num(&x * &y))
+            }
             BinOp::Mul => {
                 shape_err("'*' (matrix product: columns of the left must equal rows of the right)")
             }
             BinOp::Div if y.len() == 1 => ew(&|a, b| a / b),
+            BinOp::Div if !y.is_square() || x.ncols() != y.nrows() => {
+                shape_err("'/' (needs a square right operand with as many columns as the left)")
+            }
             BinOp::Div => match y.clone().try_inverse() {
-                Some(i) if x.ncols() == y.nrows() => Ok(Value::Num(&x * i)),
-                _ => shape_err("'/' (needs a square, invertible right operand)"),
+                Some(i) => Ok(Value::Num(&x * i)),
+                None => err(s, "'/': the right operand is singular"),
             },
+            BinOp::LeftDiv if !x.is_square() || x.nrows() != y.nrows() => {
+                shape_err("'\\' (needs a square left operand with as many rows as the right)")
+            }
             BinOp::LeftDiv => match x.clone().try_inverse() {
-                Some(i) if x.nrows() == y.nrows() => Ok(Value::Num(i * &y)),
-                _ => shape_err("'\\' (needs a square, invertible left operand)"),
+                Some(i) => Ok(Value::Num(i * &y)),
+                None => err(s, "'\\': the left operand is singular"),
             },
             BinOp::Pow if x.len() == 1 && y.len() == 1 => ew(&f64::powf),
             BinOp::Pow if x.nrows() == x.ncols() && y.len() == 1 && y[(0, 0)].fract() == 0.0 => {
                 let k = y[(0, 0)];
-                let base = if k < 0.0 {
+                if k.abs() > 1e15 {
+                    return err(s, "'^': the exponent is too large");
+                }
+                let mut base = if k < 0.0 {
                     match x.clone().try_inverse() {
                         Some(i) => i,
                         None => return err(s, "'^': the matrix is singular"),
@@ -687,9 +704,17 @@ impl Session {
                 } else {
                     x.clone()
                 };
+                // Repeated squaring: as many products as the exponent has bits.
                 let mut r = DMatrix::identity(x.nrows(), x.ncols());
-                for _ in 0..(k.abs() as u32) {
-                    r = &r * &base;
+                let mut n = k.abs() as u64;
+                while n > 0 {
+                    if n & 1 == 1 {
+                        r = &r * &base;
+                    }
+                    n >>= 1;
+                    if n > 0 {
+                        base = &base * &base;
+                    }
                 }
                 Ok(Value::Num(r))
             }
@@ -723,10 +748,17 @@ fn range(start: f64, step: f64, stop: f64, s: Span) -> R<Value> {
     if step == 0.0 || (stop - start) / step < 0.0 {
         return Ok(Value::Num(DMatrix::zeros(1, 0)));
     }
-    let n = ((stop - start) / step * (1.0 + 1e-12) + 1e-10).floor() as usize + 1;
-    if n > 10_000_000 {
-        return err(s, format!("the range has {n} elements: too many"));
+    let count = ((stop - start) / step * (1.0 + 1e-12) + 1e-10).floor() + 1.0;
+    if count.is_nan() || count > super::limits::MAX_ELEMENTS as f64 {
+        return err(
+            s,
+            format!(
+                "the range has {count:e} elements: too many (the session's limit is {})",
+                super::limits::MAX_ELEMENTS
+            ),
+        );
     }
+    let n = count as usize;
     Ok(Value::Num(DMatrix::from_fn(1, n, |_, k| {
         start + k as f64 * step
     })))
@@ -793,6 +825,29 @@ fn assign<T: Clone>(
     s: Span,
 ) -> R<Grid<T>> {
     let one = src.data.len() == 1;
+    // The size the assignment grows the matrix to, checked before anything is allocated.
+    let (gr, gc) = match want {
+        [Some(k)] => {
+            let top = *k.iter().max().unwrap_or(&0);
+            if m.data.is_empty() || m.rows == 1 {
+                (1, top.max(m.cols))
+            } else {
+                (top.max(m.rows), 1)
+            }
+        }
+        [a, b] => (
+            a.as_ref()
+                .and_then(|a| a.iter().max().copied())
+                .unwrap_or(0)
+                .max(m.rows),
+            b.as_ref()
+                .and_then(|b| b.iter().max().copied())
+                .unwrap_or(0)
+                .max(m.cols),
+        ),
+        _ => (m.rows, m.cols),
+    };
+    super::limits::check(gr, gc, s)?;
     match want {
         [Some(k)] => {
             let top = *k.iter().max().unwrap_or(&0);

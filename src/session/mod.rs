@@ -25,6 +25,7 @@ mod args;
 mod builtins;
 mod complex;
 mod eval;
+pub mod limits;
 mod objects;
 pub mod plot;
 mod printf;
@@ -98,6 +99,8 @@ pub struct Session {
     functions: BTreeMap<String, Rc<FunctionDef>>,
     /// A `return` outside any function stopped the script.
     stopped: bool,
+    /// Steps taken by the current top-level statement (see [`MAX_STEPS`]).
+    steps: usize,
     out: String,
     plots: plot::Plots,
     depth: usize,
@@ -111,6 +114,10 @@ impl Default for Session {
 
 /// Loops stop after this many iterations with an error (a runaway `while`).
 const MAX_ITERATIONS: usize = 1_000_000;
+
+/// The work one top-level statement may do: loop iterations and function calls, counted
+/// together (nested loops and self-calling functions included).
+pub const MAX_STEPS: usize = 2_000_000;
 
 impl Session {
     /// A session whose figures are written to `./pose-plots`.
@@ -127,6 +134,7 @@ impl Session {
             exact: false,
             functions: BTreeMap::new(),
             stopped: false,
+            steps: 0,
             out: String::new(),
             plots: plot::Plots::new(dir),
             depth: 0,
@@ -187,11 +195,40 @@ impl Session {
     /// Runs one parsed statement. On error the variables are as they were before it.
     pub fn exec(&mut self, st: &Stmt) -> Result<(), Error> {
         let saved = (self.vars.clone(), self.assumptions.clone());
-        let r = self.stmt(st);
+        self.depth = 0;
+        self.steps = 0;
+        // Even a failure nobody foresaw (a panic) is an error for this statement only.
+        let r = match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.stmt(st))) {
+            Ok(r) => r,
+            Err(p) => {
+                let what = p
+                    .downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| p.downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "unknown".into());
+                err(
+                    st.span,
+                    format!("internal error ({what}); the session is as it was before this statement: please report it"),
+                )
+            }
+        };
         if r.is_err() {
             (self.vars, self.assumptions) = saved;
         }
         r.map(|_| ())
+    }
+
+    /// Counts one step of work (a statement, a loop iteration, a call) against the budget
+    /// of [`MAX_STEPS`] per top-level statement.
+    pub(crate) fn step(&mut self, at: Span) -> R<()> {
+        self.steps += 1;
+        if self.steps > MAX_STEPS {
+            return err(
+                at,
+                format!("the statement ran more than {MAX_STEPS} steps (loop iterations and calls): stopped"),
+            );
+        }
+        Ok(())
     }
 
     /// Runs a script and returns the name and value of its last statement (what `pose eval`
@@ -368,6 +405,7 @@ impl Session {
                     }
                 };
                 for c in cols {
+                    self.step(st.span)?;
                     self.vars.insert(var.clone(), c);
                     match self.block(body)? {
                         Flow::Break => break,
@@ -379,6 +417,7 @@ impl Session {
             StmtKind::While(cond, body) => {
                 let mut n = 0;
                 while self.truth(cond)? {
+                    self.step(st.span)?;
                     n += 1;
                     if n > MAX_ITERATIONS {
                         return err(cond.span, "the while loop ran a million times: stopped");

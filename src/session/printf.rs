@@ -2,6 +2,9 @@
 //! precision, `\n \t \\` escapes, and MATLAB's recycling of the format over the arguments.
 
 use super::value::Value;
+
+/// The largest width or precision a conversion takes.
+pub const MAX_FIELD: usize = 1000;
 use pose_sym::lang::ast::Span;
 
 enum Arg {
@@ -146,7 +149,20 @@ pub(super) fn format(fmt: &str, args: &[(Value, Span)]) -> Result<String, String
                     p.push(chars[i]);
                     i += 1;
                 }
-                prec = Some(p.parse().unwrap_or(0));
+                prec = Some(p.parse().unwrap_or(usize::MAX));
+            }
+            // Widths and precisions past a page are typing mistakes, not layouts.
+            let too_big = |n: usize| n > MAX_FIELD;
+            if width.len() > 6
+                || width.parse::<usize>().is_ok_and(too_big)
+                || prec.is_some_and(too_big)
+            {
+                return Err(format!(
+                    "'{}': widths and precisions are at most {MAX_FIELD}",
+                    chars[start..=i.min(chars.len() - 1)]
+                        .iter()
+                        .collect::<String>()
+                ));
             }
             let Some(&conv) = chars.get(i) else {
                 return Err(format!(

@@ -1,0 +1,34 @@
+//! The session's documented limits: past each one a statement is an error that names it,
+//! never an abort or a hang.
+//!
+//! | what | limit |
+//! |---|---|
+//! | elements of one matrix, however it is made | [`MAX_ELEMENTS`] (50 million, 400 MB of doubles) |
+//! | nesting of brackets, calls, prefix operators and blocks | `pose_sym::lang::parser::MAX_NESTING` |
+//! | operands of one operator chain | `pose_sym::lang::parser::MAX_CHAIN` |
+//! | loop iterations and calls of one top-level statement | [`super::MAX_STEPS`] |
+//! | calls nested in calls | 64 |
+//! | a printf width or precision | [`super::printf::MAX_FIELD`] |
+//! | a script read from a file or standard input | [`MAX_SCRIPT`] bytes |
+
+use super::{err, R};
+use pose_sym::lang::ast::Span;
+
+/// The most elements one matrix may have.
+pub const MAX_ELEMENTS: usize = 50_000_000;
+
+/// The longest script `pose run` and `pose eval` read, in bytes (64 MiB).
+pub const MAX_SCRIPT: u64 = 64 << 20;
+
+/// Fails unless a `rows × cols` matrix is within [`MAX_ELEMENTS`].
+pub fn check(rows: usize, cols: usize, at: Span) -> R<()> {
+    match rows.checked_mul(cols) {
+        Some(n) if n <= MAX_ELEMENTS => Ok(()),
+        _ => err(
+            at,
+            format!(
+                "a {rows}x{cols} matrix has too many elements (the session's limit is {MAX_ELEMENTS})"
+            ),
+        ),
+    }
+}
