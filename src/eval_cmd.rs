@@ -2,7 +2,7 @@
 
 use pose::session::Session;
 use serde_json::json;
-use std::io::{BufRead, Write};
+use std::io::{BufRead, Read, Write};
 use std::process::ExitCode;
 
 /// Runs `pose eval`.
@@ -20,12 +20,32 @@ pub fn eval(args: &[String]) -> ExitCode {
     let mut session = Session::new();
     if script == "-" {
         let stdin = std::io::stdin();
+        let mut input = stdin.lock();
         let mut out = std::io::stdout();
-        for line in stdin.lock().lines() {
-            let Ok(line) = line else { break };
-            let v = match session.eval_last(&line) {
-                Ok((_, v)) => v.to_json(),
-                Err(e) => json!({"error": e.to_string()}),
+        let mut n = 0usize;
+        loop {
+            // A line at a time, each in bytes first: a bad byte is that line's error.
+            let mut bytes = Vec::new();
+            match (&mut input)
+                .take(pose::session::limits::MAX_SCRIPT)
+                .read_until(b'\n', &mut bytes)
+            {
+                Ok(0) => break,
+                Ok(_) => {}
+                Err(e) => {
+                    eprintln!("Error: reading standard input: {e}");
+                    return ExitCode::from(2);
+                }
+            }
+            n += 1;
+            let v = match std::str::from_utf8(&bytes) {
+                Err(e) => {
+                    json!({"error": format!("line {n}: byte {} is not UTF-8", e.valid_up_to() + 1)})
+                }
+                Ok(line) => match session.eval_last(line.trim_end_matches(['\n', '\r'])) {
+                    Ok((_, v)) => v.to_json(),
+                    Err(e) => json!({"error": e.to_string()}),
+                },
             };
             if writeln!(out, "{v}").and_then(|_| out.flush()).is_err() {
                 break;
@@ -37,6 +57,11 @@ pub fn eval(args: &[String]) -> ExitCode {
         Ok((name, v)) => {
             if json_out {
                 println!("{}", v.to_json());
+            } else if let pose::session::Value::List(vals) = &v {
+                // [th, w] = …: each output under its own name, as MATLAB prints them.
+                for (n, x) in name.split(", ").zip(vals) {
+                    println!("{n} =\n{}", x.display());
+                }
             } else {
                 println!("{name} =\n{}", v.display());
             }

@@ -46,6 +46,13 @@ const STACK: usize = 256 << 20;
 fn main() -> ExitCode {
     // A panic becomes the statement's error (the session catches it); say nothing more.
     std::panic::set_hook(Box::new(|_| {}));
+    // A closed output pipe (`pose kernels | head -1`) ends the command quietly, as it does
+    // any Unix filter, instead of a failed write being an error.
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of a signal.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     match std::thread::Builder::new()
         .name("pose".into())
         .stack_size(STACK)

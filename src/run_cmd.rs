@@ -1,7 +1,7 @@
 //! `pose run FILE.m`, `pose run -`, and `pose` alone: the REPL.
 
 use pose::session::{is_incomplete, parse_script, Session};
-use std::io::{BufRead, IsTerminal, Write};
+use std::io::{BufRead, IsTerminal, Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -50,20 +50,11 @@ pub fn run(args: &[String]) -> ExitCode {
         }
     };
     let file = o.file.expect("checked");
-    let src = if file == "-" {
-        let mut s = String::new();
-        if let Err(e) = std::io::Read::read_to_string(&mut std::io::stdin(), &mut s) {
-            eprintln!("Error: cannot read standard input: {e}");
+    let src = match read_script(&file) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("Error: {e}");
             return ExitCode::from(2);
-        }
-        s
-    } else {
-        match std::fs::read_to_string(&file) {
-            Ok(s) => s,
-            Err(e) => {
-                eprintln!("Error: cannot read {file}: {e}");
-                return ExitCode::from(2);
-            }
         }
     };
     let prog = match parse_script(&src) {
@@ -106,6 +97,8 @@ pub fn repl(args: &[String]) -> ExitCode {
     };
     let mut s = Session::with_plot_dir(o.plot_dir);
     if std::io::stdin().is_terminal() {
+        // Ctrl-C interrupts the running statement, not the session.
+        pose::session::interrupt::install();
         interactive(&mut s)
     } else {
         piped(&mut s)
@@ -134,13 +127,70 @@ fn needs_more(src: &str) -> bool {
     }
 }
 
+/// A script from a file or standard input (`-`), at most
+/// [`pose::session::limits::MAX_SCRIPT`] bytes of UTF-8.
+fn read_script(file: &str) -> Result<String, String> {
+    use std::io::Read;
+    let limit = pose::session::limits::MAX_SCRIPT;
+    let mut bytes = Vec::new();
+    let r = if file == "-" {
+        std::io::stdin()
+            .lock()
+            .take(limit + 1)
+            .read_to_end(&mut bytes)
+    } else {
+        std::fs::File::open(file).and_then(|f| f.take(limit + 1).read_to_end(&mut bytes))
+    };
+    let name = if file == "-" { "standard input" } else { file };
+    r.map_err(|e| format!("cannot read {name}: {e}"))?;
+    if bytes.len() as u64 > limit {
+        return Err(format!(
+            "{name} is longer than {limit} bytes, the limit for a script"
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let b = e.as_bytes();
+        let line = b[..at].iter().filter(|c| **c == b'\n').count() + 1;
+        format!("{name}: line {line}: byte {} is not UTF-8", at + 1)
+    })
+}
+
 fn piped(s: &mut Session) -> ExitCode {
     let stdin = std::io::stdin();
+    let mut input = stdin.lock();
     let (mut out, mut errs) = (std::io::stdout(), std::io::stderr());
     let mut pending = String::new();
     let mut ok = true;
-    for line in stdin.lock().lines() {
-        let Ok(line) = line else { break };
+    let mut n = 0usize;
+    loop {
+        // A line at a time in bytes: a bad byte is an error for its line, and the session
+        // goes on.
+        let mut bytes = Vec::new();
+        match (&mut input)
+            .take(pose::session::limits::MAX_SCRIPT)
+            .read_until(b'\n', &mut bytes)
+        {
+            Ok(0) => break,
+            Ok(_) => {}
+            Err(e) => {
+                let _ = writeln!(errs, "Error: reading standard input: {e}");
+                return ExitCode::from(2);
+            }
+        }
+        n += 1;
+        let line = match String::from_utf8(bytes) {
+            Ok(l) => l.trim_end_matches(['\n', '\r']).to_string(),
+            Err(e) => {
+                let _ = writeln!(
+                    errs,
+                    "Error: line {n}: byte {} is not UTF-8; the line is skipped",
+                    e.utf8_error().valid_up_to() + 1
+                );
+                ok = false;
+                continue;
+            }
+        };
         pending.push_str(&line);
         pending.push('\n');
         if needs_more(&pending) {
@@ -197,6 +247,8 @@ fn interactive(s: &mut Session) -> ExitCode {
             }
             Err(ReadlineError::Interrupted) => {
                 pending.clear();
+                // A Ctrl-C at the prompt is not meant for the next statement.
+                pose::session::interrupt::take();
             }
             Err(ReadlineError::Eof) => break,
             Err(e) => {

@@ -57,3 +57,89 @@ fn long_chains_and_scripts_run_in_linear_time() {
     assert_eq!((code, out.as_str()), (0, "x =\n    20000\n"), "{err}");
     assert!(t < Duration::from_secs(20), "{t:?}");
 }
+
+fn pose_args(args: &[&str], stdin: &[u8]) -> (i32, String, String) {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let _ = child.stdin.take().unwrap().write_all(stdin);
+    let o = child.wait_with_output().unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn a_bad_line_is_an_error_and_the_session_goes_on() {
+    // eval --json -: an invalid byte is that line's error.
+    let (code, out, _) = pose_args(&["eval", "--json", "-"], b"x = 1\n\xff\nx + 1\n");
+    assert_eq!(code, 0);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "1.0");
+    assert!(lines[1].contains("byte 1 is not UTF-8"), "{out}");
+    assert_eq!(lines[2], "2.0");
+    // The piped REPL the same, exit 1 for the failed line.
+    let (code, out, err) = pose_args(&[], b"x = 1\n\xff\nx + 1\n");
+    assert_eq!(code, 1);
+    assert!(out.contains("ans =\n    2"), "{out}");
+    assert!(err.contains("line 2: byte 1 is not UTF-8"), "{err}");
+    // A script file with a bad byte names where.
+    let (code, _, err) = pose_args(&["run", "-"], b"x = 1;\ny = '\xfe';\n");
+    assert_eq!(code, 2);
+    assert!(err.contains("line 2: byte 13 is not UTF-8"), "{err}");
+}
+
+#[test]
+fn eval_prints_every_output_and_the_final_values() {
+    let (_, out, _) = pose_args(&["eval", "[th, w] = tr2angvec(rotx(0.3))"], b"");
+    assert!(out.starts_with("th =\n    0.3000\nw =\n"), "{out}");
+    let (_, out, _) = pose_args(&["eval", "x = 2; for i=1:3, x = x*x; end"], b"");
+    assert_eq!(out, "x =\n    256\n");
+    // JSON keeps Inf and NaN, as strings.
+    let (_, out, _) = pose_args(&["eval", "--json", "[Inf -Inf NaN 1]"], b"");
+    assert_eq!(out.trim(), r#"[["Inf","-Inf","NaN",1.0]]"#);
+}
+
+#[cfg(unix)]
+#[test]
+fn a_closed_pipe_ends_the_command_quietly() {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
+        .arg("kernels")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    use std::os::unix::process::ExitStatusExt;
+    // Ended by SIGPIPE, as any filter is, with nothing said.
+    assert_eq!(o.status.signal(), Some(13), "{:?}", o.status);
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn ctrl_c_interrupts_the_statement_and_keeps_the_session() {
+    let mut s = pose::session::Session::new();
+    s.run("x = 1;").unwrap();
+    pose::session::interrupt::request();
+    let e = s
+        .run("x = 2; for k = 1:1000000, x = x + 1; end")
+        .unwrap_err();
+    assert!(e.message.contains("interrupted (Ctrl-C)"), "{e}");
+    // The statements before the interrupted one stand; the loop's own work is undone.
+    s.run("y = x").unwrap();
+    assert_eq!(s.take_output(), "y =\n    2\n");
+}

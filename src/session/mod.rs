@@ -25,6 +25,7 @@ mod args;
 mod builtins;
 mod complex;
 mod eval;
+pub mod interrupt;
 pub mod limits;
 mod objects;
 pub mod plot;
@@ -222,6 +223,9 @@ impl Session {
     /// of [`MAX_STEPS`] per top-level statement.
     pub(crate) fn step(&mut self, at: Span) -> R<()> {
         self.steps += 1;
+        if interrupt::take() {
+            return err(at, "interrupted (Ctrl-C): the statement is undone");
+        }
         if self.steps > MAX_STEPS {
             return err(
                 at,
@@ -235,51 +239,57 @@ impl Session {
     /// prints), without printing anything.
     pub fn eval_last(&mut self, src: &str) -> Result<(String, Value), Error> {
         let prog = parse_script(src)?;
-        let mut last = None;
+        self.define(&prog);
+        // The names the last statement with a value shows; their values are read at the end,
+        // so that a loop after `x = 2` that changes x is seen.
+        let mut last: Option<Vec<String>> = None;
         for st in &prog {
             let quiet = Stmt {
                 print: false,
                 ..st.clone()
             };
             self.exec(&quiet)?;
-            last = Some(match &st.kind {
-                StmtKind::Assign(t, _) => match t.iter().rev().find_map(|t| match t {
-                    Target::Name(n, _) | Target::Index(n, _, _) => Some(n.clone()),
-                    Target::Discard => None,
-                }) {
-                    Some(n) if t.len() > 1 => {
-                        let vals = t
-                            .iter()
-                            .filter_map(|t| match t {
-                                Target::Name(n, _) | Target::Index(n, _, _) => {
-                                    self.vars.get(n).cloned()
-                                }
-                                Target::Discard => None,
-                            })
-                            .collect();
-                        (n, Value::List(vals))
-                    }
-                    Some(n) => (n.clone(), self.vars[&n].clone()),
-                    None => continue,
-                },
+            if self.stopped() {
+                break;
+            }
+            let names: Vec<String> = match &st.kind {
+                StmtKind::Assign(t, _) => t
+                    .iter()
+                    .filter_map(|t| match t {
+                        Target::Name(n, _) | Target::Index(n, _, _) => Some(n.clone()),
+                        Target::Discard => None,
+                    })
+                    .collect(),
                 StmtKind::Expr(e) => match &e.kind {
                     ExKind::Ident(n) if self.vars.contains_key(n) && n != "ans" => {
-                        (n.clone(), self.vars[n].clone())
+                        vec![n.clone()]
                     }
-                    _ => match self.vars.get("ans") {
-                        Some(v) => ("ans".into(), v.clone()),
-                        None => continue,
-                    },
+                    _ if self.vars.contains_key("ans") => vec!["ans".into()],
+                    _ => continue,
                 },
                 _ => continue,
-            });
+            };
+            if !names.is_empty() {
+                last = Some(names);
+            }
         }
         self.out.clear();
-        last.ok_or(Error {
+        let none = || Error {
             line: 1,
             col: 1,
             message: "the script has no value".into(),
-        })
+        };
+        let names = last.ok_or_else(none)?;
+        let mut vals: Vec<Value> = names
+            .iter()
+            .filter_map(|n| self.vars.get(n).cloned())
+            .collect();
+        match vals.len() {
+            0 => Err(none()),
+            1 => Ok((names[0].clone(), vals.remove(0))),
+            // Several outputs: a list, named by all of them.
+            _ => Ok((names.join(", "), Value::List(vals))),
+        }
     }
 
     fn show(&mut self, name: &str, v: &Value) {

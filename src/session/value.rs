@@ -206,6 +206,20 @@ pub enum Value {
     Nothing,
 }
 
+/// A number as JSON: finite ones as numbers, the others as the strings `"Inf"`, `"-Inf"` and
+/// `"NaN"` (JSON has no such numbers; `null` would lose which it was).
+pub fn num_json(x: f64) -> Json {
+    if x.is_finite() {
+        json!(x)
+    } else if x.is_nan() {
+        json!("NaN")
+    } else if x > 0.0 {
+        json!("Inf")
+    } else {
+        json!("-Inf")
+    }
+}
+
 /// A 1×1 numeric value.
 pub fn scalar(v: f64) -> Value {
     Value::Num(DMatrix::from_element(1, 1, v))
@@ -314,12 +328,12 @@ impl Value {
             Json::Array(
                 mat_rows(m)
                     .into_iter()
-                    .map(|r| Json::Array(r.into_iter().map(|x| json!(x)).collect()))
+                    .map(|r| Json::Array(r.into_iter().map(num_json).collect()))
                     .collect(),
             )
         };
         match self {
-            Value::Num(m) if m.len() == 1 => json!(m[(0, 0)]),
+            Value::Num(m) if m.len() == 1 => num_json(m[(0, 0)]),
             Value::Num(m) => m_json(m),
             Value::Str(s) => json!(s),
             Value::Complex(m) => Json::Array(
