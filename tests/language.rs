@@ -322,3 +322,18 @@ fn objects_compose_and_act_as_nalgebra_multiplies() {
         .take_output()
         .contains("C [pose_runtime::types::SE3] : 1x1 (96 bytes)"));
 }
+
+#[test]
+fn block_comments_quaternion_signs_and_points_on_lines() {
+    // %{ … %} alone on their lines comment out what is between, nested too.
+    assert_eq!(
+        out("x = 1;\n%{\nx = 2;\n  %{\n  x = 3;\n  %}\n%}\ny = x"),
+        "y =\n    1\n"
+    );
+    // A quaternion given with s < 0 keeps its sign (the Toolbox's); from a matrix s >= 0.
+    let q = out("q = UnitQuaternion([-2 0 0 0]); fprintf('%g %g\\n', q.s, UnitQuaternion(q.R).s)");
+    assert_eq!(q, "-1 1\n");
+    // L.point(λ): λ along the unit direction from the point nearest the origin.
+    let p = out("L = Plucker([1 1 0], [1 1 4]); disp(L.point([0 2])')");
+    assert_eq!(p, "     1     1     0\n     1     1    -2\n");
+}

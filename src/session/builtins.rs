@@ -517,7 +517,8 @@ impl Session {
                                     "UnitQuaternion: [0 0 0 0] has zero norm: a rotation needs a non-zero quaternion",
                                 );
                             }
-                            let n = if v[0] < 0.0 { -n } else { n };
+                            // As given, normalised: the Toolbox keeps the sign (only
+                            // UnitQuaternion(R) chooses s >= 0).
                             Value::Quat([v[0] / n, v[1] / n, v[2] / n, v[3] / n])
                         }
                     }

@@ -735,7 +735,7 @@ fn takes_arguments(o: &Value, name: &str) -> bool {
         Value::Func(_) => true,
         _ => matches!(
             name,
-            "plot" | "interp" | "closest" | "distance" | "toeul" | "torpy" | "toangvec"
+            "plot" | "interp" | "closest" | "distance" | "toeul" | "torpy" | "toangvec" | "point"
         ),
     }
 }

@@ -285,7 +285,26 @@ impl Session {
             }
             (Value::Line(l), "v") => no_args(&a).map(|_| rows(3, 1, &l.moment())),
             (Value::Line(l), "w") => no_args(&a).map(|_| rows(3, 1, &l.direction())),
-            (Value::Line(l), "point" | "pp") => no_args(&a).map(|_| rows(3, 1, &l.point())),
+            (Value::Line(l), "pp") => no_args(&a).map(|_| rows(3, 1, &l.point())),
+            (Value::Line(l), "point") => {
+                // L.point(λ): the point λ along the unit direction from the point nearest
+                // the origin (L.point with no λ is that point), as the Toolbox's.
+                let p0 = l.point();
+                if a.is_empty() {
+                    return Ok(rows(3, 1, &p0));
+                }
+                a.count(&[1])?;
+                let lams = a.mat(0)?;
+                let w = l.direction();
+                let n = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+                let mut out = DMatrix::zeros(3, lams.len());
+                for (j, lam) in lams.iter().enumerate() {
+                    for i in 0..3 {
+                        out[(i, j)] = p0[i] + lam * w[i] / n;
+                    }
+                }
+                Ok(Value::Num(out))
+            }
             (Value::Line(l), "closest") => {
                 a.count(&[1])?;
                 let p = a.vecn(0, 3)?;

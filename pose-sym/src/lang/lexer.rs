@@ -62,6 +62,54 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ParseError> {
             continue;
         }
         if c == '%' || c == '#' {
+            // `%{` alone on a line opens a block comment up to a line that is `%}` alone
+            // (they nest, as MATLAB's).
+            let alone = |at: usize, mark: char| -> bool {
+                let start = chars[..at]
+                    .iter()
+                    .rposition(|c| *c == '\n')
+                    .map_or(0, |k| k + 1);
+                let end = chars[at..]
+                    .iter()
+                    .position(|c| *c == '\n')
+                    .map_or(chars.len(), |k| at + k);
+                let text: String = chars[start..end].iter().collect();
+                text.trim() == format!("%{mark}")
+            };
+            if c == '%' && chars.get(i + 1) == Some(&'{') && alone(i, '{') {
+                let mut depth = 0usize;
+                while i < chars.len() {
+                    let line_start = i;
+                    let end = chars[i..]
+                        .iter()
+                        .position(|c| *c == '\n')
+                        .map_or(chars.len(), |k| i + k);
+                    let text: String = chars[line_start..end].iter().collect();
+                    match text.trim() {
+                        "%{" => depth += 1,
+                        "%}" => depth -= 1,
+                        _ => {}
+                    }
+                    i = end;
+                    if depth == 0 {
+                        break;
+                    }
+                    if i < chars.len() {
+                        // The newline inside the comment.
+                        i += 1;
+                        line += 1;
+                        col = 1;
+                    }
+                }
+                if depth > 0 {
+                    return Err(ParseError::new(
+                        line,
+                        1,
+                        "a %{ block comment is not closed by %}",
+                    ));
+                }
+                continue;
+            }
             while i < chars.len() && chars[i] != '\n' {
                 i += 1;
             }
