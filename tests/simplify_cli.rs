@@ -166,3 +166,37 @@ fn derive_prints_proven_formulas() {
     let o = pose(&["derive", "ZZX"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn exact_non_rotations_divisions_by_zero_and_contradictions_are_errors() {
+    for (script, want) in [
+        ("0^(-1) - 0^(-1)", "division by zero"),
+        ("[1 2] .^ -1 - [0 1] .^ (-1)", "division by zero"),
+        ("tr2eul(ones(3))", "needs a rotation matrix"),
+        ("tr2rpy(2 * eye(3))", "needs a rotation matrix"),
+        ("oa2r([a b c], [a b c])", "o and a are parallel"),
+        ("oa2r([1 0 0], [0 0 0])", "the approach vector a is zero"),
+        ("UnitQuaternion([0 0 0 0])", "zero norm"),
+    ] {
+        let o = pose(&["simplify", script]);
+        assert_eq!(o.status.code(), Some(1), "{script}");
+        assert!(stderr(&o).contains(want), "{script}: {}", stderr(&o));
+    }
+    // A rotation without symbols is still fine.
+    let o = pose(&["simplify", "tr2rpy(rotx(1/2))"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for assume in [&["x in (1, 0)"][..], &["x > 1", "x < 0"]] {
+        let mut args = vec!["simplify"];
+        for a in assume {
+            args.extend(["--assume", a]);
+        }
+        args.push("sqrt(x^2)");
+        let o = pose(&args);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(
+            stderr(&o).contains("the assumptions on x leave no value"),
+            "{}",
+            stderr(&o)
+        );
+    }
+}

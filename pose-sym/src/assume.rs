@@ -327,6 +327,15 @@ impl Assumptions {
         }
     }
 
+    /// The first symbol whose assumptions leave no value (an empty interval such as
+    /// `x in (1, 0)`, or `x > 1` with `x < 0`), with that interval.
+    pub fn contradiction(&self) -> Option<(String, Interval)> {
+        self.intervals
+            .iter()
+            .find(|(_, i)| i.lo > i.hi || (i.lo == i.hi && (i.lo_open || i.hi_open)))
+            .map(|(s, i)| (s.name().to_string(), *i))
+    }
+
     /// Forgets what was assumed about `name` (its interval, and the side relations that
     /// mention it): MATLAB's `assume` replaces, `assumeAlso` adds.
     pub fn forget(&mut self, name: &str) {
@@ -552,7 +561,7 @@ pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String
         if !into.assume_interval(name, &lo, open_lo, &hi, open_hi) {
             return Err(format!("the ends of '{r}' are not numbers"));
         }
-        return Ok(());
+        return no_contradiction(into);
     }
     for op in [">=", "<=", ">", "<"] {
         if let Some((name, bound)) = t.split_once(op) {
@@ -568,7 +577,7 @@ pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String
                 _ => into.assume_upper(name, &b, false),
             };
             return if ok {
-                Ok(())
+                no_contradiction(into)
             } else {
                 Err(format!("'{bound}' is not a number"))
             };
@@ -583,6 +592,20 @@ pub fn parse_assumption(text: &str, into: &mut Assumptions) -> Result<(), String
     Err(format!(
         "cannot read the assumption '{t}': write 'x in (lo, hi)', 'x > 0' or an equation 'a = b'"
     ))
+}
+
+/// An error naming the symbol the assumptions leave without a value, if any.
+fn no_contradiction(a: &Assumptions) -> Result<(), String> {
+    match a.contradiction() {
+        Some((n, i)) => Err(format!(
+            "the assumptions on {n} leave no value ({}{}, {}{})",
+            if i.lo_open { "(" } else { "[" },
+            i.lo,
+            i.hi,
+            if i.hi_open { ")" } else { "]" }
+        )),
+        None => Ok(()),
+    }
 }
 
 /// Reads one scalar expression of assumption text (`-pi/2`, `s^2 + x^2`): numbers are exact,

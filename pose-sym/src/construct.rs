@@ -429,7 +429,16 @@ pub fn oa2r(o: &[Expr], a: &[Expr]) -> Result<Matrix, ArgError> {
     if o.len() != 3 || a.len() != 3 {
         return Err(ArgError("oa2r needs two 3-vectors".into()));
     }
+    if a.iter().all(Expr::is_zero) {
+        return Err(ArgError("oa2r: the approach vector a is zero".into()));
+    }
     let n = cross(o, a);
+    // Exactly parallel (or a zero o): no frame, as the numeric side says.
+    if n.iter().all(Expr::is_zero) {
+        return Err(ArgError(
+            "oa2r: o and a are parallel (their cross product is 0): no frame".into(),
+        ));
+    }
     let o2 = cross(a, &n);
     let cols = [n.to_vec(), o2.to_vec(), a.to_vec()];
     let cols: Vec<Vec<Expr>> = cols

@@ -304,6 +304,14 @@ pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVa
             let Some(r) = k.as_num() else {
                 return err(span, format!("the exponent {k} must be a number"));
             };
+            if r.is_negative() {
+                let zero = x
+                    .to_matrix()
+                    .is_some_and(|m| m.entries().iter().any(Expr::is_zero));
+                if zero {
+                    return err(span, "division by zero (0 to a negative power)");
+                }
+            }
             if r.is_integer() && r.numer().abs() <= i32::MAX as i64 {
                 let n = r.numer() as i32;
                 elementwise(x, y, span, |a, _| a.powi(n))
@@ -536,11 +544,50 @@ fn extract_angles(seq: Sequence, r: &Matrix) -> Option<[Expr; 3]> {
 
 fn rotation_part(a: &Args, i: usize) -> Result<Matrix, SymError> {
     let m = a.square(i, &[3, 4])?;
-    if m.rows() == 4 {
-        construct::t2r(&m).map_err(mat_err(a.span))
+    let r = if m.rows() == 4 {
+        construct::t2r(&m).map_err(mat_err(a.span))?
     } else {
-        Ok(m)
+        m
+    };
+    check_exact_rotation(&r, a.vals[i].1, a.name)?;
+    Ok(r)
+}
+
+/// A matrix without symbols must be a rotation, as the numeric side requires: orthonormal
+/// and of determinant 1 (within 1e-9). A matrix with symbols is taken as it says.
+fn check_exact_rotation(r: &Matrix, at: Span, name: &str) -> Result<(), SymError> {
+    let env = BTreeMap::new();
+    let vals: Option<Vec<f64>> = r
+        .entries()
+        .iter()
+        .map(|e| crate::eval::eval(e, &env).ok())
+        .collect();
+    let Some(v) = vals else {
+        return Ok(());
+    };
+    let n = r.rows();
+    let mut dev: f64 = 0.0;
+    for i in 0..n {
+        for j in 0..n {
+            let dot: f64 = (0..n).map(|k| v[k * n + i] * v[k * n + j]).sum();
+            dev = dev.max((dot - if i == j { 1.0 } else { 0.0 }).abs());
+        }
     }
+    let det = if n == 3 {
+        v[0] * (v[4] * v[8] - v[5] * v[7]) - v[1] * (v[3] * v[8] - v[5] * v[6])
+            + v[2] * (v[3] * v[7] - v[4] * v[6])
+    } else {
+        1.0
+    };
+    if dev > 1e-9 || (det - 1.0).abs() > 1e-9 {
+        return err(
+            at,
+            format!(
+                "{name} needs a rotation matrix: this one's columns are {dev:.3e} from orthonormal (det {det:.4})"
+            ),
+        );
+    }
+    Ok(())
 }
 
 /// Calls the symbolic side of a function: `Ok(None)` where the function has none (`fprintf`,
@@ -782,6 +829,12 @@ pub fn call(
                     )
                 }
             };
+            if name == "UnitQuaternion" && q.to_vec().iter().all(Expr::is_zero) {
+                return err(
+                    span,
+                    "UnitQuaternion: [0 0 0 0] has zero norm: a rotation needs a non-zero quaternion",
+                );
+            }
             SymValue::Quat(q)
         }
         "conj" => {

@@ -389,6 +389,12 @@ impl Session {
                     col: vals[0].1.col,
                     message: m,
                 })?;
+                if let Some((n, _)) = self.assumptions.contradiction() {
+                    return err(
+                        vals[0].1,
+                        format!("{name}: the assumptions on {n} leave no value: they contradict each other"),
+                    );
+                }
                 Ok(Value::Nothing)
             }
             "disp" | "display" => {
