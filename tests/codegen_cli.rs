@@ -124,3 +124,35 @@ fn the_facade_macro_works_in_a_dependent_crate() {
     let f = rotate(&[1.0f32, 0.0, 0.0, 0.0], &[1.0, 2.0, 3.0]);
     assert_eq!(f, [1.0, 2.0, 3.0]);
 }
+
+// A parameter named like a temporary is not shadowed by one (issue 13).
+pose::kernel! {
+    pub fn rot_t1(t1: Scalar) -> SO2 { exp(t1) }
+    pub fn scale_t2(t2: Scalar, a: Vec2) -> Vec2 { t2 * a }
+}
+
+#[test]
+fn generated_locals_never_capture_a_parameter() {
+    for t in [0.0f64, 0.3, -2.0] {
+        let [c, s] = rot_t1(t);
+        assert!((c - t.cos()).abs() < 1e-15 && (s - t.sin()).abs() < 1e-15);
+    }
+    assert_eq!(scale_t2(10.0, &[2.0, 3.0]), [20.0, 30.0]);
+    // An element's name or a repeated name is a spec error at the token.
+    for (spec, want, col) in [
+        (
+            "pub fn f(r_0: Scalar, r: Vec2) -> Vec2 { r_0 * r }",
+            "has the name of an element of 'r'",
+            "column 10",
+        ),
+        (
+            "pub fn f(a: SO3, a: SO3) -> SO3 { a * a }",
+            "declared twice",
+            "column 18",
+        ),
+    ] {
+        let (code, _, err) = pose(&["codegen", spec]);
+        assert_eq!(code, 1, "{spec}");
+        assert!(err.contains(want) && err.contains(col), "{spec}: {err}");
+    }
+}

@@ -40,6 +40,32 @@ pub enum Body {
 }
 
 impl Body {
+    /// The names of every symbol the body mentions (inputs and its lets' names).
+    pub fn symbols(&self, out: &mut std::collections::BTreeSet<String>) {
+        let mut add = |e: &Expr| {
+            for s in e.free_symbols() {
+                out.insert(s.name().to_string());
+            }
+        };
+        match self {
+            Body::Leaf(v) => v.iter().for_each(&mut add),
+            Body::Let { name, value, body } => {
+                add(value);
+                out.insert(name.name().to_string());
+                body.symbols(out);
+            }
+            Body::Branch {
+                cond,
+                then,
+                otherwise,
+            } => {
+                add(cond);
+                then.symbols(out);
+                otherwise.symbols(out);
+            }
+        }
+    }
+
     /// Replaces every leaf by the body `f` makes of it (which may add lets or branches).
     pub fn flat_map(&self, f: &mut impl FnMut(&[Expr]) -> Body) -> Body {
         match self {
@@ -602,6 +628,8 @@ fn count_op(op: &Op, c: &mut OpCount) {
 
 struct Emitter<'a> {
     real: &'a TokenStream,
+    /// The temporaries' prefix (`t`, or longer where an input is named `t1`).
+    prefix: String,
 }
 
 /// How inner scopes refer to the values of outer ones.
@@ -675,8 +703,8 @@ impl Emitter<'_> {
         }
     }
 
-    fn name(id: Id) -> Ident {
-        format_ident!("t{}", id)
+    fn name(&self, id: Id) -> Ident {
+        format_ident!("{}{}", self.prefix, id)
     }
 
     fn op_tokens(&self, op: &Op, arg: &dyn Fn(Id) -> TokenStream) -> TokenStream {
@@ -730,7 +758,7 @@ impl Emitter<'_> {
                 names.insert(id, expr);
             } else {
                 count_op(op, &mut c);
-                let n = Self::name(id);
+                let n = self.name(id);
                 stmts.extend(quote! { let #n = #expr; });
                 names.insert(id, quote! { #n });
             }
@@ -778,7 +806,7 @@ impl Emitter<'_> {
             if uses[i] <= 1 || trivial {
                 names.insert(id, expr);
             } else {
-                let n = Self::name(id);
+                let n = self.name(id);
                 stmts.extend(quote! { let #n = #expr; });
                 names.insert(id, quote! { #n });
             }
@@ -846,7 +874,18 @@ fn call_tokens(f: Func, a: &[TokenStream]) -> TokenStream {
 /// Lowers a body to the tokens of a function body, using `real` as the scalar type path
 /// for literals (`<T>::lit(2.0)`).
 pub fn lower(body: &Body, real: &TokenStream) -> Lowered {
-    let e = Emitter { real };
+    // A temporary may never take the name of an input (`t1` as a parameter would otherwise
+    // be shadowed by the first temporary): the prefix grows until no input has its form.
+    let mut inputs = std::collections::BTreeSet::new();
+    body.symbols(&mut inputs);
+    let mut prefix = "t".to_string();
+    while inputs.iter().any(|n| {
+        n.strip_prefix(prefix.as_str())
+            .is_some_and(|d| !d.is_empty() && d.chars().all(|c| c.is_ascii_digit()))
+    }) {
+        prefix.push('_');
+    }
+    let e = Emitter { real, prefix };
     let (toks, ops) = e.block(body, &[], &Names::new(), &std::collections::HashMap::new());
     Lowered {
         body: quote! { { #toks } },

@@ -380,9 +380,40 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
                 let syn::Pat::Ident(pi) = &*pt.pat else {
                     return err(pt.pat.span(), "expected a parameter name");
                 };
-                params.push((pi.ident.to_string(), kind_of(&pt.ty)?));
+                let name = pi.ident.to_string();
+                if params.iter().any(|(p, _)| *p == name) {
+                    return err(
+                        pi.ident.span(),
+                        format!("the parameter '{name}' is declared twice"),
+                    );
+                }
+                params.push((name, kind_of(&pt.ty)?));
             }
             syn::FnArg::Receiver(r) => return err(r.span(), "a kernel spec has no `self`"),
+        }
+    }
+    // The generated code names each parameter's elements (`r_0`, `r_1` for `r: Vec2`): no
+    // parameter may have one of those names, or the element would shadow it.
+    for (p, k) in &params {
+        if k.is_scalar() {
+            continue;
+        }
+        let fields: Vec<String> = k.symbols(p).iter().map(|s| s.to_string()).collect();
+        for input in &sig.inputs {
+            if let syn::FnArg::Typed(pt) = input {
+                if let syn::Pat::Ident(pi) = &*pt.pat {
+                    let n = pi.ident.to_string();
+                    if n != *p && fields.contains(&n) {
+                        return err(
+                            pi.ident.span(),
+                            format!(
+                                "the parameter '{n}' has the name of an element of '{p}' ({}): rename it",
+                                fields.join(", ")
+                            ),
+                        );
+                    }
+                }
+            }
         }
     }
     let ret = match &sig.output {
