@@ -73,6 +73,10 @@ pub fn simplify(args: &[String]) -> ExitCode {
     };
     let start = Instant::now();
     match simplify_script(script, assumptions) {
+        Ok(out) if pose::session::limits::too_large(&out.value).is_some() => {
+            let note = pose::session::limits::too_large(&out.value).unwrap_or_default();
+            crate::report::error(json_out, 1, 1, &note)
+        }
         Ok(out) => {
             let ms = start.elapsed().as_secs_f64() * 1e3;
             if json_out {

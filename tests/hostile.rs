@@ -143,3 +143,22 @@ fn ctrl_c_interrupts_the_statement_and_keeps_the_session() {
     s.run("y = x").unwrap();
     assert_eq!(s.take_output(), "y =\n    2\n");
 }
+
+#[test]
+fn huge_symbolic_values_are_kept_and_not_printed() {
+    let t = Instant::now();
+    let (code, out, err, _) = run("syms theta\nR = rot2(theta)^30\ns = size(R)\n");
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("R =\n    (a symbolic value of more than 200000 nodes written out"),
+        "{out}"
+    );
+    assert!(out.contains("s =\n    2    2"), "{out}");
+    assert!(t.elapsed() < Duration::from_secs(10));
+    // Wide entries print (a product of 18 rotations has entries of more than 65,535
+    // characters, past what a format width takes).
+    let (code, out, err, _) =
+        run("syms a b c\nR = eye(3); for k = 1:6, R = R * rotx(a) * roty(b) * rotz(c); end\nR\n");
+    assert_eq!(code, 0, "{err}");
+    assert!(out.lines().any(|l| l.len() > 65_535), "wide entries");
+}

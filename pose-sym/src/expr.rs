@@ -666,7 +666,33 @@ impl Expr {
 
     /// The number of nodes in the tree (shared subtrees counted each time they occur).
     pub fn tree_size(&self) -> usize {
-        1 + self.children().iter().map(Expr::tree_size).sum::<usize>()
+        self.tree_size_capped(usize::MAX)
+    }
+
+    /// [`Expr::tree_size`], in time linear in the number of distinct nodes, saturating at
+    /// `cap`: how large the expression is when written out, without writing it.
+    ///
+    /// ```
+    /// use pose_sym::Expr;
+    /// let mut e = Expr::sym("x");
+    /// for _ in 0..200 {
+    ///     e = (&e + Expr::int(1)).sin() * (&e + Expr::int(2)).cos(); // shares e twice
+    /// }
+    /// assert_eq!(e.tree_size_capped(1_000_000), 1_000_000);
+    /// ```
+    pub fn tree_size_capped(&self, cap: usize) -> usize {
+        fn go(e: &Expr, cap: usize, memo: &mut FxHashMap<Expr, usize>) -> usize {
+            if let Some(n) = memo.get(e) {
+                return *n;
+            }
+            let mut n = 1usize;
+            for c in e.children() {
+                n = n.saturating_add(go(&c, cap, memo)).min(cap);
+            }
+            memo.insert(e.clone(), n);
+            n
+        }
+        go(self, cap, &mut FxHashMap::default())
     }
 }
 

@@ -362,7 +362,11 @@ pub fn plain_matrix(entries: &[Vec<String>]) -> String {
         let cells: Vec<String> = row
             .iter()
             .zip(&widths)
-            .map(|(c, w)| format!("{c:>w$}"))
+            .map(|(c, w)| {
+                // Padded by hand: a format width cannot exceed 65535.
+                let pad = w.saturating_sub(c.chars().count());
+                format!("{}{c}", " ".repeat(pad))
+            })
             .collect();
         out.push_str(&cells.join(", "));
         out.push_str("]\n");

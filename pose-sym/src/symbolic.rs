@@ -95,6 +95,16 @@ impl SymValue {
         out
     }
 
+    /// How many nodes its entries have when written out (saturating at `cap`): printing
+    /// costs this much, whatever the sharing inside.
+    pub fn written_size(&self, cap: usize) -> usize {
+        self.to_matrix().map_or(0, |m| {
+            m.entries().iter().fold(0usize, |n, e| {
+                n.saturating_add(e.tree_size_capped(cap)).min(cap)
+            })
+        })
+    }
+
     /// The value on one line, as MATLAB's `char` gives it: `[cos(t), -sin(t); sin(t), cos(t)]`.
     ///
     /// ```

@@ -10,12 +10,27 @@
 //! | calls nested in calls | 64 |
 //! | a printf width or precision | [`super::printf::MAX_FIELD`] |
 //! | a script read from a file or standard input | [`MAX_SCRIPT`] bytes |
+//! | a symbolic value printed, in nodes written out | [`MAX_PRINT`] |
 
 use super::{err, R};
 use pose_sym::lang::ast::Span;
 
 /// The most elements one matrix may have.
 pub const MAX_ELEMENTS: usize = 50_000_000;
+
+/// The largest symbolic value printed, in nodes when written out (sharing undone): past it
+/// the value is kept but shown as a note saying to simplify it or substitute values.
+pub const MAX_PRINT: usize = 200_000;
+
+/// The note shown for a symbolic value too large to print, if `v` is one.
+pub fn too_large(v: &pose_sym::symbolic::SymValue) -> Option<String> {
+    let n = v.written_size(MAX_PRINT + 1);
+    (n > MAX_PRINT).then(|| {
+        format!(
+            "a symbolic value of more than {MAX_PRINT} nodes written out: too large to print (simplify it, or subs values and double)"
+        )
+    })
+}
 
 /// The longest script `pose run` and `pose eval` read, in bytes (64 MiB).
 pub const MAX_SCRIPT: u64 = 64 << 20;

@@ -301,7 +301,10 @@ impl Value {
             Value::Num(m) => format_short(&mat_rows(m)),
             Value::Str(s) => format!("    '{s}'"),
             Value::Complex(m) => super::complex::display(m),
-            Value::Sym(v) => v.to_string().trim_end_matches('\n').to_string(),
+            Value::Sym(v) => match super::limits::too_large(v) {
+                Some(note) => format!("    ({note})"),
+                None => v.to_string().trim_end_matches('\n').to_string(),
+            },
             Value::Quat(q) => {
                 let [s, x, y, z] = q.map(format_g);
                 format!("{s} < {x}, {y}, {z} >")
@@ -347,7 +350,10 @@ impl Value {
                     })
                     .collect(),
             ),
-            Value::Sym(v) => json!(v.to_string().trim_end()),
+            Value::Sym(v) => match super::limits::too_large(v) {
+                Some(note) => json!({ "error": note }),
+                None => json!(v.to_string().trim_end()),
+            },
             Value::Quat(q) => json!({"s": q[0], "v": [q[1], q[2], q[3]]}),
             Value::Twist2(t) => {
                 json!({"S": t.s, "theta": t.theta(), "pole": [t.pole()[0], t.pole()[1]]})
