@@ -167,3 +167,15 @@ fn objects_over_symbols() {
     let e = s.run("q = UnitQuaternion.rpy(r, p, y)").unwrap_err();
     assert!(e.message.contains("substitute values first"), "{e}");
 }
+
+#[test]
+fn numbers_and_symbols_agree_where_coefficients_overflow() {
+    // Found by the differential fuzz target: an exact product of two 17-digit decimals
+    // overflowed and lost a factor.
+    let mut s = Session::new();
+    run(
+        &mut s,
+        "syms a b\nM = double(subs(roty(b)' + trexp(skew([a b 1])), [a b], [-0.2250000000000001 0.10000000000000009]));\na = -0.2250000000000001; b = 0.10000000000000009;\nN = roty(b)' + trexp(skew([a b 1]));",
+    );
+    assert!((num(&s, "M") - num(&s, "N")).abs().max() < 1e-12);
+}

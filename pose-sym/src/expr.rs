@@ -469,8 +469,10 @@ impl Expr {
         // A power of a number folds into the coefficient.
         let mut rest = Vec::with_capacity(out.len());
         for f in out.drain(..) {
-            match f.as_num() {
-                Some(r) => coeff = coeff.checked_mul(r).unwrap_or(coeff),
+            // A number the coefficient cannot take exactly (its product overflows) stays a
+            // factor of its own: never dropped.
+            match f.as_num().and_then(|r| coeff.checked_mul(r)) {
+                Some(c) => coeff = c,
                 None => rest.push(f),
             }
         }
@@ -753,6 +755,17 @@ fn fold_call(f: Func, a: &[Expr]) -> Option<Expr> {
             }
             if a[0].is_negated() {
                 return Some((-&a[0]).abs());
+            }
+            // What is never negative is its own absolute value: |abs u|, |sqrt u|, |u^(2k)|
+            // and a comparison (0 or 1). Without this, sqrt(abs(x)^2) = |abs x| nests abs
+            // without end in the simplifier.
+            let nonnegative = match a[0].node() {
+                Node::Call(g, _) => matches!(g, Func::Abs | Func::Sqrt) || g.is_comparison(),
+                Node::Pow(_, k) => k % 2 == 0,
+                _ => false,
+            };
+            if nonnegative {
+                return Some(a[0].clone());
             }
             None
         }

@@ -50,6 +50,39 @@ pub struct Mono(pub Vec<(Arc<Atom>, i32)>);
 #[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Debug, Default)]
 pub struct Poly(pub BTreeMap<Mono, Rat>);
 
+/// How deeply opaque calls may nest inside a normal form.
+pub const MAX_ATOM_DEPTH: usize = 8;
+
+impl Poly {
+    /// How deeply opaque calls and reciprocals nest in it, counted up to `cap`.
+    pub fn atom_depth(&self, cap: usize) -> usize {
+        if cap == 0 {
+            return 0;
+        }
+        let mut d = 0;
+        for m in self.0.keys() {
+            for (a, _) in &m.0 {
+                let inner = match &**a {
+                    Atom::Fun(_, args) => {
+                        1 + args
+                            .iter()
+                            .map(|p| p.atom_depth(cap - 1))
+                            .max()
+                            .unwrap_or(0)
+                    }
+                    Atom::Recip(p) => 1 + p.atom_depth(cap - 1),
+                    _ => 0,
+                };
+                d = d.max(inner);
+                if d >= cap {
+                    return cap;
+                }
+            }
+        }
+        d
+    }
+}
+
 impl Mono {
     /// The monomial `1`.
     pub fn one() -> Mono {
@@ -493,6 +526,15 @@ impl Ctx {
             }
         }
         let opaque = || {
+            // Opaque calls nest in the normal form; past a depth comparing them costs more
+            // than it finds (sqrt(abs(x)^2) nested abs without end), so the normal form of a
+            // call that deep is not computed.
+            if args
+                .iter()
+                .any(|a| a.atom_depth(MAX_ATOM_DEPTH) >= MAX_ATOM_DEPTH)
+            {
+                return None;
+            }
             Some(Poly::atom(Atom::Fun(
                 f,
                 args.iter().map(|a| (*a).clone()).collect(),

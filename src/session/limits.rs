@@ -3,7 +3,7 @@
 //!
 //! | what | limit |
 //! |---|---|
-//! | elements of one matrix, however it is made | [`MAX_ELEMENTS`] (50 million, 400 MB of doubles) |
+//! | elements of one matrix, however it is made | [`MAX_ELEMENTS`] (10 million, 80 MB of doubles) |
 //! | nesting of brackets, calls, prefix operators and blocks | `pose_sym::lang::parser::MAX_NESTING` |
 //! | operands of one operator chain | `pose_sym::lang::parser::MAX_CHAIN` |
 //! | loop iterations and calls of one top-level statement | [`super::MAX_STEPS`] |
@@ -16,7 +16,7 @@ use super::{err, R};
 use pose_sym::lang::ast::Span;
 
 /// The most elements one matrix may have.
-pub const MAX_ELEMENTS: usize = 50_000_000;
+pub const MAX_ELEMENTS: usize = 10_000_000;
 
 /// The largest symbolic value printed, in nodes when written out (sharing undone): past it
 /// the value is kept but shown as a note saying to simplify it or substitute values.

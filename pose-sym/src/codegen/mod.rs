@@ -67,6 +67,10 @@ impl Kernel {
 /// defined, without trying the simplified variant.
 const MAX_SIMPLIFY_NODES: usize = 400;
 
+/// Definitions whose inlined outputs, written out without sharing, have more nodes than this
+/// are emitted as defined too.
+const MAX_SIMPLIFY_WRITTEN: usize = 20_000;
+
 fn err<T>(span: proc_macro2::Span, msg: impl std::fmt::Display) -> syn::Result<T> {
     Err(syn::Error::new(span, msg))
 }
@@ -339,16 +343,29 @@ impl Eval<'_> {
     }
 }
 
+/// Formulas longer than this, written out, are summarised in the doc comment by their size.
+const MAX_DESCRIBED: usize = 2_000;
+
+/// An expression for the doc comment: written out, or its size where that is too long.
+fn shown(e: &crate::Expr) -> String {
+    match e.tree_size_capped(MAX_DESCRIBED + 1) {
+        n if n > MAX_DESCRIBED => {
+            format!("(more than {MAX_DESCRIBED} nodes written out: see the code)")
+        }
+        _ => e.to_string(),
+    }
+}
+
 fn describe(body: &Body, depth: usize, out: &mut Vec<String>) {
     let pad = "    ".repeat(depth);
     match body {
         Body::Leaf(v) => {
             for (i, e) in v.iter().enumerate() {
-                out.push(format!("{pad}out[{i}] = {e}"));
+                out.push(format!("{pad}out[{i}] = {}", shown(e)));
             }
         }
         Body::Let { name, value, body } => {
-            out.push(format!("{pad}{name} = {value}"));
+            out.push(format!("{pad}{name} = {}", shown(value)));
             describe(body, depth, out);
         }
         Body::Branch {
@@ -356,7 +373,7 @@ fn describe(body: &Body, depth: usize, out: &mut Vec<String>) {
             then,
             otherwise,
         } => {
-            out.push(format!("{pad}if {cond}:"));
+            out.push(format!("{pad}if {}:", shown(cond)));
             describe(then, depth + 1, out);
             out.push(format!("{pad}else:"));
             describe(otherwise, depth + 1, out);
@@ -467,7 +484,17 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         }
         seen.len()
     };
-    let candidate = (size <= MAX_SIMPLIFY_NODES).then(|| {
+    // Sharing hides how large a polynomial normal form gets: a chain of products has few
+    // distinct nodes but an expansion exponential in its length. The written-out size
+    // bounds that work, so long chains are emitted as defined (near-linear in the chain).
+    let written: usize = inlined
+        .leaves()
+        .iter()
+        .flat_map(|l| l.iter())
+        .fold(0usize, |n, e| {
+            n.saturating_add(e.tree_size_capped(MAX_SIMPLIFY_WRITTEN + 1))
+        });
+    let candidate = (size <= MAX_SIMPLIFY_NODES && written <= MAX_SIMPLIFY_WRITTEN).then(|| {
         let b = inlined.map(&mut |v| simp.simplify_all(v).exprs);
         let l = emit::lower(&b, &t);
         (b, l)
