@@ -8,7 +8,7 @@
 //! | operands of one operator chain | `pose_sym::lang::parser::MAX_CHAIN` |
 //! | loop iterations and calls of one top-level statement | [`super::MAX_STEPS`] |
 //! | calls nested in calls | 64 |
-//! | a printf width or precision | [`super::printf::MAX_FIELD`] |
+//! | a printf width or precision | 1000 |
 //! | a script read from a file or standard input | [`MAX_SCRIPT`] bytes |
 //! | a symbolic value printed, in nodes written out | [`MAX_PRINT`] |
 
