@@ -12,7 +12,9 @@ fn expr(data: &mut &[u8], depth: usize) -> String {
     };
     *data = rest;
     let leaf = ["rotx(a)", "roty(b)", "rotz(a + b)", "rpy2r(a, b, 0.5)", "eul2r(b, a, 1)", "angvec2r(a, [1 2 3])", "trexp(skew([a b 1]))"];
-    if depth > 4 || c < 128 {
+    // Shallow enough that every case runs in milliseconds (the symbolic inverse of a sum
+    // of products grows fast): inv only of a rotation.
+    if depth > 3 || c < 128 {
         return leaf[c as usize % leaf.len()].into();
     }
     let l = expr(data, depth + 1);
@@ -21,7 +23,7 @@ fn expr(data: &mut &[u8], depth: usize) -> String {
         0 => format!("({l}) * ({r})"),
         1 => format!("({l})'"),
         2 => format!("({l}) + ({r})"),
-        _ => format!("inv({l}) * ({r})"),
+        _ => format!("inv({}) * ({r})", leaf[c as usize % leaf.len()]),
     }
 }
 
