@@ -255,6 +255,9 @@ pub fn elementwise(
     Ok(SymValue::from_matrix(Matrix::new(shape.0, shape.1, d)))
 }
 
+/// The largest exponent of a symbolic matrix power.
+pub const MAX_SYMBOLIC_POWER: i64 = 64;
+
 /// A binary operator (`+ - * / \\ ^ .* ./ .^`, comparisons, `& |`) on symbolic values.
 pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymValue, SymError> {
     use SymValue::*;
@@ -302,6 +305,15 @@ pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVa
             inv.try_mul(b).map(SymValue::from_matrix).map_err(mat_err)
         }
         (BinOp::Pow, Matrix(m), Scalar(k)) => match k.as_num() {
+            // A symbolic power multiplies out: past a few dozen factors nothing can be done
+            // with the result.
+            Some(r) if r.is_integer() && r.numer().abs() > MAX_SYMBOLIC_POWER => err(
+                span,
+                format!(
+                    "a symbolic matrix to the power {} : at most {MAX_SYMBOLIC_POWER} (substitute values first)",
+                    r.numer()
+                ),
+            ),
             Some(r) if r.is_integer() => {
                 m.pow(r.numer()).map(SymValue::from_matrix).map_err(mat_err)
             }

@@ -568,6 +568,9 @@ impl Session {
                 })
             }
             "det" => {
+                if let Some(m) = (!a.is_empty()).then(|| a.mat(0).ok()).flatten() {
+                    super::limits::check_work(1.0 * (m.nrows() as f64).powi(3), "det", s)?;
+                }
                 a.count(&[1])?;
                 let m = a.mat(0)?;
                 if m.nrows() != m.ncols() {
@@ -576,6 +579,9 @@ impl Session {
                 scalar(m.determinant())
             }
             "inv" => {
+                if let Some(m) = (!a.is_empty()).then(|| a.mat(0).ok()).flatten() {
+                    super::limits::check_work(1.0 * (m.nrows() as f64).powi(3), "inv", s)?;
+                }
                 a.count(&[1])?;
                 match a.val(0).clone() {
                     Value::Quat(q) => Value::Quat(super::objects::quat(&c::qinv(&Vector4::from(q)))),
@@ -593,6 +599,9 @@ impl Session {
                 }
             }
             "expm" => {
+                if let Some(m) = (!a.is_empty()).then(|| a.mat(0).ok()).flatten() {
+                    super::limits::check_work(20.0 * (m.nrows() as f64).powi(3), "expm", s)?;
+                }
                 a.count(&[1])?;
                 let m = a.mat(0)?;
                 if m.nrows() != m.ncols() {
@@ -604,6 +613,9 @@ impl Session {
                 Value::Num(m.exp())
             }
             "logm" => {
+                if let Some(m) = (!a.is_empty()).then(|| a.mat(0).ok()).flatten() {
+                    super::limits::check_work(20.0 * (m.nrows() as f64).powi(3), "logm", s)?;
+                }
                 a.count(&[1])?;
                 let m = a.square(0, &[2, 3, 4])?;
                 logm(a, &m)?
@@ -695,6 +707,8 @@ impl Session {
                         } else if m.nrows() == 1 || m.ncols() == 1 {
                             scalar(m.norm())
                         } else {
+                            let (r, c) = (m.nrows() as f64, m.ncols() as f64);
+                            super::limits::check_work(10.0 * r * c * r.min(c), "norm", s)?;
                             // The 2-norm of a matrix: its largest singular value.
                             scalar(m.singular_values().max())
                         }
@@ -865,6 +879,9 @@ impl Session {
                 }
             }
             "eig" => {
+                if let Some(m) = (!a.is_empty()).then(|| a.mat(0).ok()).flatten() {
+                    super::limits::check_work(30.0 * (m.nrows() as f64).powi(3), "eig", s)?;
+                }
                 a.count(&[1])?;
                 super::complex::eig(a, nargout)?
             }

@@ -670,6 +670,8 @@ impl Session {
             BinOp::Mul if x.len() == 1 || y.len() == 1 => ew(&|a, b| a * b),
             BinOp::Mul if x.ncols() == y.nrows() => {
                 super::limits::check(x.nrows(), y.ncols(), s)?;
+                let work = x.nrows() as f64 * x.ncols() as f64 * y.ncols() as f64;
+                super::limits::check_work(work, "'*'", s)?;
                 Ok(Value::Num(&x * &y))
             }
             BinOp::Mul => {
@@ -679,23 +681,33 @@ impl Session {
             BinOp::Div if !y.is_square() || x.ncols() != y.nrows() => {
                 shape_err("'/' (needs a square right operand with as many columns as the left)")
             }
-            BinOp::Div => match y.clone().try_inverse() {
-                Some(i) => Ok(Value::Num(&x * i)),
-                None => err(s, "'/': the right operand is singular"),
-            },
+            BinOp::Div => {
+                let work = (y.nrows() as f64).powi(3) + x.len() as f64 * y.nrows() as f64;
+                super::limits::check_work(work, "'/'", s)?;
+                match y.clone().try_inverse() {
+                    Some(i) => Ok(Value::Num(&x * i)),
+                    None => err(s, "'/': the right operand is singular"),
+                }
+            }
             BinOp::LeftDiv if !x.is_square() || x.nrows() != y.nrows() => {
                 shape_err("'\\' (needs a square left operand with as many rows as the right)")
             }
-            BinOp::LeftDiv => match x.clone().try_inverse() {
-                Some(i) => Ok(Value::Num(i * &y)),
-                None => err(s, "'\\': the left operand is singular"),
-            },
+            BinOp::LeftDiv => {
+                let work = (x.nrows() as f64).powi(3) + y.len() as f64 * x.nrows() as f64;
+                super::limits::check_work(work, "'\\'", s)?;
+                match x.clone().try_inverse() {
+                    Some(i) => Ok(Value::Num(i * &y)),
+                    None => err(s, "'\\': the left operand is singular"),
+                }
+            }
             BinOp::Pow if x.len() == 1 && y.len() == 1 => ew(&f64::powf),
             BinOp::Pow if x.nrows() == x.ncols() && y.len() == 1 && y[(0, 0)].fract() == 0.0 => {
                 let k = y[(0, 0)];
                 if k.abs() > 1e15 {
                     return err(s, "'^': the exponent is too large");
                 }
+                let n = x.nrows() as f64;
+                super::limits::check_work(2.0 * n.powi(3) * (k.abs().log2() + 2.0), "'^'", s)?;
                 let mut base = if k < 0.0 {
                     match x.clone().try_inverse() {
                         Some(i) => i,

@@ -11,12 +11,28 @@
 //! | a printf width or precision | 1000 |
 //! | a script read from a file or standard input | [`MAX_SCRIPT`] bytes |
 //! | a symbolic value printed, in nodes written out | [`MAX_PRINT`] |
+//! | the arithmetic of one product, inverse, solve, det, expm, eig … | [`MAX_WORK`] |
 
 use super::{err, R};
 use pose_sym::lang::ast::Span;
 
 /// The most elements one matrix may have.
 pub const MAX_ELEMENTS: usize = 10_000_000;
+
+/// The most arithmetic one operation may do: a product's m·k·n, a solve's or inverse's n³.
+pub const MAX_WORK: f64 = 3e8;
+
+/// Fails unless an operation of `work` multiply-adds is within [`MAX_WORK`].
+pub fn check_work(work: f64, what: &str, at: Span) -> R<()> {
+    if work <= MAX_WORK {
+        Ok(())
+    } else {
+        err(
+            at,
+            format!("{what} would take {work:.1e} operations, more than the session's limit of {MAX_WORK:.0e}"),
+        )
+    }
+}
 
 /// The largest symbolic value printed, in nodes when written out (sharing undone): past it
 /// the value is kept but shown as a note saying to simplify it or substitute values.
