@@ -177,6 +177,9 @@ fn exact_non_rotations_divisions_by_zero_and_contradictions_are_errors() {
         ("oa2r([a b c], [a b c])", "o and a are parallel"),
         ("oa2r([1 0 0], [0 0 0])", "the approach vector a is zero"),
         ("UnitQuaternion([0 0 0 0])", "zero norm"),
+        // Found by the simplify fuzz target: work without end, now bounded.
+        ("9/y99898.^4898.^4898.^43", "too large for an exact power"),
+        ("666:66666", "an exact range has at most 1000 elements"),
     ] {
         let o = pose(&["simplify", script]);
         assert_eq!(o.status.code(), Some(1), "{script}");

@@ -255,6 +255,9 @@ pub fn elementwise(
     Ok(SymValue::from_matrix(Matrix::new(shape.0, shape.1, d)))
 }
 
+/// The largest integer exponent of an exact power of an expression (`x^1000`).
+pub const MAX_SYMBOLIC_EXPONENT: i64 = 1000;
+
 /// The largest exponent of a symbolic matrix power.
 pub const MAX_SYMBOLIC_POWER: i64 = 64;
 
@@ -334,7 +337,15 @@ pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVa
                     return err(span, "division by zero (0 to a negative power)");
                 }
             }
-            if r.is_integer() && r.numer().abs() <= i32::MAX as i64 {
+            if r.is_integer() && r.numer().abs() > MAX_SYMBOLIC_EXPONENT {
+                return err(
+                    span,
+                    format!(
+                        "the exponent {r} is too large for an exact power (at most {MAX_SYMBOLIC_EXPONENT}): substitute values first"
+                    ),
+                );
+            }
+            if r.is_integer() {
                 let n = r.numer() as i32;
                 elementwise(x, y, span, |a, _| a.powi(n))
             } else if r == Rat::new(1, 2) {

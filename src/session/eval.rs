@@ -996,6 +996,9 @@ fn sym_literal(vals: &[Vec<(Value, Span)>]) -> R<Value> {
     }))
 }
 
+/// The most elements an exact range (`pose simplify`'s) may have.
+const MAX_EXACT_RANGE: usize = 1000;
+
 /// `a:b` or `a:s:b` in `pose simplify`: exact rational steps.
 fn exact_range(ends: &[(Value, Span)], s: Span) -> R<Value> {
     let mut r = Vec::with_capacity(3);
@@ -1022,8 +1025,13 @@ fn exact_range(ends: &[(Value, Span)], s: Span) -> R<Value> {
     let mut x = lo;
     while (st > pose_sym::Rat::ZERO && x <= hi) || (st < pose_sym::Rat::ZERO && x >= hi) {
         v.push(Expr::num(x));
-        if v.len() > 100_000 {
-            return err(s, "the range has more than 100000 elements");
+        if v.len() > MAX_EXACT_RANGE {
+            return err(
+                s,
+                format!(
+                    "an exact range has at most {MAX_EXACT_RANGE} elements (this one has more)"
+                ),
+            );
         }
         x = match x.checked_add(st) {
             Some(n) => n,

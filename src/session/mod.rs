@@ -618,6 +618,18 @@ pub fn simplify_script(src: &str, assumptions: Assumptions) -> Result<Simplified
         Value::Sym(x) => x,
         other => symbolic::lift(&other, Span { line: 1, col: 1 })?,
     };
+    if value
+        .to_matrix()
+        .is_some_and(|m| m.entries().len() > symbolic::MAX_SIMPLIFIED)
+    {
+        return err(
+            Span { line: 1, col: 1 },
+            format!(
+                "the value has more than {} entries: simplify takes at most that many",
+                symbolic::MAX_SIMPLIFIED
+            ),
+        );
+    }
     let (value, report) = match s.last_simplified.take() {
         Some((x, r)) if x == value => (x, r),
         _ => {

@@ -42,6 +42,9 @@ pub(super) const SESSION_FUNCTIONS: &[&str] = &[
     "class",
 ];
 
+/// The most entries one `simplify` takes.
+pub(super) const MAX_SIMPLIFIED: usize = 1000;
+
 /// The classes whose objects over symbols this module makes (marked symbolic matrices).
 pub(super) const SYMBOLIC_CLASSES: &[&str] = &["SO2", "SE2", "SO3", "SE3"];
 
@@ -288,6 +291,10 @@ impl Session {
             "simplify" => {
                 arity(&[1])?;
                 match &vals[0].0 {
+                    Value::Sym(v) if v.to_matrix().is_some_and(|m| m.entries().len() > MAX_SIMPLIFIED) => err(
+                        vals[0].1,
+                        format!("simplify takes at most {MAX_SIMPLIFIED} entries at once: simplify parts of it"),
+                    ),
                     Value::Sym(v) => {
                         let out = self.simplify_sym(v);
                         Ok(Value::Sym(out))
