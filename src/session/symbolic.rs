@@ -42,6 +42,9 @@ pub(super) const SESSION_FUNCTIONS: &[&str] = &[
     "class",
 ];
 
+/// The most elements of a numeric matrix that meets a symbol (each becomes an exact number).
+pub(super) const MAX_LIFTED: usize = 10_000;
+
 /// The most entries one `simplify` takes.
 pub(super) const MAX_SIMPLIFIED: usize = 1000;
 
@@ -86,6 +89,13 @@ pub(super) fn lift(v: &Value, s: Span) -> R<SymValue> {
     match v {
         Value::Sym(x) => Ok(x.clone()),
         Value::Str(t) => Ok(SymValue::Str(t.clone())),
+        Value::Num(m) if m.len() > MAX_LIFTED => err(
+            s,
+            format!(
+                "a numeric matrix of {} elements is too large to combine with symbols (at most {MAX_LIFTED})",
+                m.len()
+            ),
+        ),
         Value::Num(m) => exact(m).ok_or_else(|| Error {
             line: s.line,
             col: s.col,
