@@ -2,7 +2,7 @@
 
 use pose::session::Session;
 use serde_json::json;
-use std::io::{BufRead, Read, Write};
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Runs `pose eval`.
@@ -24,25 +24,18 @@ pub fn eval(args: &[String]) -> ExitCode {
         let mut out = std::io::stdout();
         let mut n = 0usize;
         loop {
-            // A line at a time, each in bytes first: a bad byte is that line's error.
-            let mut bytes = Vec::new();
-            match (&mut input)
-                .take(pose::session::limits::MAX_SCRIPT)
-                .read_until(b'\n', &mut bytes)
-            {
-                Ok(0) => break,
-                Ok(_) => {}
+            let line = match crate::lines::next(&mut input) {
+                Ok(Some(l)) => l,
+                Ok(None) => break,
                 Err(e) => {
                     eprintln!("Error: reading standard input: {e}");
                     return ExitCode::from(2);
                 }
-            }
+            };
             n += 1;
-            let v = match std::str::from_utf8(&bytes) {
-                Err(e) => {
-                    json!({"error": format!("line {n}: byte {} is not UTF-8", e.valid_up_to() + 1)})
-                }
-                Ok(line) => match session.eval_last(line.trim_end_matches(['\n', '\r'])) {
+            let v = match line {
+                Err(byte) => json!({"error": format!("line {n}: byte {byte} is not UTF-8")}),
+                Ok(line) => match session.eval_last(&line) {
                     Ok((_, v)) => v.to_json(),
                     Err(e) => json!({"error": e.to_string()}),
                 },

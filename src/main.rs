@@ -2,6 +2,7 @@
 
 mod codegen_cmd;
 mod eval_cmd;
+mod lines;
 mod report;
 mod run_cmd;
 mod simplify_cmd;

@@ -1,7 +1,7 @@
 //! `pose run FILE.m`, `pose run -`, and `pose` alone: the REPL.
 
 use pose::session::{is_incomplete, parse_script, Session};
-use std::io::{BufRead, IsTerminal, Read, Write};
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -164,33 +164,25 @@ fn piped(s: &mut Session) -> ExitCode {
     let mut ok = true;
     let mut n = 0usize;
     loop {
-        // A line at a time in bytes: a bad byte is an error for its line, and the session
-        // goes on.
-        let mut bytes = Vec::new();
-        match (&mut input)
-            .take(pose::session::limits::MAX_SCRIPT)
-            .read_until(b'\n', &mut bytes)
-        {
-            Ok(0) => break,
-            Ok(_) => {}
-            Err(e) => {
-                let _ = writeln!(errs, "Error: reading standard input: {e}");
-                return ExitCode::from(2);
-            }
-        }
-        n += 1;
-        let line = match String::from_utf8(bytes) {
-            Ok(l) => l.trim_end_matches(['\n', '\r']).to_string(),
-            Err(e) => {
+        // A bad byte is an error for its line, and the session goes on.
+        let line = match crate::lines::next(&mut input) {
+            Ok(Some(Ok(l))) => l,
+            Ok(Some(Err(byte))) => {
+                n += 1;
                 let _ = writeln!(
                     errs,
-                    "Error: line {n}: byte {} is not UTF-8; the line is skipped",
-                    e.utf8_error().valid_up_to() + 1
+                    "Error: line {n}: byte {byte} is not UTF-8; the line is skipped"
                 );
                 ok = false;
                 continue;
             }
+            Ok(None) => break,
+            Err(e) => {
+                let _ = writeln!(errs, "Error: reading standard input: {e}");
+                return ExitCode::from(2);
+            }
         };
+        n += 1;
         pending.push_str(&line);
         pending.push('\n');
         if needs_more(&pending) {

@@ -512,7 +512,7 @@ impl Session {
                                 );
                             }
                             for n in &names {
-                                self.assume_word(n, &Value::Str(w.clone()), span, true)?;
+                                self.assume_word(n, &Value::Str(w.clone()), span)?;
                             }
                         }
                         _ => names.push(self.symbol_name(w, span)?),

@@ -189,14 +189,7 @@ impl Session {
         s: Span,
     ) -> R<Value> {
         let (a, b) = (lift(x, s)?, lift(y, s)?);
-        sy::binary(op, &a, &b, s)
-            .map(|v| self.settle(v))
-            .map_err(sym_err)
-    }
-
-    /// A symbolic result as the session keeps it.
-    pub(super) fn settle(&self, v: SymValue) -> Value {
-        Value::Sym(v)
+        sy::binary(op, &a, &b, s).map(Value::Sym).map_err(sym_err)
     }
 
     /// Simplifies under the session's assumptions, remembering the report for
@@ -251,7 +244,7 @@ impl Session {
             args.push((lift(v, *sp)?, *sp));
         }
         if let Some(v) = sy::call(name, &args, s).map_err(sym_err)? {
-            return Ok(self.settle(v));
+            return Ok(Value::Sym(v));
         }
         // No symbolic side: a symbolic value without symbols is a number.
         let mut nums = Vec::with_capacity(vals.len());
@@ -291,7 +284,7 @@ impl Session {
                     Value::Str(n) => {
                         let n = self.symbol_name(n, vals[0].1)?;
                         if vals.len() == 2 {
-                            self.assume_word(&n, &vals[1].0, vals[1].1, true)?;
+                            self.assume_word(&n, &vals[1].0, vals[1].1)?;
                         }
                         Ok(Value::Sym(SymValue::Scalar(Expr::sym(&n))))
                     }
@@ -389,7 +382,7 @@ impl Session {
                         if name == "assume" {
                             self.assumptions.forget(x.name());
                         }
-                        self.assume_word(x.name(), &vals[1].0, vals[1].1, false)?;
+                        self.assume_word(x.name(), &vals[1].0, vals[1].1)?;
                     }
                     return Ok(Value::Nothing);
                 }
@@ -669,7 +662,7 @@ impl Session {
 
     /// `'real'`, `'positive'` for a symbol (from `syms x positive`, `sym('x', 'positive')`,
     /// `assume(x, 'positive')`).
-    pub(super) fn assume_word(&mut self, n: &str, w: &Value, s: Span, _new: bool) -> R<()> {
+    pub(super) fn assume_word(&mut self, n: &str, w: &Value, s: Span) -> R<()> {
         match w {
             Value::Str(k) if k == "real" => Ok(()),
             Value::Str(k) if k == "positive" => {

@@ -4,7 +4,7 @@ use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
 /// Runs `pose ARGS` with `stdin` on its standard input.
-pub fn pose(args: &[&str], stdin: &str) -> Output {
+pub fn pose(args: &[&str], stdin: impl AsRef<[u8]>) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_pose"))
         .args(args)
         .stdin(Stdio::piped())
@@ -16,7 +16,7 @@ pub fn pose(args: &[&str], stdin: &str) -> Output {
         .stdin
         .take()
         .unwrap()
-        .write_all(stdin.as_bytes())
+        .write_all(stdin.as_ref())
         .unwrap();
     child.wait_with_output().unwrap()
 }
