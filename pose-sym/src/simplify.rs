@@ -29,6 +29,11 @@ use std::f64::consts::PI;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+thread_local! {
+    /// The clock egg's rebuild log reads (see [`Simplifier::simplify_all`]).
+    static MOCK_CLOCK: quanta::Clock = quanta::Clock::mock().0;
+}
+
 /// The normal forms of the outputs with at most this many terms are offered, expanded, as
 /// candidates.
 const MAX_EXPANDED_TERMS: usize = 16;
@@ -378,6 +383,13 @@ impl Simplifier {
 
     /// Simplifies several expressions together (they share one e-graph and its discoveries).
     pub fn simplify_all(&self, es: &[Expr]) -> Simplified {
+        // egg times every rebuild for its log through quanta, whose first clock calibrates the
+        // CPU counter for about a millisecond — the whole per-call floor of a small task in a
+        // fresh process. The simplifier's decisions never read that clock, so egg gets a mock.
+        MOCK_CLOCK.with(|c| quanta::with_clock(c, || self.simplify_all_clocked(es)))
+    }
+
+    fn simplify_all_clocked(&self, es: &[Expr]) -> Simplified {
         let start = Instant::now();
         let mut ctx = Ctx::for_exprs(es.iter());
         for (l, r) in self.assumptions.relations() {

@@ -45,13 +45,13 @@ impl Session {
             ExKind::Ident(n) => match self.vars.get(n) {
                 Some(v) => Ok(v.clone()),
                 None if self.exact && n == "pi" => Ok(Value::Sym(SymValue::Scalar(Expr::pi()))),
-                None if self.exact => match self.call(n, &[], e.span, nargout) {
-                    // pose simplify: every unknown name is a real symbol.
-                    Err(x) if x.message.starts_with(super::builtins::UNKNOWN) => {
-                        Ok(Value::Sym(SymValue::Scalar(Expr::sym(n))))
-                    }
-                    r => r,
-                },
+                // pose simplify: every name that is not a function is a real symbol.
+                None if self.exact
+                    && !self.functions.contains_key(n)
+                    && super::registry::lookup(n).is_none() =>
+                {
+                    Ok(Value::Sym(SymValue::Scalar(Expr::sym(n))))
+                }
                 None => self.call(n, &[], e.span, nargout),
             },
             ExKind::End => match self.vars.get(END) {
