@@ -29,6 +29,7 @@ fn json_of(out: &Simplified, ms: f64) -> serde_json::Value {
         "egraph_nodes": out.report.egraph_nodes,
         "limit_hit": out.report.limit_hit(),
         "limit": out.report.limit.as_ref().map(|l| l.to_string()),
+        "work": out.report.work,
         "ms": ms,
     })
 }

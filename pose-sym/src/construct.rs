@@ -11,6 +11,7 @@
 
 use crate::expr::Expr;
 use crate::matrix::{Kind, Matrix, MatrixError};
+use crate::word::{Factor, Word};
 use std::fmt;
 use std::str::FromStr;
 
@@ -56,13 +57,17 @@ pub fn rot_axis(axis: Axis, t: &Expr) -> Matrix {
         ],
         Axis::Z => vec![c.clone(), -&s, z.clone(), s, c, z.clone(), z.clone(), z, o],
     };
-    Matrix::new(3, 3, d).with_kind(Kind::Rotation)
+    Matrix::new(3, 3, d)
+        .with_kind(Kind::Rotation)
+        .with_word(Some(Word::of(3, Factor::Rot(axis, t.clone()))))
 }
 
 /// `rot2(θ)`: the 2D rotation matrix of Eq. 2.4.
 pub fn rot2(t: &Expr) -> Matrix {
     let (c, s) = (t.cos(), t.sin());
-    Matrix::new(2, 2, vec![c.clone(), -&s, s, c]).with_kind(Kind::Rotation)
+    Matrix::new(2, 2, vec![c.clone(), -&s, s, c])
+        .with_kind(Kind::Rotation)
+        .with_word(Some(Word::of(2, Factor::Rot(Axis::Z, t.clone()))))
 }
 
 /// `trot2(θ)`: rot2 as a 3×3 homogeneous transform (Eq. 2.11).
@@ -121,7 +126,8 @@ pub fn t2r(t: &Matrix) -> Result<Matrix, MatrixError> {
     let n = t.rows().saturating_sub(1);
     let r = t.block(0, 0, n, n)?;
     Ok(if t.kind() == Kind::Rigid {
-        r.with_kind(Kind::Rotation)
+        let w = t.word().and_then(|w| w.rotation_part());
+        r.with_kind(Kind::Rotation).with_word(w)
     } else {
         r
     })

@@ -32,6 +32,7 @@ pub mod quat;
 pub mod rational;
 pub mod simplify;
 pub mod symbolic;
+pub mod word;
 
 pub use expr::{Expr, Func, Node, Symbol};
 pub use matrix::Matrix;

@@ -3,10 +3,14 @@
 //! A [`Matrix`] remembers whether it is known to be a rotation (SO(n)) or a rigid-body
 //! transform (SE(n) in homogeneous form). Products of rotations are rotations, products of
 //! rigid transforms are rigid transforms, and the inverse of either is structural — `Rᵀ` and
-//! `[Rᵀ −Rᵀt; 0 1]` (Eq. 2.25) — rather than an adjugate over a determinant.
+//! `[Rᵀ −Rᵀt; 0 1]` (Eq. 2.25) — rather than an adjugate over a determinant. A square matrix
+//! also remembers how it was built as a product of the chapter's generators (its
+//! [`Word`](crate::word::Word)), which is what the simplifier reasons with before entries.
 
 use crate::expr::Expr;
+use crate::word::Word;
 use std::fmt;
+use std::sync::Arc;
 
 /// What is known about a matrix's structure.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -92,6 +96,8 @@ pub struct Matrix {
     cols: usize,
     data: Vec<Expr>,
     kind: Kind,
+    /// How it was built, when that says more than its entries (`None`: only itself).
+    word: Option<Arc<Word>>,
 }
 
 impl Matrix {
@@ -107,6 +113,7 @@ impl Matrix {
             cols,
             data,
             kind: Kind::General,
+            word: None,
         }
     }
 
@@ -125,13 +132,14 @@ impl Matrix {
         Matrix::new(v.len(), 1, v)
     }
 
-    /// The `n`×`n` identity (a rotation).
+    /// The `n`×`n` identity (a rotation; its word is empty).
     pub fn identity(n: usize) -> Matrix {
         let mut m = Matrix::zeros(n, n);
         for i in 0..n {
             m.data[i * n + i] = Expr::one();
         }
         m.kind = Kind::Rotation;
+        m.word = Some(Arc::new(Word::identity(n)));
         m
     }
 
@@ -151,6 +159,42 @@ impl Matrix {
     /// Its structure.
     pub fn kind(&self) -> Kind {
         self.kind
+    }
+
+    /// How it was built as a product of the chapter's generators (see [`crate::word`]): the
+    /// recorded word, or for a square matrix with none the word of the matrix itself.
+    /// `None` for a matrix that is not square.
+    ///
+    /// ```
+    /// use pose_sym::{construct::*, Expr};
+    /// let r = rpy2r(&Expr::sym("r"), &Expr::sym("p"), &Expr::sym("y"), RpyOrder::Zyx);
+    /// assert_eq!(r.word().unwrap().to_string(), "rotz(y)*roty(p)*rotx(r)");
+    /// ```
+    pub fn word(&self) -> Option<Word> {
+        match &self.word {
+            Some(w) => Some((**w).clone()),
+            None if self.rows == self.cols => Some(Word::atom(self)),
+            None => None,
+        }
+    }
+
+    /// The recorded word, if one says more than the matrix itself.
+    pub(crate) fn known_word(&self) -> Option<&Word> {
+        self.word.as_deref()
+    }
+
+    /// The same matrix without its word.
+    pub(crate) fn without_word(&self) -> Matrix {
+        Matrix {
+            word: None,
+            ..self.clone()
+        }
+    }
+
+    /// The same matrix recorded as built by `w` (which must multiply out to its entries).
+    pub(crate) fn with_word(mut self, w: Option<Word>) -> Matrix {
+        self.word = w.filter(|w| !w.is_opaque()).map(Arc::new);
+        self
     }
 
     /// (rows, columns).
@@ -218,6 +262,12 @@ impl Matrix {
 
     /// The transpose (a rotation stays a rotation).
     pub fn transpose(&self) -> Matrix {
+        let word = self.word().and_then(|w| w.transpose());
+        self.transpose_entries().with_word(word)
+    }
+
+    /// The transpose without a word.
+    pub(crate) fn transpose_entries(&self) -> Matrix {
         let mut d = Vec::with_capacity(self.data.len());
         for j in 0..self.cols {
             for i in 0..self.rows {
@@ -233,6 +283,7 @@ impl Matrix {
             } else {
                 Kind::General
             },
+            word: None,
         }
     }
 
@@ -275,7 +326,8 @@ impl Matrix {
         self.map(|e| e * s)
     }
 
-    /// The matrix product; rotation × rotation is a rotation, rigid × rigid is rigid.
+    /// The matrix product; rotation × rotation is a rotation, rigid × rigid is rigid, and the
+    /// product of two square matrices records the product of their words.
     pub fn try_mul(&self, o: &Matrix) -> Result<Matrix, MatrixError> {
         if self.cols != o.rows {
             return Err(MatrixError::Shape {
@@ -284,6 +336,15 @@ impl Matrix {
                 right: o.shape(),
             });
         }
+        let word = match (self.word(), o.word()) {
+            (Some(a), Some(b)) => a.concat(&b),
+            _ => None,
+        };
+        Ok(self.mul_entries(o).with_word(word))
+    }
+
+    /// The product's entries and structure, without a word. The shapes must fit.
+    pub(crate) fn mul_entries(&self, o: &Matrix) -> Matrix {
         let mut d = Vec::with_capacity(self.rows * o.cols);
         for i in 0..self.rows {
             for j in 0..o.cols {
@@ -298,12 +359,13 @@ impl Matrix {
             (Kind::Rigid, Kind::Rigid) => Kind::Rigid,
             _ => Kind::General,
         };
-        Ok(Matrix {
+        Matrix {
             rows: self.rows,
             cols: o.cols,
             data: d,
             kind,
-        })
+            word: None,
+        }
     }
 
     fn square(&self, op: &'static str) -> Result<usize, MatrixError> {
@@ -324,10 +386,26 @@ impl Matrix {
         ))
     }
 
-    /// The determinant, by cofactor expansion (exact; not assumed from the structure, so
-    /// `det R = 1` is something the simplifier proves).
+    /// The determinant. For a product of several factors `det(AB) = det A · det B`: the
+    /// product of each factor's cofactor expansion, so a chain of rotations gives one
+    /// `cos(a)^2 + sin(a)^2` per rotation. Otherwise the cofactor expansion. Exact either way;
+    /// `det R = 1` is something the simplifier proves, factor by factor.
+    ///
+    /// ```
+    /// use pose_sym::{construct::*, Expr};
+    /// let r = &rotx(&Expr::sym("a")) * &roty(&Expr::sym("b"));
+    /// assert_eq!(
+    ///     r.det().unwrap().to_string(),
+    ///     "(cos(a)^2 + sin(a)^2)*(cos(b)^2 + sin(b)^2)"
+    /// );
+    /// ```
     pub fn det(&self) -> Result<Expr, MatrixError> {
         let n = self.square("det")?;
+        if let Some(w) = self.known_word() {
+            if w.len() != 1 {
+                return Ok(w.det());
+            }
+        }
         let idx: Vec<usize> = (0..n).collect();
         Ok(self.minor_det(&idx, &idx))
     }
@@ -361,6 +439,7 @@ impl Matrix {
     /// otherwise the adjugate over the determinant (an error if the determinant is zero).
     pub fn inverse(&self) -> Result<Matrix, MatrixError> {
         let n = self.square("inv")?;
+        let word = self.word().map(|w| w.inverse());
         match self.kind {
             Kind::Rotation => Ok(self.transpose()),
             Kind::Rigid => {
@@ -368,7 +447,7 @@ impl Matrix {
                 let t = self.block(0, n - 1, n - 1, 1)?;
                 let rt = r.transpose();
                 let mt = rt.try_mul(&t)?.scale(&Expr::int(-1));
-                Ok(Matrix::homogeneous(&rt, &mt))
+                Ok(Matrix::homogeneous(&rt, &mt).with_word(word))
             }
             Kind::General => {
                 let det = crate::simplify::Simplifier::new().simplify(&self.det()?);
@@ -387,7 +466,7 @@ impl Matrix {
                         d.push(c / &det);
                     }
                 }
-                Ok(Matrix::new(n, n, d))
+                Ok(Matrix::new(n, n, d).with_word(word))
             }
         }
     }
@@ -458,6 +537,16 @@ impl Matrix {
     /// The homogeneous transform `[R t; 0 1]` (rigid if `R` is a rotation).
     pub fn homogeneous(r: &Matrix, t: &Matrix) -> Matrix {
         let n = r.rows;
+        // [R t; 0 1] = transl(t) · r2t(R)
+        let word = r.word().and_then(|w| w.embed()).and_then(|e| {
+            Word::of(n + 1, crate::word::Factor::Translation(t.data.clone())).concat(&e)
+        });
+        Matrix::homogeneous_entries(r, t).with_word(word)
+    }
+
+    /// `[R t; 0 1]` without a word.
+    pub(crate) fn homogeneous_entries(r: &Matrix, t: &Matrix) -> Matrix {
+        let n = r.rows;
         let mut d = Vec::with_capacity((n + 1) * (n + 1));
         for i in 0..n {
             d.extend_from_slice(&r.data[i * n..(i + 1) * n]);
@@ -475,6 +564,7 @@ impl Matrix {
             cols: n + 1,
             data: d,
             kind,
+            word: None,
         }
     }
 }

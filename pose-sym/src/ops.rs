@@ -48,6 +48,9 @@ impl AddAssign for OpCount {
 }
 
 /// Counts the operations of `e` as written (each occurrence of a shared subtree counts).
+///
+/// This walks the tree: for an expression whose shared form is much smaller than its tree
+/// (a long product of matrices) use [`total_memo`].
 pub fn count(e: &Expr) -> OpCount {
     let mut c = OpCount::default();
     count_into(e, &mut c);
@@ -119,7 +122,8 @@ fn count_unsigned(e: &Expr, c: &mut OpCount) {
 }
 
 /// The total of [`count`], memoised over shared subtrees (for extraction, which costs many
-/// candidate trees that share their children).
+/// candidate trees that share their children), so it takes time linear in the shared form
+/// even where the tree is exponentially larger (the count then saturates at `usize::MAX`).
 pub fn total_memo(e: &Expr, memo: &mut FxHashMap<Expr, usize>) -> usize {
     if let Some(v) = memo.get(e) {
         return *v;
@@ -131,7 +135,7 @@ pub fn total_memo(e: &Expr, memo: &mut FxHashMap<Expr, usize>) -> usize {
             for t in ts {
                 // A negated product's sign is absorbed into the subtraction.
                 let absorbed = usize::from(t.is_negated() && matches!(t.node(), Node::Mul(_)));
-                c += total_memo(t, memo) - absorbed;
+                c = c.saturating_add(total_memo(t, memo) - absorbed);
             }
             c
         }
@@ -148,7 +152,9 @@ pub fn total_memo(e: &Expr, memo: &mut FxHashMap<Expr, usize>) -> usize {
             for f in &factors {
                 match f.node() {
                     Node::Pow(b, k) => {
-                        c += k.unsigned_abs() as usize - 1 + total_memo(b, memo);
+                        c = c
+                            .saturating_add(k.unsigned_abs() as usize - 1)
+                            .saturating_add(total_memo(b, memo));
                         if *k < 0 {
                             den += 1;
                         } else {
@@ -156,17 +162,27 @@ pub fn total_memo(e: &Expr, memo: &mut FxHashMap<Expr, usize>) -> usize {
                         }
                     }
                     _ => {
-                        c += total_memo(f, memo);
+                        c = c.saturating_add(total_memo(f, memo));
                         num += 1;
                     }
                 }
             }
-            c + num.saturating_sub(1) + den.saturating_sub(1) + usize::from(den > 0)
+            c.saturating_add(num.saturating_sub(1) + den.saturating_sub(1) + usize::from(den > 0))
         }
-        Node::Call(_, args) => 1 + args.iter().map(|a| total_memo(a, memo)).sum::<usize>(),
+        Node::Call(_, args) => args
+            .iter()
+            .fold(1usize, |c, a| c.saturating_add(total_memo(a, memo))),
     };
     memo.insert(e.clone(), v);
     v
+}
+
+/// The total operations of several expressions as written, in time linear in their shared
+/// form (saturating).
+pub fn total_of<'a>(es: impl IntoIterator<Item = &'a Expr>) -> usize {
+    let mut memo = FxHashMap::default();
+    es.into_iter()
+        .fold(0usize, |c, e| c.saturating_add(total_memo(e, &mut memo)))
 }
 
 #[cfg(test)]

@@ -37,9 +37,115 @@ pub enum Atom {
     /// The cosine of a base angle.
     Cos(Angle),
     /// An opaque call over normal-form arguments.
-    Fun(Func, Vec<Poly>),
+    Fun(Func, Hashed<Vec<Poly>>),
     /// `1/p` for a polynomial with more than one term.
-    Recip(Poly),
+    Recip(Hashed<Poly>),
+}
+
+/// A shared value with its hash computed once.
+///
+/// Opaque atoms nest normal forms inside normal forms (`tan(cos(tan(u)))` holds the sine and
+/// cosine of each level twice), so a structural hash of the outer form would walk the whole
+/// tree every time it is looked up: exponential in the nesting. The hash is computed once,
+/// from the children's cached hashes; equality and order stay structural (the order decides
+/// the normal form, so it must not depend on addresses), with a shortcut for one allocation.
+#[derive(Clone, Debug)]
+pub struct Hashed<T> {
+    hash: u64,
+    value: Arc<T>,
+}
+
+/// The values [`Hashed`] shares, per thread: equal values made on one thread are one
+/// allocation, so comparing them is a pointer comparison however deep they nest.
+pub trait Interned: std::hash::Hash + Eq + Sized + 'static {
+    /// Runs `f` on this type's table (hash → the live values with that hash).
+    fn with_table<R>(f: impl FnOnce(&mut InternTable<Self>) -> R) -> R;
+}
+
+/// The table behind [`Interned`].
+pub type InternTable<T> = crate::fxhash::FxHashMap<u64, Vec<std::sync::Weak<T>>>;
+
+thread_local! {
+    static POLYS: std::cell::RefCell<InternTable<Poly>> = Default::default();
+    static ARGS: std::cell::RefCell<InternTable<Vec<Poly>>> = Default::default();
+}
+
+impl Interned for Poly {
+    fn with_table<R>(f: impl FnOnce(&mut InternTable<Self>) -> R) -> R {
+        POLYS.with(|t| f(&mut t.borrow_mut()))
+    }
+}
+
+impl Interned for Vec<Poly> {
+    fn with_table<R>(f: impl FnOnce(&mut InternTable<Self>) -> R) -> R {
+        ARGS.with(|t| f(&mut t.borrow_mut()))
+    }
+}
+
+impl<T: Interned> Hashed<T> {
+    /// Wraps `value`, hashing it once (from its children's cached hashes) and sharing the
+    /// allocation of an equal value made before on this thread.
+    pub fn new(value: T) -> Hashed<T> {
+        use std::hash::Hasher;
+        let mut h = crate::fxhash::FxHasher::default();
+        value.hash(&mut h);
+        let hash = h.finish();
+        let value = T::with_table(|table| {
+            let bucket = table.entry(hash).or_default();
+            bucket.retain(|w| w.strong_count() > 0);
+            if let Some(v) = bucket
+                .iter()
+                .filter_map(std::sync::Weak::upgrade)
+                .find(|v| **v == value)
+            {
+                return v;
+            }
+            let v = Arc::new(value);
+            bucket.push(Arc::downgrade(&v));
+            // Now and then drop the hashes whose values have all gone.
+            if table.len() >= 1024 && table.len().is_power_of_two() {
+                table.retain(|_, b| b.iter().any(|w| w.strong_count() > 0));
+            }
+            v
+        });
+        Hashed { hash, value }
+    }
+}
+
+impl<T> std::ops::Deref for Hashed<T> {
+    type Target = T;
+    fn deref(&self) -> &T {
+        &self.value
+    }
+}
+
+impl<T: PartialEq> PartialEq for Hashed<T> {
+    fn eq(&self, o: &Self) -> bool {
+        Arc::ptr_eq(&self.value, &o.value) || (self.hash == o.hash && *self.value == *o.value)
+    }
+}
+
+impl<T: Eq> Eq for Hashed<T> {}
+
+impl<T: std::hash::Hash> std::hash::Hash for Hashed<T> {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        h.write_u64(self.hash);
+    }
+}
+
+impl<T: Ord> PartialOrd for Hashed<T> {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+impl<T: Ord> Ord for Hashed<T> {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        if Arc::ptr_eq(&self.value, &o.value) {
+            return std::cmp::Ordering::Equal;
+        }
+        self.value.cmp(&o.value)
+    }
 }
 
 /// A monomial: atoms with non-zero integer exponents, sorted by atom.
@@ -203,7 +309,8 @@ impl Poly {
         self.0.is_empty()
     }
 
-    fn add_term(&mut self, m: Mono, c: Rat) -> Option<()> {
+    /// Adds the term `c·m` in place.
+    pub(crate) fn add_term(&mut self, m: Mono, c: Rat) -> Option<()> {
         if c.is_zero() {
             return Some(());
         }
@@ -293,17 +400,37 @@ struct Relation {
     tail: Poly,
 }
 
-/// The context of one simplification: base-angle denominators and side relations.
-#[derive(Clone, Debug, Default)]
+/// The context of one simplification: base-angle denominators, side relations and the work
+/// budget.
+///
+/// Work is counted in monomial operations: a product of `m` and `n` terms costs `m·n`, a sum
+/// the terms it adds, a reduction step the terms it brings in. Once the budget is spent every
+/// further normal form is `None` (too large to compute), so a caller stops deterministically —
+/// the same input spends the same work on every machine.
+#[derive(Clone, Debug)]
 pub struct Ctx {
     den: BTreeMap<Mono, i64>,
     relations: Vec<Relation>,
-    /// Set when a reduction was abandoned for size.
+    /// Set when a reduction was abandoned for size or the budget ran out.
     pub gave_up: std::cell::Cell<bool>,
+    work: std::cell::Cell<u64>,
+    budget: u64,
+}
+
+impl Default for Ctx {
+    fn default() -> Ctx {
+        Ctx {
+            den: BTreeMap::new(),
+            relations: Vec::new(),
+            gave_up: std::cell::Cell::new(false),
+            work: std::cell::Cell::new(0),
+            budget: u64::MAX,
+        }
+    }
 }
 
 const MAX_MULTIPLE: i64 = 16;
-const MAX_REDUCTION_STEPS: usize = 20_000;
+const MAX_REDUCTION_STEPS: usize = 200_000;
 
 fn lcm(a: i64, b: i64) -> Option<i64> {
     let (mut x, mut y) = (a, b);
@@ -370,6 +497,33 @@ impl Ctx {
         true
     }
 
+    /// The same context with a work budget (see [`Ctx`]).
+    pub fn with_budget(mut self, budget: u64) -> Ctx {
+        self.budget = budget;
+        self
+    }
+
+    /// The work spent so far.
+    pub fn work(&self) -> u64 {
+        self.work.get()
+    }
+
+    /// Whether the budget is spent.
+    pub fn exhausted(&self) -> bool {
+        self.work.get() > self.budget
+    }
+
+    /// Spends `n` units of work; `None` once the budget is spent.
+    fn charge(&self, n: usize) -> Option<()> {
+        let w = self.work.get().saturating_add(n as u64);
+        self.work.set(w);
+        if w > self.budget {
+            self.gave_up.set(true);
+            return None;
+        }
+        Some(())
+    }
+
     /// The base angles found in the input: (monomial, denominator), in a fixed order.
     pub fn bases(&self) -> impl Iterator<Item = (&Mono, i64)> {
         self.den.iter().map(|(m, d)| (m, *d))
@@ -383,20 +537,30 @@ impl Ctx {
     }
 
     /// Reduces by `sin² → 1 − cos²` and the side relations until nothing applies.
+    ///
+    /// One pass over a work list of pending terms (smallest monomial first, like terms merged
+    /// as they arrive), so the cost is linear in the terms produced, not in steps × size.
     pub fn reduce(&self, p: Poly) -> Option<Poly> {
-        let mut p = p;
-        for _ in 0..MAX_REDUCTION_STEPS {
-            let Some((m, c, repl)) =
-                p.0.iter()
-                    .find_map(|(m, c)| self.reduction_of(m).map(|r| (m.clone(), *c, r)))
-            else {
-                return Some(p);
-            };
-            p.0.remove(&m);
-            p = p.add(&repl.scale(c)?)?;
+        let mut pending = p;
+        let mut out = Poly::zero();
+        let mut steps = 0;
+        while let Some((m, c)) = pending.0.pop_first() {
+            match self.reduction_of(&m) {
+                None => out.add_term(m, c)?,
+                Some(repl) => {
+                    steps += 1;
+                    if steps > MAX_REDUCTION_STEPS {
+                        self.gave_up.set(true);
+                        return None;
+                    }
+                    self.charge(repl.len() + 1)?;
+                    for (m2, c2) in repl.0 {
+                        pending.add_term(m2, c2.checked_mul(c)?)?;
+                    }
+                }
+            }
         }
-        self.gave_up.set(true);
-        None
+        Some(out)
     }
 
     /// What one monomial rewrites to, if any rule applies.
@@ -422,6 +586,7 @@ impl Ctx {
 
     /// `a · b`, reduced.
     pub fn mul(&self, a: &Poly, b: &Poly) -> Option<Poly> {
+        self.charge(a.len().saturating_mul(b.len()))?;
         self.reduce(a.mul_raw(b)?)
     }
 
@@ -446,7 +611,7 @@ impl Ctx {
         }
         let (prim, lc) = p.primitive()?;
         let r = Poly::mono(
-            Mono(vec![(Arc::new(Atom::Recip(prim)), -k)]),
+            Mono(vec![(Arc::new(Atom::Recip(Hashed::new(prim))), -k)]),
             lc.checked_pow(k)?,
         );
         self.reduce(r)
@@ -537,7 +702,7 @@ impl Ctx {
             }
             Some(Poly::atom(Atom::Fun(
                 f,
-                args.iter().map(|a| (*a).clone()).collect(),
+                Hashed::new(args.iter().map(|a| (*a).clone()).collect()),
             )))
         };
         match f {
@@ -600,9 +765,12 @@ impl Ctx {
             Op::Pi => Some(Poly::atom(Atom::Pi)),
             Op::Sym(s) => self.reduce(Poly::atom(Atom::Sym(s.clone()))),
             Op::Add => {
+                self.charge(kids.iter().map(|k| k.len()).sum())?;
                 let mut acc = Poly::zero();
                 for k in kids {
-                    acc = acc.add(k)?;
+                    for (m, c) in &k.0 {
+                        acc.add_term(m.clone(), *c)?;
+                    }
                 }
                 Some(acc)
             }
@@ -656,30 +824,62 @@ impl Op {
 
 /// Renders an atom as an expression.
 pub fn atom_expr(a: &Atom) -> Expr {
-    match a {
+    atom_expr_in(a, &mut Default::default())
+}
+
+/// Rendered opaque atoms, by the address of their shared payload: nested normal forms share
+/// their inner atoms, so rendering each once keeps the work linear in the shared form.
+type RenderMemo = crate::fxhash::FxHashMap<usize, Expr>;
+
+fn atom_expr_in(a: &Atom, memo: &mut RenderMemo) -> Expr {
+    let key = match a {
+        Atom::Fun(_, args) => Arc::as_ptr(&args.value) as *const () as usize,
+        Atom::Recip(p) => Arc::as_ptr(&p.value) as *const () as usize,
+        _ => 0,
+    };
+    if let Some(e) = memo.get(&key).filter(|_| key != 0) {
+        return e.clone();
+    }
+    let e = match a {
         Atom::Sym(s) => Expr::symbol(s),
         Atom::Pi => Expr::pi(),
-        Atom::Sin(ang) => angle_expr(ang).sin(),
-        Atom::Cos(ang) => angle_expr(ang).cos(),
-        Atom::Fun(f, args) => Expr::call(*f, args.iter().map(poly_expr).collect()),
-        Atom::Recip(p) => poly_expr(p).recip(),
+        Atom::Sin(ang) => angle_expr_in(ang, memo).sin(),
+        Atom::Cos(ang) => angle_expr_in(ang, memo).cos(),
+        Atom::Fun(f, args) => Expr::call(*f, args.iter().map(|p| poly_expr_in(p, memo)).collect()),
+        Atom::Recip(p) => poly_expr_in(p, memo).recip(),
+    };
+    if key != 0 {
+        memo.insert(key, e.clone());
     }
+    e
 }
 
 /// The base angle `base/den` as an expression.
 pub fn angle_expr(ang: &Angle) -> Expr {
-    mono_expr(&ang.base) * Expr::frac(1, ang.den)
+    angle_expr_in(ang, &mut Default::default())
 }
 
-fn mono_expr(m: &Mono) -> Expr {
-    Expr::mul(m.0.iter().map(|(a, e)| atom_expr(a).powi(*e)).collect())
+fn angle_expr_in(ang: &Angle, memo: &mut RenderMemo) -> Expr {
+    mono_expr(&ang.base, memo) * Expr::frac(1, ang.den)
+}
+
+fn mono_expr(m: &Mono, memo: &mut RenderMemo) -> Expr {
+    Expr::mul(
+        m.0.iter()
+            .map(|(a, e)| atom_expr_in(a, memo).powi(*e))
+            .collect(),
+    )
 }
 
 /// Renders a normal form as an (expanded) expression.
 pub fn poly_expr(p: &Poly) -> Expr {
+    poly_expr_in(p, &mut Default::default())
+}
+
+fn poly_expr_in(p: &Poly, memo: &mut RenderMemo) -> Expr {
     Expr::add(
         p.0.iter()
-            .map(|(m, c)| Expr::num(*c) * mono_expr(m))
+            .map(|(m, c)| Expr::num(*c) * mono_expr(m, memo))
             .collect(),
     )
 }

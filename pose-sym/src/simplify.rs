@@ -15,7 +15,9 @@
 //!    sign or range they need;
 //! 4. extraction is canonical: cost = (operation count, tree size), ties broken by the
 //!    name-based order of [`crate::expr::cmp_expr`], never by e-class ids. The loop stops on
-//!    node and round limits, not wall-clock time, so the output is byte-identical on every run.
+//!    node, round and work limits (work counted in normal-form term operations, see
+//!    [`crate::poly::Ctx`]), never on wall-clock time, so the output is byte-identical on
+//!    every run and machine.
 
 use crate::assume::{Assumptions, Interval};
 use crate::expr::{cmp_expr, Expr, Func, Node};
@@ -27,12 +29,22 @@ use egg::{Analysis, DidMerge, EGraph, Id, Language};
 use std::cmp::Ordering;
 use std::f64::consts::PI;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
 
 thread_local! {
     /// The clock egg's rebuild log reads (see [`Simplifier::simplify_all`]).
     static MOCK_CLOCK: quanta::Clock = quanta::Clock::mock().0;
 }
+
+/// The default work limit: about a hundred times what the chapter's hardest identity spends
+/// (RᵀR of rpy2r entry by entry: about 1,000), and a few tenths of a second of normal-form
+/// arithmetic at worst.
+pub const DEFAULT_WORK_LIMIT: u64 = 100_000;
+
+/// With at most this many base angles, sums and differences of pairs are candidates.
+const MAX_PAIRED_ANGLES: usize = 10;
+
+/// With at most this many base angles, sums and differences of triples are candidates.
+const MAX_TRIPLED_ANGLES: usize = 6;
 
 /// The normal forms of the outputs with at most this many terms are offered, expanded, as
 /// candidates.
@@ -191,13 +203,23 @@ impl Analysis<ENode> for NfAnalysis {
                 egraph.analysis.index.insert(prim.clone(), (id, lc));
             }
         }
-        if egraph.analysis.candidates.contains_key(&prim)
-            && egraph.analysis.seeded.insert(prim.clone())
-        {
-            let (cand, _) = egraph.analysis.candidates[&prim].clone();
-            // The candidate's own class finds `prim` in the index and is linked to this one.
-            add_expr(egraph, &cand, &mut FxHashMap::default());
-        }
+        seed(egraph, id);
+    }
+}
+
+/// Adds the candidate whose normal form matches class `id`'s, once.
+fn seed(egraph: &mut EGraph<ENode, NfAnalysis>, id: Id) {
+    let Some(nf) = egraph[id].data.nf.clone() else {
+        return;
+    };
+    let Some((prim, _)) = nf.primitive() else {
+        return;
+    };
+    if egraph.analysis.candidates.contains_key(&prim) && egraph.analysis.seeded.insert(prim.clone())
+    {
+        let (cand, _) = egraph.analysis.candidates[&prim].clone();
+        // The candidate's own class finds `prim` in the index and is linked to this one.
+        add_expr(egraph, &cand, &mut FxHashMap::default());
     }
 }
 
@@ -253,9 +275,8 @@ pub enum Limit {
     Nodes(usize),
     /// This many rounds of rules ran without the e-graph settling.
     Rounds(usize),
-    /// The failure guard on wall-clock time fired (a bug or a pathological input; reported,
-    /// never used to decide normal output).
-    Time(Duration),
+    /// The normal forms spent this much work (monomial operations, see [`crate::poly::Ctx`]).
+    Work(u64),
 }
 
 impl std::fmt::Display for Limit {
@@ -263,7 +284,7 @@ impl std::fmt::Display for Limit {
         match self {
             Limit::Nodes(n) => write!(f, "node limit of {n} e-nodes reached"),
             Limit::Rounds(n) => write!(f, "round limit of {n} rounds reached"),
-            Limit::Time(d) => write!(f, "time guard of {:.1} s fired", d.as_secs_f64()),
+            Limit::Work(n) => write!(f, "work limit of {n} normal-form term operations reached"),
         }
     }
 }
@@ -285,6 +306,8 @@ pub struct Report {
     pub limit: Option<Limit>,
     /// Set when a normal form was abandoned for size (the output is still correct).
     pub gave_up_normal_form: bool,
+    /// The work the normal forms spent (see [`Simplifier::work_limit`]).
+    pub work: u64,
 }
 
 impl Report {
@@ -328,8 +351,9 @@ pub struct Simplifier {
     pub node_limit: usize,
     /// Stop after this many rounds of rules.
     pub round_limit: usize,
-    /// A failure guard on wall-clock time; reported if it fires.
-    pub time_guard: Duration,
+    /// Stop once the normal forms have spent this much work (term operations): what bounds
+    /// the cost of any input, deterministically.
+    pub work_limit: u64,
 }
 
 impl Default for Simplifier {
@@ -352,7 +376,7 @@ impl Simplifier {
             assumptions: Assumptions::new(),
             node_limit: 20_000,
             round_limit: 12,
-            time_guard: Duration::from_secs(30),
+            work_limit: DEFAULT_WORK_LIMIT,
         }
     }
 
@@ -372,9 +396,44 @@ impl Simplifier {
             .unwrap_or_else(|| e.clone())
     }
 
-    /// Simplifies every entry of a matrix in one e-graph.
+    /// Simplifies a matrix: first at the matrix level, then every entry in one e-graph.
+    ///
+    /// A matrix built from the chapter's constructors carries its reduced product of
+    /// generators ([`crate::word`]): when that is empty (`RᵀR`, `T·T⁻¹` of any chain) the
+    /// answer is the identity without a look at the entries; when factors merged
+    /// (`rotz(a)·rotz(b)` → `rotz(a + b)`) the entries simplified are those of the reduced
+    /// product, whichever has fewer operations.
+    ///
+    /// ```
+    /// use pose_sym::{construct::*, simplify::Simplifier, matrix::Matrix, Expr};
+    /// let mut r = Matrix::identity(3);
+    /// for i in 0..40 {
+    ///     r = &r * &rot_axis([Axis::X, Axis::Y, Axis::Z][i % 3], &Expr::sym(&format!("a{i}")));
+    /// }
+    /// let out = Simplifier::new().simplify_matrix(&(&r.transpose() * &r));
+    /// assert_eq!(out.matrix, Matrix::identity(3));
+    /// assert!(!out.report.limit_hit());
+    /// ```
     pub fn simplify_matrix(&self, m: &crate::matrix::Matrix) -> SimplifiedMatrix {
-        let s = self.simplify_all(m.entries());
+        let ops_of = |m: &crate::matrix::Matrix| ops::total_of(m.entries());
+        let mut input = m.clone();
+        if let Some(w) = m.known_word() {
+            if w.is_empty() {
+                return SimplifiedMatrix {
+                    matrix: crate::matrix::Matrix::identity(m.rows()).with_kind(m.kind()),
+                    report: Report {
+                        ops_before: ops_of(m),
+                        ..Report::default()
+                    },
+                };
+            }
+            let reduced = w.to_matrix();
+            if reduced != *m && ops_of(&reduced) < ops_of(m) {
+                input = reduced;
+            }
+        }
+        let mut s = self.simplify_all(input.entries());
+        s.report.ops_before = ops_of(m);
         SimplifiedMatrix {
             matrix: m.with_entries(s.exprs),
             report: s.report,
@@ -390,26 +449,14 @@ impl Simplifier {
     }
 
     fn simplify_all_clocked(&self, es: &[Expr]) -> Simplified {
-        let start = Instant::now();
-        let mut ctx = Ctx::for_exprs(es.iter());
+        let mut ctx = Ctx::for_exprs(es.iter()).with_budget(self.work_limit);
         for (l, r) in self.assumptions.relations() {
             ctx.add_relation(l, r);
         }
-        let angles = self.candidate_angles(&ctx);
-        let mut analysis = NfAnalysis {
+        let mut egraph = EGraph::new(NfAnalysis {
             ctx,
             ..NfAnalysis::default()
-        };
-        for a in &angles {
-            for (f, p) in [(a.angle.sin(), &a.sin), (a.angle.cos(), &a.cos)] {
-                if let Some((prim, lc)) = p.primitive() {
-                    if p.as_const().is_none() {
-                        analysis.candidates.entry(prim).or_insert((f, lc));
-                    }
-                }
-            }
-        }
-        let mut egraph = EGraph::new(analysis);
+        });
         let mut memo = FxHashMap::default();
         let roots: Vec<Id> = es
             .iter()
@@ -418,9 +465,39 @@ impl Simplifier {
         egraph.rebuild();
 
         let mut report = Report {
-            ops_before: es.iter().map(|e| ops::count(e).total()).sum(),
+            ops_before: ops::total_of(es),
             ..Report::default()
         };
+        // Outputs whose normal forms are all constants (det R, every entry of RᵀR) are
+        // decided: no candidate angles are needed.
+        let decided = roots.iter().all(|r| {
+            egraph[*r]
+                .data
+                .nf
+                .as_ref()
+                .is_some_and(|p| p.as_const().is_some())
+        });
+        let angles = if decided {
+            Vec::new()
+        } else {
+            self.candidate_angles(&egraph.analysis.ctx)
+        };
+        for a in &angles {
+            for (f, p) in [(a.angle.sin(), &a.sin), (a.angle.cos(), &a.cos)] {
+                if let Some((prim, lc)) = p.primitive() {
+                    if p.as_const().is_none() {
+                        egraph.analysis.candidates.entry(prim).or_insert((f, lc));
+                    }
+                }
+            }
+        }
+        // Seed the candidates that match a class already present (later classes are seeded
+        // by the analysis as they appear).
+        let present: Vec<Id> = egraph.classes().map(|c| c.id).collect();
+        for id in present {
+            seed(&mut egraph, id);
+        }
+        egraph.rebuild();
         let mut collected: FxHashSet<Arc<Poly>> = FxHashSet::default();
         loop {
             if report.rounds >= self.round_limit {
@@ -431,8 +508,8 @@ impl Simplifier {
                 report.limit = Some(Limit::Nodes(self.node_limit));
                 break;
             }
-            if start.elapsed() > self.time_guard {
-                report.limit = Some(Limit::Time(self.time_guard));
+            if egraph.analysis.ctx.exhausted() {
+                report.limit = Some(Limit::Work(self.work_limit));
                 break;
             }
             report.rounds += 1;
@@ -475,6 +552,10 @@ impl Simplifier {
                 break;
             }
         }
+        if report.limit.is_none() && egraph.analysis.ctx.exhausted() {
+            report.limit = Some(Limit::Work(self.work_limit));
+        }
+        report.work = egraph.analysis.ctx.work();
         report.gave_up_normal_form = egraph.analysis.ctx.gave_up.get();
         let best = extract(&egraph);
         let exprs: Vec<Expr> = roots
@@ -486,7 +567,7 @@ impl Simplifier {
                     .unwrap_or_else(|| e.clone())
             })
             .collect();
-        report.ops_after = exprs.iter().map(|e| ops::count(e).total()).sum();
+        report.ops_after = ops::total_of(&exprs);
         report.egraph_nodes = egraph.total_number_of_nodes();
         report.egraph_classes = egraph.number_of_classes();
         Simplified { exprs, report }
@@ -511,12 +592,16 @@ impl Simplifier {
             for k in 1..=3 {
                 list.push(Expr::int(k) * a);
             }
-            for b in &bases[i + 1..] {
-                for (p, q) in [(1, 1), (1, -1), (2, 1), (2, -1), (1, 2), (1, -2)] {
-                    list.push(Expr::int(p) * a + Expr::int(q) * b);
+            // Sums of pairs and triples are quadratic and cubic in the number of angles: past
+            // a few angles they cost more than they find (a chain of 40 rotations has 4,800).
+            if n <= MAX_PAIRED_ANGLES {
+                for b in &bases[i + 1..] {
+                    for (p, q) in [(1, 1), (1, -1), (2, 1), (2, -1), (1, 2), (1, -2)] {
+                        list.push(Expr::int(p) * a + Expr::int(q) * b);
+                    }
                 }
             }
-            if n <= 6 {
+            if n <= MAX_TRIPLED_ANGLES {
                 for (j, b) in bases.iter().enumerate().skip(i + 1) {
                     for c in &bases[j + 1..] {
                         for (q, r) in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
@@ -753,8 +838,7 @@ fn collect_form(p: &Poly) -> Option<Expr> {
     let mut groups: std::collections::BTreeMap<Mono, Poly> = std::collections::BTreeMap::new();
     for (m, c) in &p.0 {
         let (t, o): (Vec<_>, Vec<_>) = m.0.iter().cloned().partition(|(a, _)| is_trig(a));
-        let g = groups.entry(Mono(o)).or_default();
-        *g = g.add(&Poly(std::collections::BTreeMap::from([(Mono(t), *c)])))?;
+        groups.entry(Mono(o)).or_default().add_term(Mono(t), *c)?;
     }
     if groups.len() == p.len()
         || groups.len() == 1 && groups.keys().next().is_some_and(Mono::is_one)

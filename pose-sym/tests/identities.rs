@@ -223,7 +223,8 @@ fn rodrigues_about_z_is_rotz() {
 #[test]
 fn limits_are_reported_and_the_best_form_returned() {
     let r = rpy2r(&s("r"), &s("p"), &s("y"), RpyOrder::Zyx);
-    let m = &r.transpose() * &r;
+    // The entries alone (`map` drops the word, which would decide RᵀR = I at once).
+    let m = (&r.transpose() * &r).map(Expr::clone);
     let mut simp = Simplifier::new();
     simp.node_limit = 5;
     let out = simp.simplify_matrix(&m);
@@ -234,6 +235,16 @@ fn limits_are_reported_and_the_best_form_returned() {
     let out = simp.simplify_matrix(&m);
     assert_eq!(out.report.limit, Some(pose_sym::simplify::Limit::Rounds(0)));
     assert_same_values(&m, &out.matrix);
+    let mut simp = Simplifier::new();
+    simp.work_limit = 100;
+    let out = simp.simplify_matrix(&m);
+    assert_eq!(out.report.limit, Some(pose_sym::simplify::Limit::Work(100)));
+    assert!(out.report.work > 100);
+    assert_same_values(&m, &out.matrix);
+    // Decided with the default budget, using a small part of it.
+    let out = Simplifier::new().simplify_matrix(&m);
+    assert_eq!(out.matrix, pose_sym::matrix::Matrix::identity(3));
+    assert!(out.report.work < pose_sym::simplify::DEFAULT_WORK_LIMIT / 100);
 }
 
 #[test]
