@@ -116,6 +116,20 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    // The ten tasks SymPy answers (benches/sympy_suite.py times the same ten), without
+    // atan2_roll, which SymPy's simplify does not reach.
+    g.bench_function("ten_tasks", |b| {
+        let ts: Vec<Task> = tasks()
+            .into_iter()
+            .filter(|(n, _)| *n != "atan2_roll")
+            .collect();
+        assert_eq!(ts.len(), 10);
+        b.iter(|| {
+            for (_, f) in &ts {
+                black_box(f());
+            }
+        })
+    });
     g.finish();
 }
 

@@ -541,6 +541,9 @@ impl Ctx {
     /// One pass over a work list of pending terms (smallest monomial first, like terms merged
     /// as they arrive), so the cost is linear in the terms produced, not in steps × size.
     pub fn reduce(&self, p: Poly) -> Option<Poly> {
+        if !p.0.keys().any(|m| self.reducible(m)) {
+            return Some(p);
+        }
         let mut pending = p;
         let mut out = Poly::zero();
         let mut steps = 0;
@@ -561,6 +564,13 @@ impl Ctx {
             }
         }
         Some(out)
+    }
+
+    /// Whether a rule applies to a monomial (what [`Ctx::reduction_of`] would rewrite).
+    fn reducible(&self, m: &Mono) -> bool {
+        m.0.iter()
+            .any(|(a, e)| matches!(**a, Atom::Sin(_)) && *e >= 2)
+            || self.relations.iter().any(|r| m.divide(&r.lead).is_some())
     }
 
     /// What one monomial rewrites to, if any rule applies.

@@ -427,9 +427,11 @@ impl Simplifier {
                     },
                 };
             }
-            let reduced = w.to_matrix();
-            if reduced != *m && ops_of(&reduced) < ops_of(m) {
-                input = reduced;
+            if w.is_reduced() {
+                let reduced = w.to_matrix();
+                if ops_of(&reduced) < ops_of(m) {
+                    input = reduced;
+                }
             }
         }
         let mut s = self.simplify_all(input.entries());

@@ -103,11 +103,23 @@ impl Factor {
 }
 
 /// A square matrix as a reduced product of [`Factor`]s; the empty word is the identity.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct Word {
     n: usize,
     factors: Vec<Factor>,
+    /// Whether a rule merged or cancelled factors on the way (so the product multiplied out
+    /// is smaller than the matrix's entries).
+    reduced: bool,
 }
+
+impl PartialEq for Word {
+    /// The same size and factors (how they were reached does not matter).
+    fn eq(&self, o: &Word) -> bool {
+        self.n == o.n && self.factors == o.factors
+    }
+}
+
+impl Eq for Word {}
 
 impl Word {
     /// The empty word: the `n`×`n` identity.
@@ -115,6 +127,7 @@ impl Word {
         Word {
             n,
             factors: Vec::new(),
+            reduced: false,
         }
     }
 
@@ -154,6 +167,12 @@ impl Word {
         self.factors.len()
     }
 
+    /// Whether a rule merged or cancelled factors as it was built, so that [`Word::to_matrix`]
+    /// has simpler entries than the matrix it was recorded on.
+    pub fn is_reduced(&self) -> bool {
+        self.reduced
+    }
+
     /// Whether it is a single opaque factor (all that is known is the matrix itself).
     pub fn is_opaque(&self) -> bool {
         matches!(self.factors.as_slice(), [Factor::Atom(_, false)])
@@ -173,6 +192,7 @@ impl Word {
             ),
             (Some(Factor::Atom(a, i)), Factor::Atom(b, j)) if i != j && a == b => {
                 self.factors.pop();
+                self.reduced = true;
                 return;
             }
             _ => None,
@@ -180,6 +200,7 @@ impl Word {
         match merged {
             Some(m) => {
                 self.factors.pop();
+                self.reduced = true;
                 self.push(m);
             }
             None => self.factors.push(f),
