@@ -203,3 +203,65 @@ fn exact_non_rotations_divisions_by_zero_and_contradictions_are_errors() {
         );
     }
 }
+
+/// `R = eye(3); R = R * rotx/roty/rotz(a_i); …` as a script.
+fn chain_script(n: usize) -> String {
+    let mut s = String::from("R = eye(3);");
+    for i in 1..=n {
+        let f = ["roty", "rotz", "rotx"][i % 3];
+        s.push_str(&format!(" R = R * {f}(a{i});"));
+    }
+    s
+}
+
+fn json(script: &str) -> serde_json::Value {
+    let o = pose(&["simplify", "--json", script]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    serde_json::from_str(&stdout(&o)).expect("one JSON object")
+}
+
+#[test]
+fn chains_and_a_six_joint_arm_are_decided_with_no_limit_hit() {
+    let eye = |n: usize| -> serde_json::Value {
+        (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| if i == j { "1" } else { "0" })
+                    .collect::<Vec<_>>()
+            })
+            .collect::<Vec<_>>()
+            .into()
+    };
+    for n in [6, 10, 20, 40] {
+        let d = json(&format!("{} det(R)", chain_script(n)));
+        assert_eq!(d["result"], "1", "det of {n}: {d}");
+        assert_eq!(d["limit_hit"], false);
+        let d = json(&format!("{} R.'*R", chain_script(n)));
+        assert_eq!(d["entries"], eye(3), "RᵀR of {n}: {d}");
+        assert_eq!(d["limit_hit"], false);
+    }
+    let mut arm = String::from("T = eye(4);");
+    for i in 1..=6 {
+        arm.push_str(&format!(
+            " T = T * trotz(q{i}) * transl(a{i}, 0, d{i}) * trotx(alpha{i});"
+        ));
+    }
+    let d = json(&format!("{arm} T*inv(T)"));
+    assert_eq!(d["entries"], eye(4), "{d}");
+    assert_eq!(d["limit_hit"], false);
+}
+
+#[test]
+fn a_hard_input_stops_at_the_work_limit_with_its_best_form() {
+    // det of a 12-chain from its entries alone (a literal drops the structure).
+    let d = json(&format!(
+        "{} M = [R(1,:); R(2,:); R(3,:)]; det(M)",
+        chain_script(12)
+    ));
+    assert_eq!(d["limit_hit"], true, "{d}");
+    assert!(d["limit"].as_str().unwrap().contains("work limit"), "{d}");
+    assert!(d["work"].as_u64().unwrap() > 100_000);
+    let d = json("sqrt(abs(x)^2)");
+    assert_eq!(d["result"], "abs(x)");
+    assert!(d["ms"].as_f64().unwrap() < 1000.0);
+}
