@@ -141,23 +141,21 @@ fn tranimate_animates_the_screw_and_the_line_is_drawn() {
     let svg = &f[0];
     well_formed(svg);
     assert!(svg.contains(r#"data-frames="51" data-retain="true""#));
-    assert_eq!(count(svg, "<set attributeName=\"visibility\""), 51);
-    assert_eq!(
-        count(svg, r#"fill="freeze""#),
-        51,
-        "'retain' keeps every step"
-    );
+    // 'retain' keeps every step: each is visible by default (what a static viewer shows) and
+    // hidden by the animation until its time (the first is shown at once).
+    assert_eq!(count(svg, "<g class=\"step\">"), 51);
+    assert_eq!(count(svg, r#"to="hidden" begin="0s""#), 50);
+    assert_eq!(count(svg, r#"visibility="hidden""#), 0);
     assert_eq!(count(svg, r#"class="axis-label""#), 0, "'notext'");
     assert_eq!(count(svg, r#"class="line""#), 1);
     assert!(svg.contains(r##"stroke="#000000" stroke-width="2" stroke-dasharray="1.5,3""##));
     let svg = &f[1];
     well_formed(svg);
     assert!(svg.contains(r#"data-frames="50" data-retain="false""#));
-    assert_eq!(
-        count(svg, r#"fill="freeze""#),
-        1,
-        "only the last step stays"
-    );
+    // Only the last step stays: it alone is visible by default.
+    assert_eq!(count(svg, "<g class=\"step\">"), 1);
+    assert_eq!(count(svg, r#"<g class="step" visibility="hidden">"#), 49);
+    assert_eq!(count(svg, r#"to="visible""#), 49);
 }
 
 #[test]
@@ -278,4 +276,75 @@ fn without_hold_plot_replaces_the_figure() {
         let e = s.run(src).unwrap_err();
         assert!(e.message.contains(want), "{src}: {e}");
     }
+}
+
+/// The frame colours of 'rgb' (the x, y and z axes).
+const FRAME_COLOURS: [[i32; 3]; 3] = [[0xd0, 0, 0], [0, 0x80, 0], [0, 0x30, 0xd0]];
+
+/// Renders an SVG with librsvg's `rsvg-convert` (a static renderer: no SMIL animation) and
+/// counts the pixels close to each frame colour. `None` where rsvg-convert is absent.
+fn rendered_colours(name: &str, svg: &str) -> Option<[usize; 3]> {
+    let d = dir(name);
+    std::fs::create_dir_all(&d).unwrap();
+    let (src, png) = (d.join("f.svg"), d.join("f.png"));
+    std::fs::write(&src, svg).unwrap();
+    let run = std::process::Command::new("rsvg-convert")
+        .arg("-o")
+        .arg(&png)
+        .arg(&src)
+        .output();
+    let Ok(out) = run else {
+        eprintln!("skipped: rsvg-convert (Debian's librsvg2-bin) is not installed");
+        return None;
+    };
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let decoder = png::Decoder::new(std::fs::File::open(&png).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let channels = info.color_type.samples();
+    assert!(channels >= 3, "{:?}", info.color_type);
+    let mut counts = [0usize; 3];
+    for px in buf[..info.buffer_size()].chunks(channels) {
+        if channels == 4 && px[3] < 128 {
+            continue;
+        }
+        for (k, c) in FRAME_COLOURS.iter().enumerate() {
+            if (0..3).all(|i| (px[i] as i32 - c[i]).abs() < 40) {
+                counts[k] += 1;
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&d);
+    Some(counts)
+}
+
+#[test]
+fn a_static_renderer_shows_the_animations_final_picture() {
+    // The chapter tour's screw motion ('retain', 'rgb'): every step's frame is drawn.
+    let f = figures(
+        "static",
+        "X = transl(3, 4, -4);\nangles = [0:0.3:15];\ntw = Twist('R', [0 0 1], [2 3 2], 0.5);\n\
+         tranimate( @(theta) tw.T(theta) * X, angles, ...\n    'length', 0.5, 'retain', 'rgb', 'notext');\n\
+         tranimate(rotx(pi/2), 'rgb')",
+    );
+    let Some([r, g, b]) = rendered_colours("static-retain", &f[0]) else {
+        return;
+    };
+    // 51 frames of three short axes each: many pixels of each colour.
+    assert!(
+        r > 300 && g > 300 && b > 300,
+        "red {r}, green {g}, blue {b}"
+    );
+    // Without 'retain' the final picture is the last step alone: one frame's axes.
+    let [r1, g1, b1] = rendered_colours("static-last", &f[1]).unwrap();
+    assert!(
+        r1 > 50 && g1 > 50 && b1 > 50,
+        "red {r1}, green {g1}, blue {b1}"
+    );
+    assert!(r1 < r && g1 < g && b1 < b);
 }

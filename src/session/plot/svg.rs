@@ -463,17 +463,26 @@ pub fn render(f: &Figure) -> String {
             r#"<g class="animation" data-frames="{n}" data-retain="{}">"#,
             an.retain
         );
+        // A static viewer (no SMIL) shows the final picture: the steps that stay — every step
+        // with 'retain', else the last — are visible by default and hidden by the animation
+        // until their time; the others are hidden by default and shown for their time only.
         for (i, fr) in an.frames.iter().enumerate() {
             let begin = i as f64 * dt;
-            let until = if an.retain || i + 1 == n {
-                r#" fill="freeze""#.to_string()
+            if an.retain || i + 1 == n {
+                out.push_str(r#"<g class="step">"#);
+                if i > 0 {
+                    let _ = write!(
+                        out,
+                        r#"<set attributeName="visibility" to="hidden" begin="0s" end="{begin:.3}s"/>"#
+                    );
+                }
             } else {
-                format!(r#" dur="{dt:.3}s""#)
-            };
-            let _ = writeln!(
-                out,
-                r#"<g class="step" visibility="hidden"><set attributeName="visibility" to="visible" begin="{begin:.3}s"{until}/>"#
-            );
+                let _ = write!(
+                    out,
+                    r#"<g class="step" visibility="hidden"><set attributeName="visibility" to="visible" begin="{begin:.3}s" dur="{dt:.3}s"/>"#
+                );
+            }
+            out.push('\n');
             frame(&mut out, &v, fr, f.three_d);
             out.push_str("</g>\n");
         }
