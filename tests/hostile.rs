@@ -152,3 +152,20 @@ fn huge_symbolic_values_are_kept_and_not_printed() {
     assert_eq!(code, 0, "{err}");
     assert!(out.lines().any(|l| l.len() > 65_535), "wide entries");
 }
+
+#[test]
+fn huge_numeric_matrices_are_kept_and_not_printed() {
+    // Found by the session fuzz target: `5:8000405` printed eight million numbers (1.2 s,
+    // 700 MB). The value is kept; its display is a note.
+    let (code, out, err, took) = run("x = 5:8000405\nn = numel(x)\ny = x(1:3)\n");
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains(
+            "x =\n    (a 1x8000401 matrix: more than 1000000 elements, too large to print"
+        ),
+        "{out}"
+    );
+    assert!(out.contains("n =\n    8000401"), "{out}");
+    assert!(out.contains("y =\n    5    6    7"), "{out}");
+    assert!(took < Duration::from_secs(5), "{took:?}");
+}

@@ -11,6 +11,7 @@
 //! | a printf width or precision | 1000 |
 //! | a script read from a file or standard input | [`MAX_SCRIPT`] bytes |
 //! | a symbolic value printed, in nodes written out | [`MAX_PRINT`] |
+//! | a numeric matrix printed, in elements | [`MAX_PRINT_ELEMENTS`] |
 //! | the arithmetic of one product, inverse, solve, det, expm, eig … | [`MAX_WORK`] |
 
 use super::{err, R};
@@ -44,6 +45,19 @@ pub fn too_large(v: &pose_sym::symbolic::SymValue) -> Option<String> {
     (n > MAX_PRINT).then(|| {
         format!(
             "a symbolic value of more than {MAX_PRINT} nodes written out: too large to print (simplify it, or subs values and double)"
+        )
+    })
+}
+
+/// The largest numeric matrix printed, in elements: past it the value is kept but shown as a
+/// note (formatting ten million numbers takes seconds and a gigabyte).
+pub const MAX_PRINT_ELEMENTS: usize = 1_000_000;
+
+/// The note shown for a numeric matrix too large to print, if it is one.
+pub fn too_many_to_print(rows: usize, cols: usize) -> Option<String> {
+    (rows.saturating_mul(cols) > MAX_PRINT_ELEMENTS).then(|| {
+        format!(
+            "a {rows}x{cols} matrix: more than {MAX_PRINT_ELEMENTS} elements, too large to print (index part of it, or end the statement with ;)"
         )
     })
 }

@@ -293,6 +293,14 @@ impl Value {
     pub fn display(&self) -> String {
         match self {
             Value::Num(m) if m.is_empty() => "     []".into(),
+            Value::Num(m) if m.len() > super::limits::MAX_PRINT_ELEMENTS => format!(
+                "    ({})",
+                super::limits::too_many_to_print(m.nrows(), m.ncols()).unwrap_or_default()
+            ),
+            Value::Complex(m) if m.len() > super::limits::MAX_PRINT_ELEMENTS => format!(
+                "    ({})",
+                super::limits::too_many_to_print(m.nrows(), m.ncols()).unwrap_or_default()
+            ),
             // MATLAB indents a scalar four columns, the minus sign taking the fourth.
             Value::Num(m) if m.len() == 1 && m[(0, 0)] < 0.0 => {
                 format!("   {}", format_scalar(m[(0, 0)]))
@@ -336,6 +344,12 @@ impl Value {
             )
         };
         match self {
+            Value::Num(m) if m.len() > super::limits::MAX_PRINT_ELEMENTS => {
+                json!({ "error": super::limits::too_many_to_print(m.nrows(), m.ncols()) })
+            }
+            Value::Complex(m) if m.len() > super::limits::MAX_PRINT_ELEMENTS => {
+                json!({ "error": super::limits::too_many_to_print(m.nrows(), m.ncols()) })
+            }
             Value::Num(m) if m.len() == 1 => num_json(m[(0, 0)]),
             Value::Num(m) => m_json(m),
             Value::Str(s) => json!(s),
