@@ -1,19 +1,63 @@
 //! `pose codegen` and `pose kernels`.
 
-use pose_sym::codegen::{catalog::CATALOG, generate_str};
+use pose_sym::codegen::{catalog::CATALOG, foreign, generate_str};
 use serde_json::json;
 use std::process::ExitCode;
 use std::time::Instant;
 
-/// `pose codegen 'SPEC'`: prints the expansion of one kernel spec.
+/// The languages the generator prints.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Lang {
+    Rust,
+    C,
+    Js,
+}
+
+/// Splits `--lang L` off the arguments.
+fn lang_of(args: &[String]) -> Result<(Lang, Vec<String>), String> {
+    let mut lang = None;
+    let mut rest = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a == "--lang" {
+            let l = it.next().ok_or("--lang needs a language: rust, c or js")?;
+            lang = Some(match l.as_str() {
+                "rust" => Lang::Rust,
+                "c" => Lang::C,
+                "js" => Lang::Js,
+                other => {
+                    return Err(format!(
+                        "--lang: unknown language '{other}' (rust, c or js)"
+                    ))
+                }
+            });
+        } else {
+            rest.push(a.clone());
+        }
+    }
+    Ok((lang.unwrap_or(Lang::Rust), rest))
+}
+
+/// `pose codegen [--lang rust|c|js] 'SPEC'`: prints the expansion of one kernel spec.
 pub fn codegen(args: &[String]) -> ExitCode {
-    let [spec] = args else {
+    let (lang, rest) = match lang_of(args) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("Error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let [spec] = rest.as_slice() else {
         eprintln!("Error: pose codegen needs one spec, e.g. pose codegen 'pub fn f(a: SO2, b: SO2) -> SO2 {{ a * b }}'");
         return ExitCode::from(2);
     };
     match generate_str(spec) {
         Ok(k) => {
-            print!("{}", k.source());
+            match lang {
+                Lang::Rust => print!("{}", k.source()),
+                Lang::C => print!("{}", foreign::c_header(std::slice::from_ref(&k))),
+                Lang::Js => print!("{}", foreign::js_module(std::slice::from_ref(&k))),
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {
@@ -28,13 +72,42 @@ pub fn codegen(args: &[String]) -> ExitCode {
     }
 }
 
-/// `pose kernels [--json]`: the kernel set pose-runtime is built from, with op counts.
+/// `pose kernels [--json | --lang c|js]`: the kernel set pose-runtime is built from, with op
+/// counts, or the whole catalog as one C header or one JavaScript module.
 pub fn kernels(args: &[String]) -> ExitCode {
-    let json_out = match args {
+    let (lang, rest) = match lang_of(args) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("Error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if lang != Lang::Rust || args.iter().any(|a| a == "--lang") {
+        if !rest.is_empty() || lang == Lang::Rust {
+            eprintln!("Error: pose kernels --lang takes c or js and nothing else (the Rust kernels are pose-runtime's)");
+            return ExitCode::from(2);
+        }
+        let mut ks = Vec::new();
+        for e in CATALOG {
+            match generate_str(e.spec) {
+                Ok(k) => ks.push(k),
+                Err(err) => {
+                    eprintln!("Error: {}: {err}", e.spec);
+                    return ExitCode::from(1);
+                }
+            }
+        }
+        match lang {
+            Lang::C => print!("{}", foreign::c_header(&ks)),
+            _ => print!("{}", foreign::js_module(&ks)),
+        }
+        return ExitCode::SUCCESS;
+    }
+    let json_out = match rest.as_slice() {
         [] => false,
         [a] if a == "--json" => true,
         _ => {
-            eprintln!("Error: pose kernels takes only --json");
+            eprintln!("Error: pose kernels takes --json or --lang c|js");
             return ExitCode::from(2);
         }
     };

@@ -32,11 +32,13 @@ commands:
         evaluate SCRIPT numerically through pose-runtime (the Toolbox's classic
         functions, 'deg', 'xyz', [th, v] = tr2angvec(R), Twist(T).pole ...);
         with '-', one script a line from standard input, one JSON value a line.
-  codegen 'SPEC'
-        print the Rust that pose::kernel! expands SPEC into, e.g.
+  codegen [--lang rust|c|js] 'SPEC'
+        print the Rust that pose::kernel! expands SPEC into (or the same kernel as C99
+        or JavaScript), e.g.
         pose codegen 'pub fn f(a: UnitQuaternion, p: Vec3) -> Vec3 { a * p }'
-  kernels [--json]
-        list the kernels pose-runtime is built from, with their op counts.
+  kernels [--json | --lang c|js]
+        list the kernels pose-runtime is built from, with their op counts; with
+        --lang, print the whole catalog as one C header or one JavaScript module.
   help  print this text.
 ";
 

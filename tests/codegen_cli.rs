@@ -156,3 +156,51 @@ fn generated_locals_never_capture_a_parameter() {
         assert!(err.contains(want) && err.contains(col), "{spec}: {err}");
     }
 }
+
+#[test]
+fn codegen_prints_c_and_javascript_from_the_same_form() {
+    let spec = "pub fn compose(a: SO2, b: SO2) -> SO2 { a * b }";
+    let (code, c, err) = pose(&["codegen", "--lang", "c", spec]);
+    assert_eq!(code, 0, "{err}");
+    assert!(c.contains("#include <tgmath.h>"), "{c}");
+    assert!(
+        c.contains(
+            "static inline void compose(const double a[2], const double b[2], double out[2]) {"
+        ),
+        "{c}"
+    );
+    assert!(
+        c.contains(
+            "static inline void compose_f(const float a[2], const float b[2], float out[2]) {"
+        ),
+        "{c}"
+    );
+    // The op count is the Rust kernel's: one lowering, three printers.
+    assert!(
+        c.contains("6 ops (mul 4, add 2, neg 0, div 0, call 0"),
+        "{c}"
+    );
+    let (code, js, err) = pose(&["codegen", "--lang", "js", spec]);
+    assert_eq!(code, 0, "{err}");
+    assert!(js.contains("export function compose(a, b) {"), "{js}");
+    assert!(js.contains("6 ops (mul 4, add 2"), "{js}");
+    let (code, _, err) = pose(&["codegen", "--lang", "fortran", spec]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("unknown language 'fortran' (rust, c or js)"),
+        "{err}"
+    );
+    // The whole catalog, as one header and one module.
+    let (code, h, _) = pose(&["kernels", "--lang", "c"]);
+    assert_eq!(code, 0);
+    assert_eq!(
+        h.matches("static inline").count(),
+        2 * 104,
+        "double and float"
+    );
+    let (code, m, _) = pose(&["kernels", "--lang", "js"]);
+    assert_eq!(code, 0);
+    assert_eq!(m.matches("export function").count(), 104);
+    let (code, _, err) = pose(&["kernels", "--lang", "rust"]);
+    assert_eq!(code, 2, "{err}");
+}

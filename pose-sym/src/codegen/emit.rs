@@ -9,8 +9,7 @@
 use crate::expr::{Expr, Func, Node};
 use crate::ops::OpCount;
 use crate::rational::Rat;
-use proc_macro2::{Ident, Span, TokenStream};
-use quote::{format_ident, quote};
+use proc_macro2::TokenStream;
 use std::collections::BTreeMap;
 
 /// The symbolic result of a kernel: output values, possibly under branches.
@@ -626,14 +625,82 @@ fn count_op(op: &Op, c: &mut OpCount) {
     }
 }
 
+/// How a target language writes the pieces of a lowered body. One lowering (common
+/// subexpressions, shared pairs, branches, the op count) serves every language; a `Syntax`
+/// only prints. [`RUST`] is what `kernel!` emits; [`c::C`](super::c) and
+/// [`js::Js`](super::js) are the other back ends.
+pub trait Syntax {
+    /// A literal number, from its shortest round-trip decimal text (always with `.` or `e`).
+    fn lit(&self, text: &str) -> String;
+    /// A call (comparisons and `select` included) on printed arguments.
+    fn call(&self, f: Func, args: &[String]) -> String;
+    /// `name = value` as a statement.
+    fn bind(&self, name: &str, value: &str) -> String;
+    /// `if cond { then } else { otherwise }` around two printed blocks.
+    fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String;
+    /// The outputs, ending a block.
+    fn outputs(&self, values: &[String]) -> String;
+}
+
+/// Rust, generic over the scalar `T: Real` (`<T>::lit(2.0)`, `x.atan2(y)`); a block ends in
+/// the output array.
+pub struct RustSyntax;
+
+/// The Rust syntax.
+pub const RUST: RustSyntax = RustSyntax;
+
+impl Syntax for RustSyntax {
+    fn lit(&self, text: &str) -> String {
+        format!("<T>::lit({text})")
+    }
+
+    fn call(&self, f: Func, a: &[String]) -> String {
+        match f {
+            Func::Lt | Func::Le | Func::Gt | Func::Ge | Func::Eq | Func::Ne => {
+                format!("({} {} {})", a[0], comparison(f), a[1])
+            }
+            Func::Select => format!("(if {} {{ {} }} else {{ {} }})", a[0], a[1], a[2]),
+            Func::Atan2 | Func::Min | Func::Max => format!("{}.{}({})", a[0], f.name(), a[1]),
+            _ => format!("{}.{}()", a[0], f.name()),
+        }
+    }
+
+    fn bind(&self, name: &str, value: &str) -> String {
+        format!("let {name} = {value};")
+    }
+
+    fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String {
+        format!("if {cond} {{ {then} }} else {{ {otherwise} }}")
+    }
+
+    fn outputs(&self, values: &[String]) -> String {
+        format!("[{}]", values.join(", "))
+    }
+}
+
+/// The operator of a comparison call.
+pub fn comparison(f: Func) -> &'static str {
+    match f {
+        Func::Lt => "<",
+        Func::Le => "<=",
+        Func::Gt => ">",
+        Func::Ge => ">=",
+        Func::Eq => "==",
+        _ => "!=",
+    }
+}
+
 struct Emitter<'a> {
-    real: &'a TokenStream,
+    syntax: &'a dyn Syntax,
     /// The temporaries' prefix (`t`, or longer where an input is named `t1`).
     prefix: String,
+    /// The values referred to by what has been printed (so a scope before a branch binds only
+    /// what the arms use).
+    used: std::cell::RefCell<std::collections::BTreeSet<Id>>,
 }
 
 /// How inner scopes refer to the values of outer ones.
-type Names = BTreeMap<Id, TokenStream>;
+type Names = BTreeMap<Id, String>;
 
 impl Emitter<'_> {
     /// Lowers a body in the context of the outer scopes; returns statements and count.
@@ -643,7 +710,7 @@ impl Emitter<'_> {
         outer: &[&Scope],
         names: &Names,
         outer_exprs: &std::collections::HashMap<Expr, Id>,
-    ) -> (TokenStream, OpCount) {
+    ) -> (String, OpCount) {
         let base = outer.last().map_or(0, |s| s.base + s.ops.len());
         let mut low = Lowering {
             outer: outer.to_vec(),
@@ -684,12 +751,21 @@ impl Emitter<'_> {
                 for (e, id) in &low.exprs {
                     exprs.insert(e.clone(), bin.new_id(*id));
                 }
-                // Every value of this scope is bound, so the arms can use any of them.
-                let (stmts, ops, inner_names) = self.bind_all(&bin, names);
+                // Every value of this scope gets a name, so the arms can use any of them; only
+                // those the arms (or the condition) use are then bound.
+                let inner_names = self.name_all(&bin, names);
                 let mut scopes = outer.to_vec();
                 scopes.push(&bin);
-                let (t_toks, t_ops) = self.block(then, &scopes, &inner_names, &exprs);
-                let (e_toks, e_ops) = self.block(otherwise, &scopes, &inner_names, &exprs);
+                let before = self.used.take();
+                let (t_text, t_ops) = self.block(then, &scopes, &inner_names, &exprs);
+                let used_then = self.used.take();
+                let (e_text, e_ops) = self.block(otherwise, &scopes, &inner_names, &exprs);
+                let mut used = self.used.take();
+                used.extend(before);
+                used.extend(used_then);
+                used.insert(roots[0]);
+                *self.used.borrow_mut() = used;
+                let (stmts, ops) = self.bind_live(&bin, &inner_names);
                 let worst = if t_ops.total() >= e_ops.total() {
                     t_ops
                 } else {
@@ -698,76 +774,90 @@ impl Emitter<'_> {
                 let mut c = ops;
                 c += worst;
                 let cond = &inner_names[&roots[0]];
-                (quote! { #stmts if #cond { #t_toks } else { #e_toks } }, c)
+                let branch = self.syntax.branch(cond, &t_text, &e_text);
+                (format!("{stmts}{branch}"), c)
             }
         }
     }
 
-    fn name(&self, id: Id) -> Ident {
-        format_ident!("{}{}", self.prefix, id)
+    fn name(&self, id: Id) -> String {
+        format!("{}{}", self.prefix, id)
     }
 
-    fn op_tokens(&self, op: &Op, arg: &dyn Fn(Id) -> TokenStream) -> TokenStream {
-        let real = self.real;
+    fn op_text(&self, op: &Op, arg: &dyn Fn(Id) -> String) -> String {
         match op {
-            Op::Load(name) => {
-                let n = format_ident!("{}", name);
-                quote! { #n }
-            }
-            Op::Lit(t) => {
-                let l: TokenStream = t.parse().unwrap_or_default();
-                quote! { <#real>::lit(#l) }
-            }
-            Op::Mul(a, b) => {
-                let (a, b) = (arg(*a), arg(*b));
-                quote! { (#a * #b) }
-            }
-            Op::Add(a, b) => {
-                let (a, b) = (arg(*a), arg(*b));
-                quote! { (#a + #b) }
-            }
-            Op::Sub(a, b) => {
-                let (a, b) = (arg(*a), arg(*b));
-                quote! { (#a - #b) }
-            }
-            Op::Div(a, b) => {
-                let (a, b) = (arg(*a), arg(*b));
-                quote! { (#a / #b) }
-            }
-            Op::Neg(a) => {
-                let a = arg(*a);
-                quote! { (-#a) }
-            }
+            Op::Load(name) => name.clone(),
+            Op::Lit(t) => self.syntax.lit(t),
+            Op::Mul(a, b) => format!("({} * {})", arg(*a), arg(*b)),
+            Op::Add(a, b) => format!("({} + {})", arg(*a), arg(*b)),
+            Op::Sub(a, b) => format!("({} - {})", arg(*a), arg(*b)),
+            Op::Div(a, b) => format!("({} / {})", arg(*a), arg(*b)),
+            Op::Neg(a) => format!("(-{})", arg(*a)),
             Op::Call(f, args) => {
-                let a: Vec<TokenStream> = args.iter().map(|x| arg(*x)).collect();
-                call_tokens(*f, &a)
+                let a: Vec<String> = args.iter().map(|x| arg(*x)).collect();
+                self.syntax.call(*f, &a)
             }
             Op::MulN { .. } | Op::AddN(_) | Op::Recip(_) => unreachable!("binarized"),
         }
     }
 
-    /// Binds every op of a scope with `let` (loads and literals are referred to directly).
-    fn bind_all(&self, s: &Scope, names: &Names) -> (TokenStream, OpCount, Names) {
+    /// The name of each value of a scope before a branch: a temporary for an op, the text
+    /// itself for a load or literal.
+    fn name_all(&self, s: &Scope, names: &Names) -> Names {
         let mut names = names.clone();
-        let mut stmts = TokenStream::new();
-        let mut c = OpCount::default();
         for (i, op) in s.ops.iter().enumerate() {
             let id = s.base + i;
-            let expr = self.op_tokens(op, &|x| names[&x].clone());
-            if matches!(op, Op::Load(_) | Op::Lit(_)) {
-                names.insert(id, expr);
+            let n = if matches!(op, Op::Load(_) | Op::Lit(_)) {
+                self.op_text(op, &|_| String::new())
             } else {
-                count_op(op, &mut c);
-                let n = self.name(id);
-                stmts.extend(quote! { let #n = #expr; });
-                names.insert(id, quote! { #n });
-            }
+                self.name(id)
+            };
+            names.insert(id, n);
         }
-        (stmts, c, names)
+        names
     }
 
-    /// Emits a scope's live ops, inlining single-use values, then the output array.
-    fn emit_scope(&self, s: &Scope, outs: &[Id], names: &Names) -> (TokenStream, OpCount) {
+    /// Refers to a value by its name, recording the use.
+    fn refer(&self, names: &Names, id: Id) -> String {
+        self.used.borrow_mut().insert(id);
+        names[&id].clone()
+    }
+
+    /// Binds the ops of a scope that what was printed after it uses (directly or through
+    /// other ops of the scope), in order.
+    fn bind_live(&self, s: &Scope, names: &Names) -> (String, OpCount) {
+        let mut live = vec![false; s.ops.len()];
+        {
+            let used = self.used.borrow();
+            for (i, l) in live.iter_mut().enumerate() {
+                *l = used.contains(&(s.base + i));
+            }
+        }
+        for i in (0..s.ops.len()).rev() {
+            if live[i] {
+                for c in children(&s.ops[i]) {
+                    if c >= s.base {
+                        live[c - s.base] = true;
+                    }
+                }
+            }
+        }
+        let mut stmts = String::new();
+        let mut c = OpCount::default();
+        for (i, op) in s.ops.iter().enumerate() {
+            if !live[i] || matches!(op, Op::Load(_) | Op::Lit(_)) {
+                continue;
+            }
+            count_op(op, &mut c);
+            let expr = self.op_text(op, &|x| self.refer(names, x));
+            stmts.push_str(&self.syntax.bind(&names[&(s.base + i)], &expr));
+            stmts.push(' ');
+        }
+        (stmts, c)
+    }
+
+    /// Emits a scope's live ops, inlining single-use values, then the outputs.
+    fn emit_scope(&self, s: &Scope, outs: &[Id], names: &Names) -> (String, OpCount) {
         let mut live = vec![false; s.ops.len()];
         let mut stack: Vec<Id> = outs.to_vec();
         while let Some(id) = stack.pop() {
@@ -793,7 +883,7 @@ impl Emitter<'_> {
             }
         }
         let mut c = OpCount::default();
-        let mut stmts = TokenStream::new();
+        let mut stmts = String::new();
         let mut names = names.clone();
         for (i, op) in s.ops.iter().enumerate() {
             if !live[i] {
@@ -801,18 +891,20 @@ impl Emitter<'_> {
             }
             let id = s.base + i;
             count_op(op, &mut c);
-            let expr = self.op_tokens(op, &|x| names[&x].clone());
+            let expr = self.op_text(op, &|x| self.refer(&names, x));
             let trivial = matches!(op, Op::Load(_) | Op::Lit(_));
             if uses[i] <= 1 || trivial {
                 names.insert(id, expr);
             } else {
                 let n = self.name(id);
-                stmts.extend(quote! { let #n = #expr; });
-                names.insert(id, quote! { #n });
+                stmts.push_str(&self.syntax.bind(&n, &expr));
+                stmts.push(' ');
+                names.insert(id, n);
             }
         }
-        let out_tokens: Vec<TokenStream> = outs.iter().map(|o| names[o].clone()).collect();
-        (quote! { #stmts [#(#out_tokens),*] }, c)
+        let out: Vec<String> = outs.iter().map(|o| self.refer(&names, *o)).collect();
+        stmts.push_str(&self.syntax.outputs(&out));
+        (stmts, c)
     }
 }
 
@@ -828,52 +920,9 @@ fn children(op: &Op) -> Vec<Id> {
     }
 }
 
-fn call_tokens(f: Func, a: &[TokenStream]) -> TokenStream {
-    let x = &a[0];
-    match f {
-        Func::Lt => {
-            let y = &a[1];
-            quote! { (#x < #y) }
-        }
-        Func::Le => {
-            let y = &a[1];
-            quote! { (#x <= #y) }
-        }
-        Func::Gt => {
-            let y = &a[1];
-            quote! { (#x > #y) }
-        }
-        Func::Ge => {
-            let y = &a[1];
-            quote! { (#x >= #y) }
-        }
-        Func::Eq => {
-            let y = &a[1];
-            quote! { (#x == #y) }
-        }
-        Func::Ne => {
-            let y = &a[1];
-            quote! { (#x != #y) }
-        }
-        Func::Select => {
-            let (y, z) = (&a[1], &a[2]);
-            quote! { (if #x { #y } else { #z }) }
-        }
-        Func::Atan2 | Func::Min | Func::Max => {
-            let m = Ident::new(f.name(), Span::call_site());
-            let y = &a[1];
-            quote! { #x.#m(#y) }
-        }
-        _ => {
-            let m = Ident::new(f.name(), Span::call_site());
-            quote! { #x.#m() }
-        }
-    }
-}
-
-/// Lowers a body to the tokens of a function body, using `real` as the scalar type path
-/// for literals (`<T>::lit(2.0)`).
-pub fn lower(body: &Body, real: &TokenStream) -> Lowered {
+/// Lowers a body to the statements of a function body in `syntax`, ending in its outputs
+/// (every branch ends in them), and the op count of the worst branch.
+pub fn lower_to(body: &Body, syntax: &dyn Syntax) -> (String, OpCount) {
     // A temporary may never take the name of an input (`t1` as a parameter would otherwise
     // be shadowed by the first temporary): the prefix grows until no input has its form.
     let mut inputs = std::collections::BTreeSet::new();
@@ -885,10 +934,20 @@ pub fn lower(body: &Body, real: &TokenStream) -> Lowered {
     }) {
         prefix.push('_');
     }
-    let e = Emitter { real, prefix };
-    let (toks, ops) = e.block(body, &[], &Names::new(), &std::collections::HashMap::new());
-    Lowered {
-        body: quote! { { #toks } },
-        ops,
-    }
+    let e = Emitter {
+        syntax,
+        prefix,
+        used: Default::default(),
+    };
+    e.block(body, &[], &Names::new(), &std::collections::HashMap::new())
+}
+
+/// Lowers a body to the tokens of a Rust function body (an expression block ending in the
+/// output array), generic over the scalar `T`.
+pub fn lower(body: &Body) -> Lowered {
+    let (text, ops) = lower_to(body, &RUST);
+    let body = format!("{{ {text} }}")
+        .parse()
+        .expect("the Rust syntax prints valid tokens");
+    Lowered { body, ops }
 }

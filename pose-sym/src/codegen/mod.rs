@@ -21,6 +21,7 @@
 
 pub mod catalog;
 pub mod emit;
+pub mod foreign;
 pub mod model;
 
 use crate::construct::Sequence;
@@ -468,8 +469,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     let simp = Simplifier::with_assumptions(asm);
     let raw = value.body.clone();
     let definition = raw.clone();
-    let t = quote! { T };
-    let lr = emit::lower(&raw, &t);
+    let lr = emit::lower(&raw);
     // The simplified variant is tried when the inlined definition is small enough to be
     // worth it (large branchy bodies such as SE(3) log are emitted as defined).
     let inlined = raw.inline_lets();
@@ -496,7 +496,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         });
     let candidate = (size <= MAX_SIMPLIFY_NODES && written <= MAX_SIMPLIFY_WRITTEN).then(|| {
         let b = inlined.map(&mut |v| simp.simplify_all(v).exprs);
-        let l = emit::lower(&b, &t);
+        let l = emit::lower(&b);
         (b, l)
     });
     let (body, lowered, is_simp) = match candidate {
@@ -635,13 +635,63 @@ pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
     Ok(out)
 }
 
-/// Expands every kernel of [`catalog::CATALOG`] with the given scalar trait path.
+/// Expands every kernel of [`catalog::CATALOG`] with the given scalar trait path, and
+/// `BY_NAME`: each kernel by name on flat `f64` buffers (its parameters' elements in order,
+/// its result's elements), so any kernel can be run generically — what the C and JavaScript
+/// back ends are tested against.
 pub fn expand_catalog(real: &syn::Path) -> syn::Result<TokenStream> {
     let mut out = TokenStream::new();
+    let mut table = Vec::new();
     for e in catalog::CATALOG {
         let item: syn::ItemFn = syn::parse_str(e.spec)?;
-        out.extend(generate(&item, real)?.tokens);
+        let k = generate(&item, real)?;
+        out.extend(k.tokens.clone());
+        let name = format_ident!("{}", k.name);
+        let flat = format_ident!("flat_{}", k.name);
+        let mut offset = 0usize;
+        let mut args = Vec::new();
+        for (_, kind) in &k.params {
+            let n = kind.size();
+            let (lo, hi) = (
+                proc_macro2::Literal::usize_unsuffixed(offset),
+                proc_macro2::Literal::usize_unsuffixed(offset + n),
+            );
+            args.push(if kind.is_scalar() {
+                quote! { x[#lo] }
+            } else {
+                let len = proc_macro2::Literal::usize_unsuffixed(n);
+                quote! { &{ let mut a = [0.0f64; #len]; a.copy_from_slice(&x[#lo..#hi]); a } }
+            });
+            offset += n;
+        }
+        let (nin, nout) = (
+            proc_macro2::Literal::usize_unsuffixed(offset),
+            proc_macro2::Literal::usize_unsuffixed(k.ret.size()),
+        );
+        let store = if k.ret.is_scalar() {
+            quote! { out[0] = r; }
+        } else {
+            quote! { out.copy_from_slice(&r); }
+        };
+        out.extend(quote! {
+            fn #flat(x: &[f64], out: &mut [f64]) -> bool {
+                if x.len() != #nin || out.len() != #nout {
+                    return false;
+                }
+                let r = #name::<f64>(#(#args),*);
+                #store
+                true
+            }
+        });
+        let n = k.name.clone();
+        table.push(quote! { (#n, #nin, #nout, #flat as fn(&[f64], &mut [f64]) -> bool) });
     }
+    out.extend(quote! {
+        /// Every kernel by name, in the catalog's order, with its input and output lengths:
+        /// `f(x, out)` runs it in `f64` on its parameters' elements laid out one after another
+        /// (false if a length is wrong).
+        pub const BY_NAME: &[(&str, usize, usize, fn(&[f64], &mut [f64]) -> bool)] = &[#(#table),*];
+    });
     Ok(out)
 }
 
@@ -672,8 +722,7 @@ pub fn expression_source(name: &str, exprs: &[crate::Expr]) -> String {
     for e in exprs {
         syms.extend(e.free_symbols());
     }
-    let t = quote! { T };
-    let lowered = emit::lower(&Body::Leaf(exprs.to_vec()), &t);
+    let lowered = emit::lower(&Body::Leaf(exprs.to_vec()));
     let args: Vec<TokenStream> = syms
         .iter()
         .map(|s| {
