@@ -46,6 +46,8 @@ gamma = tr2eul(R)
 tr2eul(eul2r(0.1, -0.2, 0.3))
 R = rpy2r(0.1, 0.2, 0.3);
 gamma = tr2rpy(R)
+% Fig. 2.14: the interactive page (open it in a browser; drag the view to orbit).
+tripleangle('rpy', [0.1 0.2 0.3])
 [theta, v] = tr2angvec(R)
 fprintf('a rotation of %.4f rad about [%g %g %g]\n', theta, v)
 [x, e] = eig(R);

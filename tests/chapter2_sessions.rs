@@ -137,6 +137,9 @@ enum Check {
     About(&'static str, &'static str),
     /// We refuse with this message, by design; the reason is given.
     Refused(&'static str, &'static str),
+    /// `tripleangle`: the interactive page is written into the plot directory, its path
+    /// printed (tests/tripleangle.rs drives it in a browser).
+    Page,
     /// `[x, e] = eig(R)`: e to the printed precision, each column of x up to a unit complex
     /// factor (an eigenvector's phase is a choice; LAPACK's, in the book, is unspecified).
     Eigen,
@@ -149,7 +152,7 @@ fn check_for(input: &str, book: &[String]) -> Check {
     }
     match input {
         "[x,e] = eig(R)" => Check::Eigen,
-        "tripleangle" => Check::Refused("interactive GUI", "a GUI tool: pose has no GUI"),
+        "tripleangle" => Check::Page,
         "q = q .* q2;" => Check::Refused(
             "unknown function or variable 'q2'",
             "the book never defines q2: the line only shows the syntax",
@@ -202,6 +205,20 @@ fn every_session_of_the_chapter_prints_the_books_numbers() {
             _ if r.is_err() => {
                 failures.push(format!("{at}: {}", r.unwrap_err()));
                 continue;
+            }
+            Check::Page => {
+                let path = ours
+                    .first()
+                    .and_then(|l| l.strip_prefix("tripleangle: "))
+                    .map(std::path::PathBuf::from);
+                let ok = path.as_ref().is_some_and(|p| {
+                    p.starts_with(&dir)
+                        && std::fs::read_to_string(p)
+                            .is_ok_and(|h| h.contains("<title>tripleangle</title>"))
+                });
+                if !ok {
+                    failures.push(format!("{at}: no page written: printed {ours:?}"));
+                }
             }
             Check::Text => {
                 let want: Vec<&str> = e

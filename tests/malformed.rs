@@ -69,7 +69,14 @@ const BAD: &[(&str, &str)] = &[
     ("x = f.T", "a function handle has no '.T'"),
     ("about nobody", "unknown variable 'nobody'"),
     ("frobnicate", "unknown function or variable 'frobnicate'"),
-    ("tripleangle", "interactive GUI"),
+    (
+        "tripleangle('quux')",
+        "tripleangle: unknown option 'quux' (argument 1)",
+    ),
+    (
+        "tripleangle(5)",
+        "tripleangle: argument 1 is a scalar: give the angles as a 3-vector",
+    ),
     ("eig([1 2 3])", "eig needs a square matrix, got 1x3"),
     (
         "e = eig(R); e + 1",

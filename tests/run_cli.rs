@@ -33,7 +33,15 @@ fn the_tour_runs_and_draws_its_figures() {
         assert!(out.contains(want), "missing {want:?} in\n{out}");
     }
     let figures: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
-    assert_eq!(figures.len(), 3, "three figures: {figures:?}");
+    assert_eq!(
+        figures.len(),
+        4,
+        "three figures and the tripleangle page: {figures:?}"
+    );
+    assert!(out.contains(&format!(
+        "tripleangle: {}",
+        dir.join("tripleangle.html").display()
+    )));
     assert!(out.contains(&format!("Figure 3: {}", dir.join("figure3.svg").display())));
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -886,10 +886,8 @@ impl Session {
                 super::complex::eig(a, nargout)?
             }
             "tripleangle" => {
-                return err(
-                    s,
-                    "tripleangle is the Toolbox's interactive GUI; pose has none: draw the attitude with trplot(rpy2r(r, p, y)) instead",
-                )
+                let a = std::mem::replace(a, Args::new(name, s, Vec::new()));
+                return self.tripleangle(a, deg);
             }
             // Plots.
             "plotvol" => {

@@ -254,7 +254,7 @@ pub static FUNCTIONS: &[Function] = &[
     f!(PLOT, "zlabel", "zlabel('z')", "the z-axis label", "", flags: &[], keys: &[], Data, false),
     f!(PLOT, "title", "title('text')", "the figure's title", "", flags: &[], keys: &[], Data, false),
     f!(PLOT, "plotvol", "plotvol([xmin xmax ymin ymax zmin zmax])", "starts a figure with these axis limits", "", false),
-    f!(PLOT, "tripleangle", "tripleangle", "the Toolbox's interactive GUI (not available: use trplot)", "", flags: &[], keys: &[], Data, false),
+    f!(PLOT, "tripleangle", "tripleangle | tripleangle('eul') | tripleangle('rpy', 'xyz') | tripleangle('ZXZ', [a b c], 'deg')", "writes an interactive page (sliders, the frame in 3D, R and q live, the singular mark) and prints its path", "Fig. 2.14", flags: &["deg"], keys: &[], Data, false),
 ];
 
 /// The function called `name`.

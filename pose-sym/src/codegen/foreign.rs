@@ -285,6 +285,26 @@ pub fn js_source(k: &Kernel) -> String {
     s
 }
 
+/// Expressions as one JavaScript function of `params` (what a page that needs a formula the
+/// catalog has no kernel for embeds, e.g. `tripleangle`'s singular sets): a number for one
+/// expression, an array for several.
+///
+/// ```
+/// use pose_sym::{codegen::foreign::js_expression_function, Expr};
+/// let f = js_expression_function("s", &["t"], &[Expr::sym("t").cos()]);
+/// assert!(f.contains("function s(t) {") && f.contains("return Math.cos(t);"), "{f}");
+/// ```
+pub fn js_expression_function(name: &str, params: &[&str], exprs: &[crate::Expr]) -> String {
+    let syntax = JsSyntax {
+        returns_scalar: exprs.len() == 1,
+    };
+    let (body, _) = emit::lower_to(&super::emit::Body::Leaf(exprs.to_vec()), &syntax);
+    let mut s = format!("function {name}({}) {{\n", params.join(", "));
+    s.push_str(&layout_lines(&body, "  "));
+    s.push_str("}\n");
+    s
+}
+
 /// A C99 header of kernels, each in `double` and in `float` (`_f`).
 pub fn c_header(kernels: &[Kernel]) -> String {
     let mut s = String::from(

@@ -4,6 +4,7 @@
 
 mod lines;
 pub mod svg;
+pub mod tripleangle;
 
 use super::args::Args;
 use super::objects::{homogeneous, interp_se3, lift2, m4};
@@ -257,7 +258,100 @@ fn line_style(spec: &str) -> Option<(Option<String>, Option<String>, Option<char
     }
 }
 
+impl Plots {
+    /// Writes a page into the plot directory under a fixed name (`tripleangle.html`, then
+    /// `tripleangle2.html`, …): the path.
+    fn write_page(&mut self, stem: &str, html: &str) -> std::io::Result<PathBuf> {
+        std::fs::create_dir_all(&self.dir)?;
+        let n = self
+            .written
+            .iter()
+            .filter(|p| {
+                p.file_name()
+                    .and_then(|f| f.to_str())
+                    .is_some_and(|f| f.starts_with(stem) && f.ends_with(".html"))
+            })
+            .count();
+        let name = if n == 0 {
+            format!("{stem}.html")
+        } else {
+            format!("{stem}{}.html", n + 1)
+        };
+        let path = self.dir.join(name);
+        std::fs::write(&path, html)?;
+        self.written.push(path.clone());
+        Ok(path)
+    }
+}
+
 impl Session {
+    /// `tripleangle`, `tripleangle('eul')`, `tripleangle('rpy', 'xyz')`,
+    /// `tripleangle('ZXZ')`, each optionally with the angles to open at (`[a b c]`, radians,
+    /// or degrees with `'deg'`): writes the page of [`tripleangle`] and prints its path.
+    pub(super) fn tripleangle(&mut self, a: Args, degrees: bool) -> R<Value> {
+        let keys: Vec<String> = tripleangle::choices().into_iter().map(|c| c.key).collect();
+        let mut key = "rpy".to_string();
+        let mut angles = [0.0; 3];
+        let mut i = 0;
+        while i < a.len() {
+            match a.val(i).clone() {
+                Value::Str(s) => {
+                    let l = s.to_ascii_lowercase();
+                    // After 'rpy', 'zyx'/'xyz'/'yxz' is its order (as rpy2r takes it), not
+                    // one of the twelve sequences.
+                    if key == "rpy" && i > 0 && ["zyx", "xyz", "yxz"].contains(&l.as_str()) {
+                        if l != "zyx" {
+                            key = format!("rpy-{l}");
+                        }
+                    } else if let Some(k) = keys.iter().find(|k| k.eq_ignore_ascii_case(&s)) {
+                        key = k.clone();
+                    } else {
+                        return a.fail(
+                            i,
+                            format!(
+                                "tripleangle: unknown option '{s}' (argument {}): use 'rpy' (with 'zyx', 'xyz' or 'yxz'), 'eul', one of the twelve sequences such as 'ZXZ', angles [a b c] and 'deg'",
+                                i + 1
+                            ),
+                        );
+                    }
+                }
+                Value::Num(m) if m.len() == 3 => {
+                    let k = if degrees {
+                        1.0
+                    } else {
+                        180.0 / std::f64::consts::PI
+                    };
+                    for (j, v) in m.iter().enumerate() {
+                        angles[j] = v * k;
+                    }
+                }
+                v => {
+                    return a.fail(
+                        i,
+                        format!(
+                        "tripleangle: argument {} is a {}: give the angles as a 3-vector [a b c]",
+                        i + 1,
+                        v.type_name()
+                    ),
+                    )
+                }
+            }
+            i += 1;
+        }
+        let html = tripleangle::page(&key, angles).or_else(|e| err(a.span_of(0), e))?;
+        match self.plots.write_page("tripleangle", &html) {
+            Ok(path) => {
+                self.out
+                    .push_str(&format!("tripleangle: {}\n", path.display()));
+                Ok(Value::Nothing)
+            }
+            Err(e) => err(
+                a.span_of(0),
+                format!("tripleangle: could not write the page into the plot directory: {e}"),
+            ),
+        }
+    }
+
     fn saved(&mut self, i: usize) -> R<Value> {
         match self.plots.save(i) {
             Ok(Some(msg)) => {
