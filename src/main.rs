@@ -14,11 +14,12 @@ usage: pose [--plot-dir DIR]          the REPL: type the chapter's >> lines
        pose <command> [options]
 
 commands:
-  run [--plot-dir DIR] FILE.m   |   run -
+  run [--plot-dir DIR] [--html] FILE.m   |   run -
         run a script of the chapter's language (numbers through pose-runtime,
         syms/simplify through pose-sym), printing as MATLAB does; figures
         (trplot, trplot2, tranimate, plot_point, plotvol, L.plot, q.plot) are
-        written as SVG into DIR (default ./pose-plots). Exit status 1 on an error.
+        written as SVG into DIR (default ./pose-plots); --html also writes
+        DIR/index.html of them. Exit status 1 on an error.
   simplify [--json] [--assume A]... 'SCRIPT'
         evaluate SCRIPT symbolically and print its last value simplified.
         SCRIPT is the chapter's language: statements separated by ';' or newlines,

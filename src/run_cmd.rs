@@ -9,12 +9,15 @@ use std::process::ExitCode;
 struct Opts {
     plot_dir: PathBuf,
     file: Option<String>,
+    /// `--html`: also write an index page of the figures.
+    html: bool,
 }
 
 fn opts(args: &[String], want_file: bool) -> Result<Opts, String> {
     let mut o = Opts {
         plot_dir: PathBuf::from("pose-plots"),
         file: None,
+        html: false,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -23,6 +26,7 @@ fn opts(args: &[String], want_file: bool) -> Result<Opts, String> {
                 Some(d) => o.plot_dir = PathBuf::from(d),
                 None => return Err("--plot-dir needs a directory".into()),
             },
+            "--html" if want_file => o.html = true,
             s if s.starts_with("--plot-dir=") => {
                 o.plot_dir = PathBuf::from(&s["--plot-dir=".len()..]);
             }
@@ -41,7 +45,7 @@ pub fn run(args: &[String]) -> ExitCode {
     let o = match opts(args, true) {
         Ok(o) if o.file.is_some() => o,
         Ok(_) => {
-            eprintln!("Error: usage: pose run [--plot-dir DIR] FILE.m   (or - for standard input)");
+            eprintln!("Error: usage: pose run [--plot-dir DIR] [--html] FILE.m   (or - for standard input)");
             return ExitCode::from(2);
         }
         Err(e) => {
@@ -67,6 +71,7 @@ pub fn run(args: &[String]) -> ExitCode {
     let mut s = Session::with_plot_dir(o.plot_dir);
     s.define(&prog);
     let mut out = std::io::stdout();
+    let mut status = ExitCode::SUCCESS;
     for st in &prog {
         if s.stopped() {
             break;
@@ -76,10 +81,20 @@ pub fn run(args: &[String]) -> ExitCode {
         let _ = out.flush();
         if let Err(e) = r {
             eprintln!("Error: {file}: {e}");
-            return ExitCode::from(1);
+            status = ExitCode::from(1);
+            break;
         }
     }
-    ExitCode::SUCCESS
+    if o.html {
+        match s.write_index(&file) {
+            Ok(path) => println!("index: {}", path.display()),
+            Err(e) => {
+                eprintln!("Error: --html: could not write the index page: {e}");
+                return ExitCode::from(1);
+            }
+        }
+    }
+    status
 }
 
 const BANNER: &str =

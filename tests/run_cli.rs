@@ -42,6 +42,22 @@ fn the_tour_runs_and_draws_its_figures() {
         "tripleangle: {}",
         dir.join("tripleangle.html").display()
     )));
+    // --html adds an index page of them.
+    let o = pose(
+        &["run", "--plot-dir", dir.to_str().unwrap(), "--html", tour],
+        "",
+    );
+    assert!(o.status.success());
+    let out = text(&o.stdout);
+    assert!(
+        out.contains(&format!("index: {}", dir.join("index.html").display())),
+        "{out}"
+    );
+    let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    for f in ["figure1.svg", "figure2.svg", "figure3.svg"] {
+        assert!(index.contains(&format!("<img src=\"{f}\"")), "{index}");
+    }
+    assert!(index.contains("<a href=\"tripleangle.html\">"), "{index}");
     assert!(out.contains(&format!("Figure 3: {}", dir.join("figure3.svg").display())));
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -284,7 +284,46 @@ impl Plots {
     }
 }
 
+/// The index page of a run's figures and pages (`pose run --html`): each SVG figure shown in
+/// place, each page linked, by their names in the plot directory.
+pub fn index_page(title: &str, files: &[PathBuf]) -> String {
+    let esc = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+            .replace('"', "&quot;")
+    };
+    let mut body = String::new();
+    for f in files {
+        let Some(name) = f.file_name().and_then(|n| n.to_str()) else {
+            continue;
+        };
+        let n = esc(name);
+        if name.ends_with(".svg") {
+            body.push_str(&format!(
+                "<figure><img src=\"{n}\" alt=\"{n}\"><figcaption><a href=\"{n}\">{n}</a></figcaption></figure>\n"
+            ));
+        } else {
+            body.push_str(&format!("<p><a href=\"{n}\">{n}</a></p>\n"));
+        }
+    }
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{t}</title>\n<style>body {{ font-family: sans-serif; margin: 1em; }} figure {{ display: inline-block; margin: 1em; }} img {{ max-width: 560px; border: 1px solid #ccc; }}</style>\n</head>\n<body>\n<h1>{t}</h1>\n{body}</body>\n</html>\n",
+        t = esc(title)
+    )
+}
+
 impl Session {
+    /// Writes `index.html` of the figures and pages written so far into the plot directory.
+    pub fn write_index(&mut self, title: &str) -> std::io::Result<PathBuf> {
+        let files = self.plots.written();
+        let html = index_page(title, &files);
+        std::fs::create_dir_all(&self.plots.dir)?;
+        let path = self.plots.dir.join("index.html");
+        std::fs::write(&path, html)?;
+        Ok(path)
+    }
+
     /// `tripleangle`, `tripleangle('eul')`, `tripleangle('rpy', 'xyz')`,
     /// `tripleangle('ZXZ')`, each optionally with the angles to open at (`[a b c]`, radians,
     /// or degrees with `'deg'`): writes the page of [`tripleangle`] and prints its path.
