@@ -514,7 +514,7 @@ impl Ctx {
     }
 
     /// Spends `n` units of work; `None` once the budget is spent.
-    fn charge(&self, n: usize) -> Option<()> {
+    pub(crate) fn charge(&self, n: usize) -> Option<()> {
         let w = self.work.get().saturating_add(n as u64);
         self.work.set(w);
         if w > self.budget {

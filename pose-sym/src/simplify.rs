@@ -183,6 +183,10 @@ impl Analysis<ENode> for NfAnalysis {
         let Some(nf) = egraph[id].data.nf.clone() else {
             return;
         };
+        // Indexing a class costs its normal form's size (the primitive part, its hash).
+        if egraph.analysis.ctx.charge(nf.len()).is_none() {
+            return;
+        }
         if let Some(c) = nf.as_const() {
             let n = egraph.add(ENode::Num(c));
             egraph.union(id, n);
