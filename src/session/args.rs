@@ -48,6 +48,11 @@ impl Args {
         self.items.is_empty()
     }
 
+    /// The `i`th argument, if there is one.
+    pub fn items_get(&self, i: usize) -> Option<Value> {
+        self.items.get(i).map(|x| x.0.clone())
+    }
+
     pub fn val(&self, i: usize) -> &Value {
         &self.items[i].0
     }

@@ -536,7 +536,34 @@ impl Session {
                 plucker(a)?
             }
             // MATLAB builtins.
-            "eye" | "zeros" | "ones" => {
+            "readmatrix" => {
+                a.arity(&[1])?;
+                let Value::Str(path) = a.val(0).clone() else {
+                    return a.fail(0, "readmatrix takes a file name, e.g. readmatrix('points.csv')");
+                };
+                Value::Num(super::files::read(&path, a.span_of(0))?)
+            }
+            "writematrix" => {
+                let (Some(Value::Str(path)), 2) = (a.items_get(1), a.len()) else {
+                    return err(s, "writematrix takes a matrix and a file name, e.g. writematrix(P, 'points.csv')");
+                };
+                let m = a.mat(0)?;
+                super::files::write(&m, &path, a.span_of(1))?;
+                Value::Nothing
+            }
+            "rng" => {
+                let seed = match a.len() {
+                    1 if matches!(a.val(0), Value::Str(x) if x.eq_ignore_ascii_case("default")) => 0.0,
+                    1 => a.num(0)?,
+                    _ => return err(s, "rng takes a seed (a whole number from 0 to 4294967295) or 'default'"),
+                };
+                if seed.fract() != 0.0 || !(0.0..=u32::MAX as f64).contains(&seed) {
+                    return a.fail(0, "rng: the seed must be a whole number from 0 to 4294967295");
+                }
+                self.random = super::random::Twister::new(seed as u32);
+                Value::Nothing
+            }
+            "eye" | "zeros" | "ones" | "rand" | "randn" => {
                 let d = match a.len() {
                     0 => vec![1.0, 1.0],
                     1 => {
@@ -564,6 +591,9 @@ impl Session {
                 Value::Num(match name {
                     "eye" => DMatrix::identity(r, k),
                     "zeros" => DMatrix::zeros(r, k),
+                    // Column-major, as MATLAB fills them.
+                    "rand" => DMatrix::from_fn(r, k, |_, _| self.random.uniform()),
+                    "randn" => DMatrix::from_fn(r, k, |_, _| self.random.normal()),
                     _ => DMatrix::from_element(r, k, 1.0),
                 })
             }

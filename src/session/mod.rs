@@ -25,11 +25,13 @@ mod args;
 mod builtins;
 mod complex;
 mod eval;
+mod files;
 pub mod interrupt;
 pub mod limits;
 mod objects;
 pub mod plot;
 mod printf;
+mod random;
 pub mod registry;
 mod symbolic;
 pub mod text;
@@ -95,6 +97,8 @@ pub struct Session {
     /// The result and report of the latest `simplify`.
     last_simplified: Option<(SymValue, Report)>,
     /// `pose simplify`'s reading: numbers are exact and unknown names are symbols.
+    /// The generator of `rand` and `randn` (`rng(seed)` reseeds it).
+    random: random::Twister,
     exact: bool,
     /// The script's local `function` blocks.
     functions: BTreeMap<String, Rc<FunctionDef>>,
@@ -138,6 +142,7 @@ impl Session {
             steps: 0,
             out: String::new(),
             plots: plot::Plots::new(dir),
+            random: random::Twister::default(),
             depth: 0,
         }
     }
