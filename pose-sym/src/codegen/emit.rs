@@ -627,8 +627,8 @@ fn count_op(op: &Op, c: &mut OpCount) {
 
 /// How a target language writes the pieces of a lowered body. One lowering (common
 /// subexpressions, shared pairs, branches, the op count) serves every language; a `Syntax`
-/// only prints. [`RUST`] is what `kernel!` emits; [`c::C`](super::c) and
-/// [`js::Js`](super::js) are the other back ends.
+/// only prints. [`RUST`] is what `kernel!` emits; C99 and JavaScript are the other back ends
+/// ([`super::foreign`]).
 pub trait Syntax {
     /// A literal number, from its shortest round-trip decimal text (always with `.` or `e`).
     fn lit(&self, text: &str) -> String;
