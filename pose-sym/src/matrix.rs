@@ -222,7 +222,9 @@ impl Matrix {
         &self.data
     }
 
-    /// The same shape and structure with new entries.
+    /// The same shape, structure and word with new entries — equal in value to the old ones
+    /// (a simplified form): the structure and the word are kept, not checked. To change
+    /// values use [`Matrix::new`] or [`Matrix::map`], which drop them.
     pub fn with_entries(&self, data: Vec<Expr>) -> Matrix {
         Matrix {
             data,
