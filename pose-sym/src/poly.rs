@@ -304,6 +304,12 @@ impl Poly {
         self.0.len()
     }
 
+    /// Its size counting each term's atoms: what an operation on it costs (long monomials —
+    /// the expansion of `sin` of a sum of many symbols — cost more per term to compare).
+    pub fn weight(&self) -> usize {
+        self.0.keys().map(|m| 1 + m.0.len()).sum()
+    }
+
     /// Whether it has no terms (is zero).
     pub fn is_empty(&self) -> bool {
         self.0.is_empty()
@@ -403,9 +409,10 @@ struct Relation {
 /// The context of one simplification: base-angle denominators, side relations and the work
 /// budget.
 ///
-/// Work is counted in monomial operations: a product of `m` and `n` terms costs `m·n`, a sum
-/// the terms it adds, a reduction step the terms it brings in. Once the budget is spent every
-/// further normal form is `None` (too large to compute), so a caller stops deterministically —
+/// Work is counted in atom operations: a product of `m` and `n` terms costs the atoms of the
+/// `m·n` terms it builds, a sum the atoms of the terms it adds, a reduction step those it
+/// brings in (see [`Poly::weight`]). Once the budget is spent every further normal form is
+/// `None` (too large to compute), so a caller stops deterministically —
 /// the same input spends the same work on every machine.
 #[derive(Clone, Debug)]
 pub struct Ctx {
@@ -556,7 +563,7 @@ impl Ctx {
                         self.gave_up.set(true);
                         return None;
                     }
-                    self.charge(repl.len() + 1)?;
+                    self.charge(repl.weight() + 1)?;
                     for (m2, c2) in repl.0 {
                         pending.add_term(m2, c2.checked_mul(c)?)?;
                     }
@@ -596,7 +603,13 @@ impl Ctx {
 
     /// `a · b`, reduced.
     pub fn mul(&self, a: &Poly, b: &Poly) -> Option<Poly> {
-        self.charge(a.len().saturating_mul(b.len()))?;
+        // Every product term is built from a term of each: a's atoms b.len() times, b's
+        // a.len() times.
+        self.charge(
+            a.weight()
+                .saturating_mul(b.len())
+                .saturating_add(b.weight().saturating_mul(a.len())),
+        )?;
         self.reduce(a.mul_raw(b)?)
     }
 
@@ -775,7 +788,7 @@ impl Ctx {
             Op::Pi => Some(Poly::atom(Atom::Pi)),
             Op::Sym(s) => self.reduce(Poly::atom(Atom::Sym(s.clone()))),
             Op::Add => {
-                self.charge(kids.iter().map(|k| k.len()).sum())?;
+                self.charge(kids.iter().map(|k| k.weight()).sum())?;
                 let mut acc = Poly::zero();
                 for k in kids {
                     for (m, c) in &k.0 {

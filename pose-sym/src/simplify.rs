@@ -15,7 +15,7 @@
 //!    sign or range they need;
 //! 4. extraction is canonical: cost = (operation count, tree size), ties broken by the
 //!    name-based order of [`crate::expr::cmp_expr`], never by e-class ids. The loop stops on
-//!    node, round and work limits (work counted in normal-form term operations, see
+//!    node, round and work limits (work counted in normal-form atom operations, see
 //!    [`crate::poly::Ctx`]), never on wall-clock time, so the output is byte-identical on
 //!    every run and machine.
 
@@ -35,8 +35,8 @@ thread_local! {
     static MOCK_CLOCK: quanta::Clock = quanta::Clock::mock().0;
 }
 
-/// The default work limit: about a hundred times what the chapter's hardest identity spends
-/// (RᵀR of rpy2r entry by entry: about 1,000), and a few tenths of a second of normal-form
+/// The default work limit: about seventy times what the chapter's hardest identity spends
+/// (RᵀR of rpy2r entry by entry: about 1,400), and a few tenths of a second of normal-form
 /// arithmetic at worst.
 pub const DEFAULT_WORK_LIMIT: u64 = 100_000;
 
@@ -184,7 +184,7 @@ impl Analysis<ENode> for NfAnalysis {
             return;
         };
         // Indexing a class costs its normal form's size (the primitive part, its hash).
-        if egraph.analysis.ctx.charge(nf.len()).is_none() {
+        if egraph.analysis.ctx.charge(nf.weight()).is_none() {
             return;
         }
         if let Some(c) = nf.as_const() {
@@ -288,7 +288,7 @@ impl std::fmt::Display for Limit {
         match self {
             Limit::Nodes(n) => write!(f, "node limit of {n} e-nodes reached"),
             Limit::Rounds(n) => write!(f, "round limit of {n} rounds reached"),
-            Limit::Work(n) => write!(f, "work limit of {n} normal-form term operations reached"),
+            Limit::Work(n) => write!(f, "work limit of {n} normal-form operations reached"),
         }
     }
 }
@@ -355,7 +355,7 @@ pub struct Simplifier {
     pub node_limit: usize,
     /// Stop after this many rounds of rules.
     pub round_limit: usize,
-    /// Stop once the normal forms have spent this much work (term operations): what bounds
+    /// Stop once the normal forms have spent this much work (atom operations): what bounds
     /// the cost of any input, deterministically.
     pub work_limit: u64,
 }

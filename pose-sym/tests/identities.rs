@@ -244,7 +244,7 @@ fn limits_are_reported_and_the_best_form_returned() {
     // Decided with the default budget, using a small part of it.
     let out = Simplifier::new().simplify_matrix(&m);
     assert_eq!(out.matrix, pose_sym::matrix::Matrix::identity(3));
-    assert!(out.report.work < pose_sym::simplify::DEFAULT_WORK_LIMIT / 100);
+    assert!(out.report.work < pose_sym::simplify::DEFAULT_WORK_LIMIT / 50);
 }
 
 #[test]
