@@ -5,7 +5,7 @@
 //! rigid transforms are rigid transforms, and the inverse of either is structural — `Rᵀ` and
 //! `[Rᵀ −Rᵀt; 0 1]` (Eq. 2.25) — rather than an adjugate over a determinant. A square matrix
 //! also remembers how it was built as a product of the chapter's generators (its
-//! [`Word`](crate::word::Word)), which is what the simplifier reasons with before entries.
+//! [`Word`]), which is what the simplifier reasons with before entries.
 
 use crate::expr::Expr;
 use crate::word::Word;
