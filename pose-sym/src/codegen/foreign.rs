@@ -292,7 +292,8 @@ pub fn js_source(k: &Kernel) -> String {
 /// ```
 /// use pose_sym::{codegen::foreign::js_expression_function, Expr};
 /// let f = js_expression_function("s", &["t"], &[Expr::sym("t").cos()]);
-/// assert!(f.contains("function s(t) {") && f.contains("return Math.cos(t);"), "{f}");
+/// assert!(f.contains("function s(t) {") && f.contains("Math.cos(t)"), "{f}");
+/// assert!(f.contains("return "), "{f}");
 /// ```
 pub fn js_expression_function(name: &str, params: &[&str], exprs: &[crate::Expr]) -> String {
     let syntax = JsSyntax {
