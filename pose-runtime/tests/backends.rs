@@ -129,6 +129,7 @@ impl Gen {
                 v
             }
             Kind::Mat(n) => t(self, n * n),
+            Kind::Jac(r, c) => t(self, r * c),
         }
     }
 }
@@ -245,7 +246,7 @@ fn c_kernels_compile_cleanly_and_agree_with_rust() {
     let kernels: Vec<Kernel> = cases.iter().map(|c| c.kernel.clone()).collect();
     std::fs::write(d.join("pose.h"), c_header(&kernels)).unwrap();
     let mut main = String::from(
-        "#include \"pose.h\"\n#include <stdio.h>\nint main(void) {\n    double in[64], out[64];\n    int i;\n    (void)out;\n",
+        "#include \"pose.h\"\n#include <stdio.h>\nint main(void) {\n    double in[64], out[128];\n    int i;\n    (void)out;\n",
     );
     for c in &cases {
         let mut args = Vec::new();

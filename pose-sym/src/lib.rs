@@ -24,6 +24,7 @@ pub mod eval;
 pub mod expr;
 mod fxhash;
 pub mod lang;
+pub mod lie;
 pub mod matrix;
 pub mod ops;
 pub mod poly;

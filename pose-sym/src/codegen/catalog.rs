@@ -9,8 +9,12 @@ pub struct Entry {
     /// The runtime type it belongs to (`SO2`, `SE3`, `UnitQuaternion`, `VQPose`, …).
     pub group: &'static str,
     /// The operation: `compose`, `inverse`, `act`, `exp`, `log`, `to_matrix`, `from_matrix`,
-    /// `normalize`, a conversion `to_X` / `from_X`, or a line's `closest`, `point_distance`,
-    /// `distance`.
+    /// `normalize`, a conversion `to_X` / `from_X`, a line's `closest`, `point_distance`,
+    /// `distance`, or one with Jacobians (`compose_with_jacobians`, `between_with_jacobians`,
+    /// `inverse_with_jacobian`, `act_with_jacobians`, `exp_with_jacobian`, `log_with_jacobian`,
+    /// `adjoint`; on a tangent space `right_jacobian`, `right_jacobian_inverse`,
+    /// `left_jacobian`, `left_jacobian_inverse`, `ad`; VQPose's `*_split` in SymForce's Pose3
+    /// convention — see [`super::jacobian`]).
     pub op: &'static str,
     /// The spec.
     pub spec: &'static str,
@@ -128,4 +132,77 @@ entries! {
     "UnitDualQuaternion" "normalize" "pub fn udq_normalize(a: Vec8) -> UnitDualQuaternion { normalize(a) }";
     "UnitDualQuaternion" "to_se3" "pub fn udq_to_se3(a: UnitDualQuaternion) -> SE3 { convert(a) }";
     "UnitDualQuaternion" "from_se3" "pub fn udq_from_se3(a: SE3) -> UnitDualQuaternion { convert(a) }";
+    "SO2" "compose_with_jacobians" "pub fn so2_compose_with_jacobians(a: SO2, b: SO2) -> (SO2, Scalar, Scalar) { compose_with_jacobians(a, b) }";
+    "SO2" "between_with_jacobians" "pub fn so2_between_with_jacobians(a: SO2, b: SO2) -> (SO2, Scalar, Scalar) { between_with_jacobians(a, b) }";
+    "SO2" "inverse_with_jacobian" "pub fn so2_inverse_with_jacobian(a: SO2) -> (SO2, Scalar) { inverse_with_jacobian(a) }";
+    "SO2" "act_with_jacobians" "pub fn so2_act_with_jacobians(a: SO2, p: Vec2) -> (Vec2, Vec2, Mat2) { act_with_jacobians(a, p) }";
+    "SO2" "exp_with_jacobian" "pub fn so2_exp_with_jacobian(s: Scalar) -> (SO2, Scalar) { exp_with_jacobian(s) }";
+    "SO2" "log_with_jacobian" "pub fn so2_log_with_jacobian(a: SO2) -> (Scalar, Scalar) { log_with_jacobian(a) }";
+    "SO2" "adjoint" "pub fn so2_adjoint(a: SO2) -> Scalar { adjoint(a) }";
+    "SE2" "compose_with_jacobians" "pub fn se2_compose_with_jacobians(a: SE2, b: SE2) -> (SE2, Mat3, Mat3) { compose_with_jacobians(a, b) }";
+    "SE2" "between_with_jacobians" "pub fn se2_between_with_jacobians(a: SE2, b: SE2) -> (SE2, Mat3, Mat3) { between_with_jacobians(a, b) }";
+    "SE2" "inverse_with_jacobian" "pub fn se2_inverse_with_jacobian(a: SE2) -> (SE2, Mat3) { inverse_with_jacobian(a) }";
+    "SE2" "act_with_jacobians" "pub fn se2_act_with_jacobians(a: SE2, p: Vec2) -> (Vec2, Mat2x3, Mat2) { act_with_jacobians(a, p) }";
+    "SE2" "exp_with_jacobian" "pub fn se2_exp_with_jacobian(s: Twist2) -> (SE2, Mat3) { exp_with_jacobian(s) }";
+    "SE2" "log_with_jacobian" "pub fn se2_log_with_jacobian(a: SE2) -> (Twist2, Mat3) { log_with_jacobian(a) }";
+    "SE2" "adjoint" "pub fn se2_adjoint(a: SE2) -> Mat3 { adjoint(a) }";
+    "SO3" "compose_with_jacobians" "pub fn so3_compose_with_jacobians(a: SO3, b: SO3) -> (SO3, Mat3, Mat3) { compose_with_jacobians(a, b) }";
+    "SO3" "between_with_jacobians" "pub fn so3_between_with_jacobians(a: SO3, b: SO3) -> (SO3, Mat3, Mat3) { between_with_jacobians(a, b) }";
+    "SO3" "inverse_with_jacobian" "pub fn so3_inverse_with_jacobian(a: SO3) -> (SO3, Mat3) { inverse_with_jacobian(a) }";
+    "SO3" "act_with_jacobians" "pub fn so3_act_with_jacobians(a: SO3, p: Vec3) -> (Vec3, Mat3, Mat3) { act_with_jacobians(a, p) }";
+    "SO3" "exp_with_jacobian" "pub fn so3_exp_with_jacobian(s: Vec3) -> (SO3, Mat3) { exp_with_jacobian(s) }";
+    "SO3" "log_with_jacobian" "pub fn so3_log_with_jacobian(a: SO3) -> (Vec3, Mat3) { log_with_jacobian(a) }";
+    "SO3" "adjoint" "pub fn so3_adjoint(a: SO3) -> Mat3 { adjoint(a) }";
+    "SE3" "compose_with_jacobians" "pub fn se3_compose_with_jacobians(a: SE3, b: SE3) -> (SE3, Mat6, Mat6) { compose_with_jacobians(a, b) }";
+    "SE3" "between_with_jacobians" "pub fn se3_between_with_jacobians(a: SE3, b: SE3) -> (SE3, Mat6, Mat6) { between_with_jacobians(a, b) }";
+    "SE3" "inverse_with_jacobian" "pub fn se3_inverse_with_jacobian(a: SE3) -> (SE3, Mat6) { inverse_with_jacobian(a) }";
+    "SE3" "act_with_jacobians" "pub fn se3_act_with_jacobians(a: SE3, p: Vec3) -> (Vec3, Mat3x6, Mat3) { act_with_jacobians(a, p) }";
+    "SE3" "exp_with_jacobian" "pub fn se3_exp_with_jacobian(s: Twist3) -> (SE3, Mat6) { exp_with_jacobian(s) }";
+    "SE3" "log_with_jacobian" "pub fn se3_log_with_jacobian(a: SE3) -> (Twist3, Mat6) { log_with_jacobian(a) }";
+    "SE3" "adjoint" "pub fn se3_adjoint(a: SE3) -> Mat6 { adjoint(a) }";
+    "UnitQuaternion" "compose_with_jacobians" "pub fn quat_compose_with_jacobians(a: UnitQuaternion, b: UnitQuaternion) -> (UnitQuaternion, Mat3, Mat3) { compose_with_jacobians(a, b) }";
+    "UnitQuaternion" "between_with_jacobians" "pub fn quat_between_with_jacobians(a: UnitQuaternion, b: UnitQuaternion) -> (UnitQuaternion, Mat3, Mat3) { between_with_jacobians(a, b) }";
+    "UnitQuaternion" "inverse_with_jacobian" "pub fn quat_inverse_with_jacobian(a: UnitQuaternion) -> (UnitQuaternion, Mat3) { inverse_with_jacobian(a) }";
+    "UnitQuaternion" "act_with_jacobians" "pub fn quat_act_with_jacobians(a: UnitQuaternion, p: Vec3) -> (Vec3, Mat3, Mat3) { act_with_jacobians(a, p) }";
+    "UnitQuaternion" "exp_with_jacobian" "pub fn quat_exp_with_jacobian(s: Vec3) -> (UnitQuaternion, Mat3) { exp_with_jacobian(s) }";
+    "UnitQuaternion" "log_with_jacobian" "pub fn quat_log_with_jacobian(a: UnitQuaternion) -> (Vec3, Mat3) { log_with_jacobian(a) }";
+    "UnitQuaternion" "adjoint" "pub fn quat_adjoint(a: UnitQuaternion) -> Mat3 { adjoint(a) }";
+    "VQPose" "compose_with_jacobians" "pub fn vq_compose_with_jacobians(a: VQPose, b: VQPose) -> (VQPose, Mat6, Mat6) { compose_with_jacobians(a, b) }";
+    "VQPose" "between_with_jacobians" "pub fn vq_between_with_jacobians(a: VQPose, b: VQPose) -> (VQPose, Mat6, Mat6) { between_with_jacobians(a, b) }";
+    "VQPose" "inverse_with_jacobian" "pub fn vq_inverse_with_jacobian(a: VQPose) -> (VQPose, Mat6) { inverse_with_jacobian(a) }";
+    "VQPose" "act_with_jacobians" "pub fn vq_act_with_jacobians(a: VQPose, p: Vec3) -> (Vec3, Mat3x6, Mat3) { act_with_jacobians(a, p) }";
+    "VQPose" "exp_with_jacobian" "pub fn vq_exp_with_jacobian(s: Twist3) -> (VQPose, Mat6) { exp_with_jacobian(s) }";
+    "VQPose" "log_with_jacobian" "pub fn vq_log_with_jacobian(a: VQPose) -> (Twist3, Mat6) { log_with_jacobian(a) }";
+    "VQPose" "adjoint" "pub fn vq_adjoint(a: VQPose) -> Mat6 { adjoint(a) }";
+    "UnitDualQuaternion" "compose_with_jacobians" "pub fn udq_compose_with_jacobians(a: UnitDualQuaternion, b: UnitDualQuaternion) -> (UnitDualQuaternion, Mat6, Mat6) { compose_with_jacobians(a, b) }";
+    "UnitDualQuaternion" "between_with_jacobians" "pub fn udq_between_with_jacobians(a: UnitDualQuaternion, b: UnitDualQuaternion) -> (UnitDualQuaternion, Mat6, Mat6) { between_with_jacobians(a, b) }";
+    "UnitDualQuaternion" "inverse_with_jacobian" "pub fn udq_inverse_with_jacobian(a: UnitDualQuaternion) -> (UnitDualQuaternion, Mat6) { inverse_with_jacobian(a) }";
+    "UnitDualQuaternion" "act_with_jacobians" "pub fn udq_act_with_jacobians(a: UnitDualQuaternion, p: Vec3) -> (Vec3, Mat3x6, Mat3) { act_with_jacobians(a, p) }";
+    "UnitDualQuaternion" "exp_with_jacobian" "pub fn udq_exp_with_jacobian(s: Twist3) -> (UnitDualQuaternion, Mat6) { exp_with_jacobian(s) }";
+    "UnitDualQuaternion" "log_with_jacobian" "pub fn udq_log_with_jacobian(a: UnitDualQuaternion) -> (Twist3, Mat6) { log_with_jacobian(a) }";
+    "UnitDualQuaternion" "adjoint" "pub fn udq_adjoint(a: UnitDualQuaternion) -> Mat6 { adjoint(a) }";
+    "SO2" "right_jacobian" "pub fn so2_right_jacobian(s: Scalar) -> Scalar { right_jacobian(s) }";
+    "SO2" "right_jacobian_inverse" "pub fn so2_right_jacobian_inverse(s: Scalar) -> Scalar { right_jacobian_inverse(s) }";
+    "SO2" "left_jacobian" "pub fn so2_left_jacobian(s: Scalar) -> Scalar { left_jacobian(s) }";
+    "SO2" "left_jacobian_inverse" "pub fn so2_left_jacobian_inverse(s: Scalar) -> Scalar { left_jacobian_inverse(s) }";
+    "SO2" "ad" "pub fn so2_ad(s: Scalar) -> Scalar { ad(s) }";
+    "SE2" "right_jacobian" "pub fn se2_right_jacobian(s: Twist2) -> Mat3 { right_jacobian(s) }";
+    "SE2" "right_jacobian_inverse" "pub fn se2_right_jacobian_inverse(s: Twist2) -> Mat3 { right_jacobian_inverse(s) }";
+    "SE2" "left_jacobian" "pub fn se2_left_jacobian(s: Twist2) -> Mat3 { left_jacobian(s) }";
+    "SE2" "left_jacobian_inverse" "pub fn se2_left_jacobian_inverse(s: Twist2) -> Mat3 { left_jacobian_inverse(s) }";
+    "SE2" "ad" "pub fn se2_ad(s: Twist2) -> Mat3 { ad(s) }";
+    "SO3" "right_jacobian" "pub fn so3_right_jacobian(s: Vec3) -> Mat3 { right_jacobian(s) }";
+    "SO3" "right_jacobian_inverse" "pub fn so3_right_jacobian_inverse(s: Vec3) -> Mat3 { right_jacobian_inverse(s) }";
+    "SO3" "left_jacobian" "pub fn so3_left_jacobian(s: Vec3) -> Mat3 { left_jacobian(s) }";
+    "SO3" "left_jacobian_inverse" "pub fn so3_left_jacobian_inverse(s: Vec3) -> Mat3 { left_jacobian_inverse(s) }";
+    "SO3" "ad" "pub fn so3_ad(s: Vec3) -> Mat3 { ad(s) }";
+    "SE3" "right_jacobian" "pub fn se3_right_jacobian(s: Twist3) -> Mat6 { right_jacobian(s) }";
+    "SE3" "right_jacobian_inverse" "pub fn se3_right_jacobian_inverse(s: Twist3) -> Mat6 { right_jacobian_inverse(s) }";
+    "SE3" "left_jacobian" "pub fn se3_left_jacobian(s: Twist3) -> Mat6 { left_jacobian(s) }";
+    "SE3" "left_jacobian_inverse" "pub fn se3_left_jacobian_inverse(s: Twist3) -> Mat6 { left_jacobian_inverse(s) }";
+    "SE3" "ad" "pub fn se3_ad(s: Twist3) -> Mat6 { ad(s) }";
+    "VQPose" "compose_with_jacobians_split" "pub fn vq_compose_with_jacobians_split(a: VQPose, b: VQPose) -> (VQPose, Mat6, Mat6) { compose_with_jacobians(a, b, \"split\") }";
+    "VQPose" "between_with_jacobians_split" "pub fn vq_between_with_jacobians_split(a: VQPose, b: VQPose) -> (VQPose, Mat6, Mat6) { between_with_jacobians(a, b, \"split\") }";
+    "VQPose" "inverse_with_jacobian_split" "pub fn vq_inverse_with_jacobian_split(a: VQPose) -> (VQPose, Mat6) { inverse_with_jacobian(a, \"split\") }";
+    "VQPose" "act_with_jacobians_split" "pub fn vq_act_with_jacobians_split(a: VQPose, p: Vec3) -> (Vec3, Mat3x6, Mat3) { act_with_jacobians(a, p, \"split\") }";
 }

@@ -143,7 +143,16 @@ fn layout(k: &Kernel) -> String {
         .iter()
         .map(|(p, kind)| describe(p, *kind))
         .collect();
-    v.push(format!("returns {}", describe("out", k.ret)));
+    if k.parts.len() > 1 {
+        let parts: Vec<String> = k.parts.iter().map(|p| p.name()).collect();
+        v.push(format!(
+            "returns out[{}]: {} one after another (matrices row-major)",
+            k.ret.size(),
+            parts.join(", ")
+        ));
+    } else {
+        v.push(format!("returns {}", describe("out", k.ret)));
+    }
     v.join("; ")
 }
 

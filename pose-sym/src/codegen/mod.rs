@@ -22,6 +22,7 @@
 pub mod catalog;
 pub mod emit;
 pub mod foreign;
+pub mod jacobian;
 pub mod model;
 
 use crate::construct::Sequence;
@@ -40,8 +41,10 @@ pub struct Kernel {
     pub name: String,
     /// Parameters and their kinds.
     pub params: Vec<(String, Kind)>,
-    /// The return kind.
+    /// The return kind: the one result's, or for a tuple `Vec(n)` of all its entries.
     pub ret: Kind,
+    /// The kinds of the result, in order: one, or a tuple's (a value and its Jacobians).
+    pub parts: Vec<Kind>,
     /// The symbolic body that was emitted.
     pub body: Body,
     /// The definition as written (before simplification), for reference evaluation.
@@ -94,6 +97,15 @@ fn kind_of(ty: &syn::Type) -> syn::Result<Kind> {
     )
 }
 
+/// The kinds of a return type: one kind, or a tuple of kinds.
+fn kinds_of(ty: &syn::Type) -> syn::Result<Vec<Kind>> {
+    match ty {
+        syn::Type::Tuple(t) if !t.elems.is_empty() => t.elems.iter().map(kind_of).collect(),
+        syn::Type::Paren(p) => kinds_of(&p.elem),
+        other => Ok(vec![kind_of(other)?]),
+    }
+}
+
 struct Eval<'a> {
     params: &'a [(String, Kind)],
     ret: Kind,
@@ -111,6 +123,76 @@ fn str_arg(e: &syn::Expr) -> syn::Result<String> {
 }
 
 impl Eval<'_> {
+    /// The whole body: an ordinary expression (one kind), or a call that returns a value
+    /// with Jacobians (a tuple of kinds).
+    fn top(&mut self, e: &syn::Expr) -> syn::Result<(Vec<Kind>, Body)> {
+        let call = match e {
+            syn::Expr::Call(c) => match &*c.func {
+                syn::Expr::Path(p) => p.path.get_ident().map(|id| (id.clone(), c)),
+                _ => None,
+            },
+            _ => None,
+        };
+        let Some((id, c)) = call else {
+            let v = self.expr(e, true)?;
+            return Ok((vec![v.kind], v.body));
+        };
+        let name = id.to_string();
+        let sp = id.span();
+        if name == "with_jacobians" || name == "jacobian" {
+            let args: Vec<&syn::Expr> = c.args.iter().collect();
+            if args.len() < 2 {
+                return err(
+                    sp,
+                    format!("`{name}(body, x, …)` needs the body and at least one parameter"),
+                );
+            }
+            let value = self.expr(args[0], true)?;
+            let mut wrt = Vec::new();
+            for a in &args[1..] {
+                let n = match a {
+                    syn::Expr::Path(p) => p.path.get_ident().map(|i| i.to_string()),
+                    _ => None,
+                };
+                let Some(n) = n else {
+                    return err(a.span(), "differentiate with respect to a parameter name");
+                };
+                match self.params.iter().find(|(p, _)| *p == n) {
+                    Some((p, k)) => wrt.push((p.clone(), *k)),
+                    None => return err(a.span(), format!("unknown name `{n}`: not a parameter")),
+                }
+            }
+            let (kinds, body) = jacobian::differentiate(&value, &wrt).or_else(|m| err(sp, m))?;
+            if name == "jacobian" {
+                // Only the Jacobians (one for one parameter).
+                let n = kinds[0].size();
+                let body = body.map(&mut |v| v[n..].to_vec());
+                return Ok((kinds[1..].to_vec(), body));
+            }
+            return Ok((kinds, body));
+        }
+        if !jacobian::NAMES.contains(&name.as_str()) {
+            let v = self.expr(e, true)?;
+            return Ok((vec![v.kind], v.body));
+        }
+        let mut vals = Vec::new();
+        let mut opts = Vec::new();
+        for a in &c.args {
+            if matches!(
+                a,
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(_),
+                    ..
+                })
+            ) {
+                opts.push(str_arg(a)?);
+            } else {
+                vals.push(self.expr(a, false)?);
+            }
+        }
+        jacobian::build(&name, &vals, &opts, self.ret, &mut self.fresh).or_else(|m| err(sp, m))
+    }
+
     fn expr(&mut self, e: &syn::Expr, top: bool) -> syn::Result<Value> {
         let sp = e.span();
         let lift = |r: Result<Value, String>| r.or_else(|m| err(sp, m));
@@ -211,6 +293,12 @@ impl Eval<'_> {
             }
         };
         let opt = |d: &str| opts.first().cloned().unwrap_or_else(|| d.to_string());
+        if jacobian::NAMES.contains(&name) || name == "with_jacobians" || name == "jacobian" {
+            return err(
+                span,
+                format!("`{name}` must be the whole body (it returns a value with its Jacobians)"),
+            );
+        }
         match name {
             "inverse" | "inv" => {
                 want(1)?;
@@ -434,9 +522,13 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
             }
         }
     }
-    let ret = match &sig.output {
-        syn::ReturnType::Type(_, ty) => kind_of(ty)?,
+    let (parts, ret_span) = match &sig.output {
+        syn::ReturnType::Type(_, ty) => (kinds_of(ty)?, ty.span()),
         syn::ReturnType::Default => return err(sig.span(), "a kernel spec needs a return kind"),
+    };
+    let ret = match parts.as_slice() {
+        [k] => *k,
+        many => Kind::Vec(many.iter().map(|k| k.size()).sum()),
     };
     let stmts = &item.block.stmts;
     let body_expr = match stmts.as_slice() {
@@ -445,17 +537,25 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     };
     let mut ev = Eval {
         params: &params,
-        ret,
+        ret: parts[0],
         fresh: Fresh::default(),
     };
-    let value = ev.expr(body_expr, true)?;
-    if value.kind != ret {
+    let (got, raw) = ev.top(body_expr)?;
+    if got != parts {
+        let names = |v: &[Kind]| {
+            let n: Vec<String> = v.iter().map(|k| k.name()).collect();
+            if n.len() == 1 {
+                n[0].clone()
+            } else {
+                format!("({})", n.join(", "))
+            }
+        };
         return err(
-            body_expr.span(),
+            ret_span,
             format!(
                 "the body is a {} but the spec returns {}",
-                value.kind.name(),
-                ret.name()
+                names(&got),
+                names(&parts)
             ),
         );
     }
@@ -467,7 +567,6 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         }
     }
     let simp = Simplifier::with_assumptions(asm);
-    let raw = value.body.clone();
     let definition = raw.clone();
     let lr = emit::lower(&raw);
     // The simplified variant is tried when the inlined definition is small enough to be
@@ -531,12 +630,33 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
             loads.push(quote! { #[allow(unused_variables)] let [#(#fields),*] = *#id; });
         }
     }
-    let ret_ty = arr(ret);
     let inner = &lowered.body;
-    let result = if ret.is_scalar() {
-        quote! { let [r] = #inner; r }
+    let (ret_ty, result) = if parts.len() > 1 {
+        // A tuple: the flat outputs split into each part.
+        let total = parts.iter().map(|k| k.size()).sum::<usize>();
+        let names: Vec<_> = (0..total).map(|i| format_ident!("o{}", i)).collect();
+        let mut at = 0;
+        let mut tys = Vec::new();
+        let mut vals = Vec::new();
+        for k in &parts {
+            let n = k.size();
+            let slice = &names[at..at + n];
+            tys.push(arr(*k));
+            vals.push(if k.is_scalar() {
+                quote! { #(#slice)* }
+            } else {
+                quote! { [#(#slice),*] }
+            });
+            at += n;
+        }
+        (
+            quote! { (#(#tys),*) },
+            quote! { let [#(#names),*] = #inner; (#(#vals),*) },
+        )
+    } else if ret.is_scalar() {
+        (arr(ret), quote! { let [r] = #inner; r })
     } else {
-        quote! { #inner }
+        (arr(ret), quote! { #inner })
     };
     let user_docs: Vec<&syn::Attribute> = item
         .attrs
@@ -577,6 +697,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         name: sig.ident.to_string(),
         params,
         ret,
+        parts,
         body,
         definition,
         simplified: is_simp,
@@ -678,7 +799,25 @@ pub fn expand_catalog(real: &syn::Path) -> syn::Result<TokenStream> {
             proc_macro2::Literal::usize_unsuffixed(offset),
             proc_macro2::Literal::usize_unsuffixed(k.ret.size()),
         );
-        let store = if k.ret.is_scalar() {
+        let store = if k.parts.len() > 1 {
+            let mut at = 0usize;
+            let mut stmts = Vec::new();
+            for (i, part) in k.parts.iter().enumerate() {
+                let idx = syn::Index::from(i);
+                let n = part.size();
+                let (lo, hi) = (
+                    proc_macro2::Literal::usize_unsuffixed(at),
+                    proc_macro2::Literal::usize_unsuffixed(at + n),
+                );
+                stmts.push(if part.is_scalar() {
+                    quote! { out[#lo] = r.#idx; }
+                } else {
+                    quote! { out[#lo..#hi].copy_from_slice(&r.#idx); }
+                });
+                at += n;
+            }
+            quote! { #(#stmts)* }
+        } else if k.ret.is_scalar() {
             quote! { out[0] = r; }
         } else {
             quote! { out.copy_from_slice(&r); }

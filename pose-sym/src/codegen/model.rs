@@ -32,6 +32,8 @@ pub enum Kind {
     Vec(usize),
     /// A square matrix of size n (2, 3 or 4).
     Mat(usize),
+    /// Any other r×c matrix, row-major (`Mat6`, `Mat3x6`, …): the Jacobians.
+    Jac(usize, usize),
     /// A 2D rotation.
     SO2,
     /// A 2D rigid transform.
@@ -74,12 +76,36 @@ impl Kind {
             "UnitDualQuaternion" => Kind::UnitDualQuaternion,
             "Twist2" => Kind::Twist2,
             "Twist3" => Kind::Twist3,
-            _ => return None,
+            _ => return Kind::matrix_name(n),
         })
     }
 
+    /// `Mat6` (6×6) or `MatRxC` (R, C from 1 to 8): a Jacobian's kind.
+    fn matrix_name(n: &str) -> Option<Kind> {
+        let dims = n.strip_prefix("Mat")?;
+        let (r, c) = match dims.split_once('x') {
+            Some((r, c)) => (r.parse().ok()?, c.parse().ok()?),
+            None => {
+                let n: usize = dims.parse().ok()?;
+                (n, n)
+            }
+        };
+        ((1..=8).contains(&r) && (1..=8).contains(&c)).then(|| Kind::matrix(r, c))
+    }
+
+    /// The kind of an r×c matrix: a scalar for 1×1, `VecN` for a column, `MatN` for the
+    /// square sizes 2–4, otherwise [`Kind::Jac`].
+    pub fn matrix(r: usize, c: usize) -> Kind {
+        match (r, c) {
+            (1, 1) => Kind::Scalar,
+            (r, 1) => Kind::Vec(r),
+            (r, c) if r == c && (2..=4).contains(&r) => Kind::Mat(r),
+            (r, c) => Kind::Jac(r, c),
+        }
+    }
+
     /// All names, for error messages.
-    pub const NAMES: &'static str = "Scalar, Vec2, Vec3, Vec4, Vec6, Vec8, Mat2, Mat3, Mat4, SO2, SE2, SO3, SE3, UnitQuaternion, VQPose, UnitDualQuaternion, Twist2, Twist3";
+    pub const NAMES: &'static str = "Scalar, Vec2, Vec3, Vec4, Vec6, Vec8, Mat2, Mat3, Mat4, Mat6, MatRxC (e.g. Mat3x6), SO2, SE2, SO3, SE3, UnitQuaternion, VQPose, UnitDualQuaternion, Twist2, Twist3";
 
     /// The name.
     pub fn name(self) -> String {
@@ -87,6 +113,8 @@ impl Kind {
             Kind::Scalar => "Scalar".into(),
             Kind::Vec(n) => format!("Vec{n}"),
             Kind::Mat(n) => format!("Mat{n}"),
+            Kind::Jac(r, c) if r == c => format!("Mat{r}"),
+            Kind::Jac(r, c) => format!("Mat{r}x{c}"),
             other => format!("{other:?}"),
         }
     }
@@ -98,6 +126,7 @@ impl Kind {
             Kind::Scalar => vec![String::new()],
             Kind::Vec(n) => (0..n).map(|i| i.to_string()).collect(),
             Kind::Mat(n) => (0..n * n).map(|i| format!("m{}{}", i / n, i % n)).collect(),
+            Kind::Jac(r, c) => (0..r * c).map(|i| format!("m{}{}", i / c, i % c)).collect(),
             Kind::SO2 => f(&["c", "s"]),
             Kind::SE2 => f(&["c", "s", "x", "y"]),
             Kind::SO3 => (0..9).map(|i| format!("r{}{}", i / 3, i % 3)).collect(),
@@ -166,15 +195,15 @@ type LeafFn = dyn Fn(&[Expr], &[Expr]) -> Vec<Expr>;
 /// An error in a kernel body, with what went wrong (the caller attaches the span).
 pub type OpError = String;
 
-fn quat(v: &[Expr]) -> Quaternion {
+pub(super) fn quat(v: &[Expr]) -> Quaternion {
     Quaternion::new(v[0].clone(), v[1].clone(), v[2].clone(), v[3].clone())
 }
 
-fn mat(n: usize, v: &[Expr]) -> Matrix {
+pub(super) fn mat(n: usize, v: &[Expr]) -> Matrix {
     Matrix::new(n, n, v[..n * n].to_vec())
 }
 
-fn cross(a: &[Expr], b: &[Expr]) -> Vec<Expr> {
+pub(super) fn cross(a: &[Expr], b: &[Expr]) -> Vec<Expr> {
     vec![
         &a[1] * &b[2] - &a[2] * &b[1],
         &a[2] * &b[0] - &a[0] * &b[2],
@@ -214,7 +243,7 @@ impl Fresh {
 }
 
 /// Wraps `body` in `let`s binding `names` to `values`.
-fn lets(names: Vec<Symbol>, values: Vec<Expr>, body: Body) -> Body {
+pub(super) fn lets(names: Vec<Symbol>, values: Vec<Expr>, body: Body) -> Body {
     names
         .into_iter()
         .zip(values)
@@ -393,7 +422,7 @@ impl Value {
         })
     }
 
-    fn single(&self) -> Result<Vec<Expr>, OpError> {
+    pub(super) fn single(&self) -> Result<Vec<Expr>, OpError> {
         match self.body.inline_lets() {
             Body::Leaf(v) => Ok(v),
             _ => Err("this operation needs an operand without branches".into()),
@@ -566,13 +595,19 @@ impl Value {
                 let a = self.single()?;
                 let w = &a[2];
                 let exact = construct::exp_se2(&[a[0].clone(), a[1].clone()], w);
-                // Near ω = 0: V ≈ [1, −ω/2; ω/2, 1].
-                let half = w / Expr::int(2);
+                // Near ω = 0: V = [A, −B; B, A] with A = sin ω/ω ≈ 1 − ω²/6 and
+                // B = (1 − cos ω)/ω ≈ ω/2 − ω³/24 (two terms each, so that V's derivative is
+                // right to O(ω²) as well — what a Jacobian through this kernel sees).
+                let w2 = w.powi(2);
+                let (ca, cb) = (
+                    Expr::one() - &w2 / Expr::int(6),
+                    w * (Expr::frac(1, 2) - &w2 / Expr::int(24)),
+                );
                 let taylor = vec![
                     w.cos(),
                     w.sin(),
-                    &a[0] - &half * &a[1],
-                    &half * &a[0] + &a[1],
+                    &ca * &a[0] - &cb * &a[1],
+                    &cb * &a[0] + &ca * &a[1],
                 ];
                 let e = exact.entries();
                 Value {
