@@ -1000,3 +1000,67 @@ fn split_convention_jacobians_match_dual_numbers() {
         close(&format!("split act J_a, case {case}"), &out[1], &ja, TOL);
     }
 }
+
+pose_codegen::kernel! {
+    real = pose_runtime::Real;
+    /// A point in the camera frame, with its Jacobians with respect to the pose and the point.
+    pub fn camera_point(t: SE3, p: Vec3) -> (Vec3, Mat3x6, Mat3) { with_jacobians(inverse(t) * p, t, p) }
+    /// The same through the vector–quaternion pose.
+    pub fn camera_point_vq(t: VQPose, p: Vec3) -> (Vec3, Mat3x6, Mat3) { with_jacobians(inverse(t) * p, t, p) }
+    /// A relative rotation's Jacobian alone, with respect to the first rotation.
+    pub fn relative_rotation_jacobian(a: UnitQuaternion, b: UnitQuaternion) -> Mat3 { jacobian(inverse(a) * b, a) }
+}
+
+/// A user's residual written once, differentiated by the generator (`with_jacobians`).
+#[test]
+fn users_kernels_with_jacobians_match_dual_numbers() {
+    let mut rng = Rng(11);
+    for case in 0..N {
+        let p: Vec<f64> = (0..3).map(|_| rng.f(-2.0, 2.0)).collect();
+        let t = element::<Se3>(&mut rng);
+        let f = |t: &[D], p: &[D]| Se3::act(&Se3::inverse(t), p);
+        let (v, jt, jp) = camera_point(&arr2(&t), &arr2(&p));
+        close(
+            &format!("camera_point value, case {case}"),
+            &v,
+            &Se3::act(&Se3::inverse(&t), &p),
+            1e-13,
+        );
+        let want_t = jacobian(3, 6, |i| dual_part(&f(&Se3::perturb(&t, i), &lift(&p))));
+        let want_p = jacobian(3, 3, |i| {
+            let mut q = lift(&p);
+            q[i].d = 1.0;
+            dual_part(&f(&lift(&t), &q))
+        });
+        close(&format!("camera_point J_T, case {case}"), &jt, &want_t, TOL);
+        close(&format!("camera_point J_p, case {case}"), &jp, &want_p, TOL);
+        let t = element::<Vq>(&mut rng);
+        let f = |t: &[D], p: &[D]| Vq::act(&Vq::inverse(t), p);
+        let (_, jt, _) = camera_point_vq(&arr2(&t), &arr2(&p));
+        let want_t = jacobian(3, 6, |i| dual_part(&f(&Vq::perturb(&t, i), &lift(&p))));
+        close(
+            &format!("camera_point_vq J_T, case {case}"),
+            &jt,
+            &want_t,
+            TOL,
+        );
+        let (a, b) = (element::<Quat>(&mut rng), element::<Quat>(&mut rng));
+        let c = Quat::compose(&Quat::inverse(&a), &b);
+        let j = relative_rotation_jacobian(&arr2(&a), &arr2(&b));
+        let want = jacobian(3, 3, |i| {
+            Quat::tangent(
+                &c,
+                &dual_part(&Quat::compose(
+                    &Quat::inverse(&Quat::perturb(&a, i)),
+                    &lift(&b),
+                )),
+            )
+        });
+        close(
+            &format!("relative_rotation_jacobian, case {case}"),
+            &j,
+            &want,
+            TOL,
+        );
+    }
+}

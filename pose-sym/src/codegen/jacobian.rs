@@ -434,7 +434,9 @@ pub fn build(
             let n = t.dim();
             Ok((
                 vec![k, jac(n, n)],
-                value.body.flat_map(&mut |v| leaf(v, std::slice::from_ref(&j))),
+                value
+                    .body
+                    .flat_map(&mut |v| leaf(v, std::slice::from_ref(&j))),
             ))
         }
         "compose_with_jacobians" | "between_with_jacobians" => {
