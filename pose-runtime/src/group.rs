@@ -37,6 +37,72 @@ pub trait LieGroup: Sized + Copy {
     fn distance(&self, o: &Self) -> Self::Scalar;
 }
 
+/// Tangent-space calculus on a group, as nalgebra matrices: the adjoint, hat/vee, the
+/// Jacobians of the exponential and the operations with their Jacobians — every one a
+/// generated kernel (`pose_sym::codegen::jacobian`, closed forms in `pose_sym::lie`).
+///
+/// Convention (Solà et al.'s "micro Lie theory", Sophus, manif): perturbations on the right,
+/// x ⊕ δ = x·Exp(δ), tangents ordered as the chapter orders a twist, (v, ω); a Jacobian J of
+/// y = f(x) satisfies f(x ⊕ δ) ≈ f(x) ⊕ Jδ. The Toolbox's `T.Ad` is [`Jacobians::adjoint`],
+/// `tw.ad` is [`Jacobians::ad`].
+///
+/// ```
+/// use pose_runtime::group::{Jacobians, LieGroup};
+/// use pose_runtime::types::{UnitQuaternion, SO3};
+/// let (a, b) = (UnitQuaternion::rpy(0.1, 0.2, 0.3), UnitQuaternion::rpy(-0.3, 0.5, 1.0));
+/// let (ab, ja, jb) = a.compose_with_jacobians(&b);
+/// assert!(ab.distance(&(a * b)) < 1e-15);
+/// // ∂(a·b)/∂a = Ad(b⁻¹) = R(b)ᵀ, ∂(a·b)/∂b = I.
+/// let rb = nalgebra::Matrix3::from_row_slice(&b.to_so3().matrix());
+/// assert!((ja - rb.transpose()).abs().max() < 1e-15);
+/// assert_eq!(jb, nalgebra::Matrix3::identity());
+/// // Jr⁻¹(ξ)·Jr(ξ) = I.
+/// let w = [0.3, -0.2, 0.9];
+/// let i = UnitQuaternion::right_jacobian_inverse(&w) * UnitQuaternion::right_jacobian(&w);
+/// assert!((i - nalgebra::Matrix3::identity()).abs().max() < 1e-14);
+/// ```
+pub trait Jacobians: LieGroup {
+    /// A dim × dim matrix of the tangent (the adjoint, the Jacobians).
+    type Jacobian;
+    /// ∂(x·p)/∂x: point dimension × dim.
+    type ActJacobian;
+    /// ∂(x·p)/∂p: point dimension square.
+    type PointJacobian;
+    /// The Lie algebra's matrix of a tangent vector (`skew`, `skewa`).
+    type Algebra;
+    /// `Ad(x)`: x·Exp(δ) = Exp(Ad(x)·δ)·x.
+    fn adjoint(&self) -> Self::Jacobian;
+    /// `ad(ξ)`, the adjoint of the algebra.
+    fn ad(v: &Self::Tangent) -> Self::Jacobian;
+    /// The algebra's matrix of ξ.
+    fn hat(v: &Self::Tangent) -> Self::Algebra;
+    /// The tangent vector of an algebra matrix (its antisymmetric part).
+    fn vee(m: &Self::Algebra) -> Self::Tangent;
+    /// `(a·b, ∂/∂a, ∂/∂b)`.
+    fn compose_with_jacobians(&self, o: &Self) -> (Self, Self::Jacobian, Self::Jacobian);
+    /// `(a⁻¹·b, ∂/∂a, ∂/∂b)`.
+    fn between_with_jacobians(&self, o: &Self) -> (Self, Self::Jacobian, Self::Jacobian);
+    /// `(a⁻¹, ∂/∂a)`.
+    fn inverse_with_jacobian(&self) -> (Self, Self::Jacobian);
+    /// `(a·p, ∂/∂a, ∂/∂p)`.
+    fn act_with_jacobians(
+        &self,
+        p: &Self::Point,
+    ) -> (Self::Point, Self::ActJacobian, Self::PointJacobian);
+    /// `(Exp ξ, Jr(ξ))`.
+    fn exp_with_jacobian(v: &Self::Tangent) -> (Self, Self::Jacobian);
+    /// `(Log a, Jr⁻¹(Log a))`; finite at a half turn.
+    fn log_with_jacobian(&self) -> (Self::Tangent, Self::Jacobian);
+    /// `Jr(ξ)`: Exp(ξ + δ) ≈ Exp(ξ)·Exp(Jr δ).
+    fn right_jacobian(v: &Self::Tangent) -> Self::Jacobian;
+    /// `Jr(ξ)⁻¹`.
+    fn right_jacobian_inverse(v: &Self::Tangent) -> Self::Jacobian;
+    /// `Jl(ξ)`: Exp(ξ + δ) ≈ Exp(Jl δ)·Exp(ξ).
+    fn left_jacobian(v: &Self::Tangent) -> Self::Jacobian;
+    /// `Jl(ξ)⁻¹`.
+    fn left_jacobian_inverse(v: &Self::Tangent) -> Self::Jacobian;
+}
+
 /// Why raw data is not a valid group element.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PoseError {

@@ -1064,3 +1064,44 @@ fn users_kernels_with_jacobians_match_dual_numbers() {
         );
     }
 }
+
+/// The typed API (`group::Jacobians`) against nalgebra's own constructions.
+#[test]
+fn typed_jacobians_agree_with_nalgebra() {
+    use nalgebra as na;
+    use pose_runtime::group::{Jacobians, LieGroup};
+    use pose_runtime::types::{UnitQuaternion, VQPose, SE3, SO3};
+    let mut rng = Rng(3);
+    for _ in 0..1000 {
+        let w = rng.rotvec(None);
+        let v = [rng.f(-2.0, 2.0), rng.f(-2.0, 2.0), rng.f(-2.0, 2.0)];
+        let nw = na::Vector3::from(w);
+        // hat is nalgebra's cross-product matrix, vee its inverse.
+        let h = <SO3 as Jacobians>::hat(&w);
+        assert!((h - nw.cross_matrix()).abs().max() < 1e-15);
+        assert_eq!(<SO3 as Jacobians>::vee(&h), w);
+        let xi = [v[0], v[1], v[2], w[0], w[1], w[2]];
+        let t = SE3::exp(&xi);
+        assert_eq!(<SE3 as Jacobians>::vee(&<SE3 as Jacobians>::hat(&xi)), xi);
+        // Ad(T) = [R, t×R; 0, R].
+        let r = na::Matrix3::from_row_slice(&t.rotation().matrix());
+        let tx = na::Vector3::from(t.translation()).cross_matrix();
+        let mut want = na::Matrix6::zeros();
+        want.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
+        want.fixed_view_mut::<3, 3>(0, 3).copy_from(&(tx * r));
+        want.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+        assert!((t.adjoint() - want).abs().max() < 1e-14);
+        assert!((VQPose::from(t).adjoint() - want).abs().max() < 1e-14);
+        // exp_with_jacobian's value is exp; act's point Jacobian is R.
+        let (e, _) = SE3::exp_with_jacobian(&xi);
+        assert!(e.distance(&t) < 1e-15);
+        let (p, _, jp) = t.act_with_jacobians(&v);
+        assert_eq!(p, t.act(&v));
+        assert!((jp - r).abs().max() < 1e-15);
+        // between(a, b) = a⁻¹·b with J_b = I.
+        let q = UnitQuaternion::exp(&w);
+        let (c, _, jb) = q.between_with_jacobians(&q);
+        assert!(c.distance(&UnitQuaternion::identity()) < 1e-15);
+        assert_eq!(jb, na::Matrix3::identity());
+    }
+}

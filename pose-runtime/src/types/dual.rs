@@ -38,6 +38,10 @@ impl<T: Real> UnitDualQuaternion<T> {
         }
         Ok(UnitDualQuaternion(k::udq_normalize(&a)))
     }
+    /// From `[real, dual]`, trusted to be a unit dual quaternion.
+    pub fn from_array_unchecked(a: [T; 8]) -> UnitDualQuaternion<T> {
+        UnitDualQuaternion(a)
+    }
     /// As an (R, t) pose.
     pub fn to_se3(&self) -> SE3<T> {
         SE3::from_array_unchecked(k::udq_to_se3(&self.0))

@@ -98,6 +98,7 @@ macro_rules! group_ops {
 
 mod dual;
 pub mod interop;
+mod jacobians;
 mod quaternion;
 mod sequence;
 mod vq;

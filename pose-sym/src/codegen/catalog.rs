@@ -13,7 +13,7 @@ pub struct Entry {
     /// `distance`, or one with Jacobians (`compose_with_jacobians`, `between_with_jacobians`,
     /// `inverse_with_jacobian`, `act_with_jacobians`, `exp_with_jacobian`, `log_with_jacobian`,
     /// `adjoint`; on a tangent space `right_jacobian`, `right_jacobian_inverse`,
-    /// `left_jacobian`, `left_jacobian_inverse`, `ad`; VQPose's `*_split` in SymForce's Pose3
+    /// `left_jacobian`, `left_jacobian_inverse`, `ad`, `hat`, `vee`; VQPose's `*_split` in SymForce's Pose3
     /// convention — see [`super::jacobian`]).
     pub op: &'static str,
     /// The spec.
@@ -205,4 +205,12 @@ entries! {
     "VQPose" "between_with_jacobians_split" "pub fn vq_between_with_jacobians_split(a: VQPose, b: VQPose) -> (VQPose, Mat6, Mat6) { between_with_jacobians(a, b, \"split\") }";
     "VQPose" "inverse_with_jacobian_split" "pub fn vq_inverse_with_jacobian_split(a: VQPose) -> (VQPose, Mat6) { inverse_with_jacobian(a, \"split\") }";
     "VQPose" "act_with_jacobians_split" "pub fn vq_act_with_jacobians_split(a: VQPose, p: Vec3) -> (Vec3, Mat3x6, Mat3) { act_with_jacobians(a, p, \"split\") }";
+    "SO2" "hat" "pub fn so2_hat(s: Scalar) -> Mat2 { hat(s) }";
+    "SO2" "vee" "pub fn so2_vee(m: Mat2) -> Scalar { vee(m) }";
+    "SE2" "hat" "pub fn se2_hat(s: Twist2) -> Mat3 { hat(s) }";
+    "SE2" "vee" "pub fn se2_vee(m: Mat3) -> Twist2 { vee(m) }";
+    "SO3" "hat" "pub fn so3_hat(s: Vec3) -> Mat3 { hat(s) }";
+    "SO3" "vee" "pub fn so3_vee(m: Mat3) -> Vec3 { vee(m) }";
+    "SE3" "hat" "pub fn se3_hat(s: Twist3) -> Mat4 { hat(s) }";
+    "SE3" "vee" "pub fn se3_vee(m: Mat4) -> Twist3 { vee(m) }";
 }

@@ -17,6 +17,7 @@
 //! | `right_jacobian(ξ)`, `left_jacobian(ξ)`, `right_jacobian_inverse(ξ)`, `left_jacobian_inverse(ξ)` | the matrix |
 //! | `adjoint(a)` | `Ad(a)` |
 //! | `ad(ξ)` | `ad(ξ)` |
+//! | `hat(ξ)`, `vee(X)` | the algebra's matrix (`skew`, `skewa`) and back (`vex`, `vexa`) |
 //! | `with_jacobians(body, x, …)` | `(body, ∂body/∂x, …)` by the chain rule |
 //!
 //! ```
@@ -47,6 +48,8 @@ pub const NAMES: &[&str] = &[
     "left_jacobian_inverse",
     "adjoint",
     "ad",
+    "hat",
+    "vee",
 ];
 
 /// The tangent space of a group kind (or of a tangent kind itself).
@@ -373,6 +376,48 @@ pub fn build(
             };
             let n = t.dim();
             Ok((vec![jac(n, n)], leaf(&[], &[lie::ad(t, &entries[0])])))
+        }
+        "hat" => {
+            want(1)?;
+            let t = match args[0].kind {
+                k @ (Kind::Scalar | Kind::Vec(3) | Kind::Twist2 | Kind::Twist3) => {
+                    tangent_of(k).expect("tangent")
+                }
+                other => {
+                    return Err(format!(
+                        "`hat` takes a tangent vector, not {}",
+                        other.name()
+                    ))
+                }
+            };
+            let m = match t {
+                Tangent::SO2 | Tangent::SO3 => crate::construct::skew(&entries[0]),
+                _ => crate::construct::skewa(&entries[0]),
+            }
+            .map_err(|e| e.0)?;
+            Ok((vec![Kind::matrix(m.rows(), m.cols())], leaf(&[], &[m])))
+        }
+        "vee" => {
+            want(1)?;
+            // The tangent kind of an algebra matrix: Mat2 → so(2), Mat3 → so(3) (or se(2) with
+            // the option "se2"), Mat4 → se(3).
+            let n = match args[0].kind {
+                Kind::Mat(n) => n,
+                other => {
+                    return Err(format!(
+                        "`vee` takes a Mat2, Mat3 or Mat4, not {}",
+                        other.name()
+                    ))
+                }
+            };
+            let m = Matrix::new(n, n, entries[0].clone());
+            let (kind, v) = match (n, target) {
+                (2, _) => (Kind::Scalar, crate::construct::vex(&m)),
+                (3, Kind::Twist2) => (Kind::Twist2, crate::construct::vexa(&m)),
+                (3, _) => (Kind::Vec(3), crate::construct::vex(&m)),
+                _ => (Kind::Twist3, crate::construct::vexa(&m)),
+            };
+            Ok((vec![kind], Body::Leaf(v.map_err(|e| e.0)?)))
         }
         "adjoint" => {
             want(1)?;
