@@ -251,6 +251,9 @@ impl Session {
                 self.plot_frame(dm(&c::r2t(&r)), false, a)
             }
             (Value::Twist2(t), "S") => no_args(&a).map(|_| rows(3, 1, &t.s)),
+            (Value::Twist2(t), "ad") => {
+                no_args(&a).map(|_| rows(3, 3, &pose_runtime::kernels::se2_ad(&t.s)))
+            }
             (Value::Twist2(t), "v") => no_args(&a).map(|_| rows(2, 1, &t.s[..2])),
             (Value::Twist2(t), "w") => no_args(&a).map(|_| scalar(t.s[2])),
             (Value::Twist2(t), "theta") => no_args(&a).map(|_| scalar(t.theta())),
@@ -268,6 +271,9 @@ impl Session {
                 })
             }
             (Value::Twist3(t), "S") => no_args(&a).map(|_| rows(6, 1, &t.s)),
+            (Value::Twist3(t), "ad") => {
+                no_args(&a).map(|_| rows(6, 6, &pose_runtime::kernels::se3_ad(&t.s)))
+            }
             (Value::Twist3(t), "v") => no_args(&a).map(|_| fixed(&t.v())),
             (Value::Twist3(t), "w") => no_args(&a).map(|_| fixed(&t.w())),
             (Value::Twist3(t), "theta") => no_args(&a).map(|_| scalar(t.theta())),
@@ -336,6 +342,7 @@ impl Session {
             },
             (Value::Pose(p), "double") => no_args(&a).map(|_| Value::Num(p.m().clone())),
             (Value::Pose(p), "inv") => no_args(&a).map(|_| Value::Pose(p.inverse())),
+            (Value::Pose(p), "Ad") => no_args(&a).map(|_| Value::Num(p.adjoint())),
             (Value::Pose(p), "theta" | "angle")
                 if p.kind().dim() == 2 || p.kind() == PoseKind::SE2 =>
             {

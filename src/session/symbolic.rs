@@ -829,6 +829,17 @@ impl Session {
             "T" if homogeneous => Value::Sym(v.clone()),
             "T" if m.kind() == Kind::Rotation => self.sym_call("r2t", args, s, 1)?,
             "inv" => self.sym_call("inv", args, s, 1)?,
+            "Ad" if homogeneous || m.kind() == Kind::Rotation => {
+                // pose_sym::lie::adjoint of (R, t): [R, [t]×R; 0, R] for SE3.
+                let n = if homogeneous { r - 1 } else { r };
+                let rot = m.block(0, 0, n, n).expect("square");
+                let t: Option<Vec<pose_sym::Expr>> =
+                    homogeneous.then(|| (0..n).map(|i| m.entry(i, c - 1).clone()).collect());
+                Value::Sym(SymValue::from_matrix(pose_sym::lie::adjoint(
+                    &rot,
+                    t.as_deref(),
+                )))
+            }
             "double" => self.session_function("double", args, s)?,
             "torpy" => self.sym_call("tr2rpy", args, s, 1)?,
             "toeul" => self.sym_call("tr2eul", args, s, 1)?,

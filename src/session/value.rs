@@ -155,6 +155,32 @@ impl Pose {
         }
     }
 
+    /// `T.Ad`: the adjoint (spatialmath's name), through pose-runtime's generated kernel —
+    /// `[R, [t]×R; 0, R]` for SE3 with the twist ordered (v, ω), `R` for SO3,
+    /// `[R, (t₂, −t₁)ᵀ; 0, 1]` for SE2, `[1]` for SO2.
+    pub fn adjoint(&self) -> DMatrix<f64> {
+        use pose_runtime::group::Jacobians;
+        let d = |m: &dyn Fn(usize, usize) -> f64, n: usize| DMatrix::from_fn(n, n, m);
+        match self {
+            Pose::SO2(a) => {
+                let m = a.adjoint();
+                d(&|i, j| m[(i, j)], 1)
+            }
+            Pose::SE2(a) => {
+                let m = a.adjoint();
+                d(&|i, j| m[(i, j)], 3)
+            }
+            Pose::SO3(a) => {
+                let m = a.adjoint();
+                d(&|i, j| m[(i, j)], 3)
+            }
+            Pose::SE3(a) => {
+                let m = a.adjoint();
+                d(&|i, j| m[(i, j)], 6)
+            }
+        }
+    }
+
     /// The pose acting on one point (2 or 3 coordinates, as its class).
     pub fn act(&self, p: &[f64]) -> Vec<f64> {
         match self {
