@@ -169,6 +169,56 @@ fn append_exp_jacobian(
     })
 }
 
+/// ω = Log q and Jr⁻¹(ω) = I + ½[ω]× + D[ω]×² from the quaternion itself: with s ≥ 0 (q's
+/// sign flipped if not), θ/2 = atan2(|v|, s) and cot(θ/2) = s/|v|, so
+/// D = (1 − (θ/2)·cot(θ/2))/θ² costs no further trigonometry; near 0, D = 1/12.
+fn quat_log_jr_inverse(fresh: &mut Fresh, q: &[Expr]) -> Body {
+    let v = &q[1..4];
+    let n2n = fresh.names(1);
+    let n2 = Expr::symbol(&n2n[0]);
+    let n = n2.sqrt();
+    let mut arm = |sign: i64, small: bool| {
+        let s = &q[0] * Expr::int(sign);
+        let (f, d) = if small {
+            (Expr::int(2 * sign) / &s, Expr::frac(1, 12))
+        } else {
+            let at = n.atan2(&s);
+            let d = (Expr::one() - &at * &s / &n) / (Expr::int(4) * at.powi(2));
+            (Expr::int(2 * sign) * &at / &n, d)
+        };
+        let wn = fresh.names(3);
+        let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
+        let j = lie_so3_inverse(&w, &d);
+        lets(wn, v.iter().map(|x| &f * x).collect(), leaf(&w, &[j]))
+    };
+    let tiny = Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]);
+    let mut by_sign = |sign: i64| Body::Branch {
+        cond: tiny.clone(),
+        then: Box::new(arm(sign, true)),
+        otherwise: Box::new(arm(sign, false)),
+    };
+    let (neg, pos) = (by_sign(-1), by_sign(1));
+    lets(
+        n2n,
+        vec![Expr::add(v.iter().map(|x| x.powi(2)).collect())],
+        Body::Branch {
+            cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
+            then: Box::new(neg),
+            otherwise: Box::new(pos),
+        },
+    )
+}
+
+/// I + ½[ω]× + D[ω]×² (Jr⁻¹ of so(3) with its coefficient D given).
+fn lie_so3_inverse(w: &[Expr], d: &Expr) -> Matrix {
+    let k = hat3(w);
+    let k2 = mul(&k, &k);
+    Matrix::identity(3)
+        .try_add(&k.scale(&Expr::frac(1, 2)))
+        .and_then(|m| m.try_add(&k2.scale(d)))
+        .expect("3x3")
+}
+
 /// The kinds of a Jacobian of `dim_out` rows and `dim_in` columns.
 fn jac(rows: usize, cols: usize) -> Kind {
     Kind::matrix(rows, cols)
@@ -459,6 +509,17 @@ pub fn build(
                 lets(names, x.clone(), b)
             });
             Ok((vec![target, jac(n, n)], body))
+        }
+        "log_with_jacobian" if matches!(args[0].kind, Kind::UnitQuaternion | Kind::SO3) => {
+            want(1)?;
+            let q = match args[0].kind {
+                Kind::SO3 => super::model::shepperd(&entries[0]),
+                _ => Body::Leaf(entries[0].clone()),
+            };
+            Ok((
+                vec![Kind::Vec(3), jac(3, 3)],
+                q.flat_map(&mut |q| quat_log_jr_inverse(fresh, q)),
+            ))
         }
         "log_with_jacobian" => {
             want(1)?;

@@ -1207,7 +1207,7 @@ fn quat_log(q: &[Expr]) -> Body {
 
 /// Shepperd's method: the quaternion of a rotation matrix from its largest of (trace,
 /// diagonal), so the square root is never of a small number.
-fn shepperd(r: &[Expr]) -> Body {
+pub(super) fn shepperd(r: &[Expr]) -> Body {
     let e = |i: usize, j: usize| r[i * 3 + j].clone();
     let one = Expr::one();
     let quarter = Expr::frac(1, 4);
