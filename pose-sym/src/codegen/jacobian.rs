@@ -19,6 +19,7 @@
 //! | `ad(ξ)` | `ad(ξ)` |
 //! | `hat(ξ)`, `vee(X)` | the algebra's matrix (`skew`, `skewa`) and back (`vex`, `vexa`) |
 //! | `with_jacobians(body, x, …)` | `(body, ∂body/∂x, …)` by the chain rule |
+//! | `jacobian(body, x, …)` | `∂body/∂x, …` alone |
 //!
 //! ```
 //! let k = pose_sym::codegen::generate_str(

@@ -18,6 +18,11 @@
 //! singular set of an angle extraction) become `if`/`else`. The result is one function,
 //! generic over a scalar `T` implementing the runtime's `Real` trait, on plain arrays, with no
 //! allocation; its doc comment carries the formula and the op count.
+//!
+//! A spec may return a tuple — a value and its Jacobians, `-> (SE3, Mat6, Mat6)` — from the
+//! calls of [`jacobian`] (`compose_with_jacobians(a, b)`, `log_with_jacobian(a)`, …) or from
+//! `with_jacobians(body, x, …)`, which differentiates any body with respect to its
+//! parameters' tangents (`jacobian(body, x)`: the Jacobians alone).
 
 pub mod catalog;
 pub mod emit;
