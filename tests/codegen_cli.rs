@@ -84,6 +84,25 @@ fn kernels_json_lists_the_runtime_kernel_set() {
         "closest",
         "point_distance",
         "distance",
+        // With Jacobians (the names), and the tangent spaces' own.
+        "compose_with_jacobians",
+        "inverse_with_jacobian",
+        "between_with_jacobians",
+        "act_with_jacobians",
+        "exp_with_jacobian",
+        "log_with_jacobian",
+        "right_jacobian",
+        "right_jacobian_inverse",
+        "left_jacobian",
+        "left_jacobian_inverse",
+        "adjoint",
+        "ad",
+        "hat",
+        "vee",
+        "compose_with_jacobians_split",
+        "between_with_jacobians_split",
+        "inverse_with_jacobian_split",
+        "act_with_jacobians_split",
     ];
     for k in list {
         assert!(groups.contains(&k["group"].as_str().unwrap()), "{k}");
@@ -98,6 +117,50 @@ fn kernels_json_lists_the_runtime_kernel_set() {
             .map(|f| b[f].as_u64().unwrap())
             .sum();
         assert_eq!(k["ops"].as_u64().unwrap(), sum, "{k}");
+    }
+    // Every group has each operation with Jacobians.
+    for g in &groups[..7] {
+        for op in [
+            "compose_with_jacobians",
+            "inverse_with_jacobian",
+            "between_with_jacobians",
+            "act_with_jacobians",
+            "exp_with_jacobian",
+            "log_with_jacobian",
+            "adjoint",
+        ] {
+            assert!(
+                list.iter().any(|k| k["group"] == *g && k["op"] == *op),
+                "{g} has no {op}"
+            );
+        }
+    }
+    // The op counts against SymForce's generated group ops ("Total ops", like for like):
+    // at most half where SymForce's is the unsimplified chain rule, at most SymForce's where
+    // it is already near the value's own.
+    let ops_of = |g: &str, op: &str| {
+        list.iter()
+            .find(|k| k["group"] == g && k["op"] == op)
+            .unwrap_or_else(|| panic!("{g} {op}"))["ops"]
+            .as_u64()
+            .unwrap()
+    };
+    for (g, op, bar) in [
+        ("UnitQuaternion", "compose_with_jacobians", 224 / 2),
+        ("UnitQuaternion", "between_with_jacobians", 161 / 2),
+        ("UnitQuaternion", "inverse_with_jacobian", 34),
+        ("VQPose", "compose_with_jacobians_split", 330 / 2),
+        ("VQPose", "between_with_jacobians_split", 306 / 2),
+        ("VQPose", "inverse_with_jacobian_split", 115 / 2),
+        ("SE2", "compose_with_jacobians", 22),
+        ("SE2", "between_with_jacobians", 35),
+        ("SE2", "inverse_with_jacobian", 14),
+    ] {
+        assert!(
+            ops_of(g, op) <= bar,
+            "{g} {op}: {} ops, bar {bar}",
+            ops_of(g, op)
+        );
     }
 }
 
@@ -191,16 +254,70 @@ fn codegen_prints_c_and_javascript_from_the_same_form() {
         "{err}"
     );
     // The whole catalog, as one header and one module.
+    let n = pose::sym::codegen::catalog::CATALOG.len();
     let (code, h, _) = pose(&["kernels", "--lang", "c"]);
     assert_eq!(code, 0);
     assert_eq!(
         h.matches("static inline").count(),
-        2 * 104,
+        2 * n,
         "double and float"
     );
     let (code, m, _) = pose(&["kernels", "--lang", "js"]);
     assert_eq!(code, 0);
-    assert_eq!(m.matches("export function").count(), 104);
+    assert_eq!(m.matches("export function").count(), n);
     let (code, _, err) = pose(&["kernels", "--lang", "rust"]);
     assert_eq!(code, 2, "{err}");
+}
+
+#[test]
+fn jacobian_specs_print_tuples_and_bad_ones_say_why() {
+    let (code, out, _) = pose(&[
+        "codegen",
+        "pub fn f(a: UnitQuaternion, b: UnitQuaternion) -> (UnitQuaternion, Mat3, Mat3) { compose_with_jacobians(a, b) }",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("-> ([T; 4], [T; 9], [T; 9])"), "{out}");
+    // The C form writes the value and both Jacobians to one array.
+    let (code, out, _) = pose(&[
+        "codegen",
+        "--lang",
+        "c",
+        "pub fn f(a: UnitQuaternion, b: UnitQuaternion) -> (UnitQuaternion, Mat3, Mat3) { compose_with_jacobians(a, b) }",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("double out[22]"), "{out}");
+    assert!(
+        out.contains("UnitQuaternion, Mat3, Mat3 one after another"),
+        "{out}"
+    );
+    for (spec, want) in [
+        (
+            "pub fn f(a: UnitQuaternion, b: UnitQuaternion) -> (UnitQuaternion, Mat3) { compose_with_jacobians(a, b) }",
+            "the body is a (UnitQuaternion, Mat3, Mat3) but the spec returns (UnitQuaternion, Mat3)",
+        ),
+        (
+            "pub fn f(a: SO3, b: SO3) -> (SO3, Mat3, Mat3) { compose_with_jacobians(a, b, \"split\") }",
+            "the \"split\" convention is for VQPose and SE3, not SO3",
+        ),
+        (
+            "pub fn f(a: SO3, b: UnitQuaternion) -> (SO3, Mat3, Mat3) { compose_with_jacobians(a, b) }",
+            "needs two SO3",
+        ),
+        (
+            "pub fn f(a: SO3, p: Vec3) -> Vec3 { adjoint(a) * p }",
+            "`adjoint` must be the whole body",
+        ),
+        (
+            "pub fn f(w: Vec6) -> Mat6 { right_jacobian(w) }",
+            "takes a tangent vector (Scalar, Vec3, Twist2, Twist3), not Vec6",
+        ),
+        (
+            "pub fn f(a: SO3, p: Vec3) -> (Vec3, Mat3) { with_jacobians(a * p, q) }",
+            "unknown name `q`: not a parameter",
+        ),
+    ] {
+        let (code, _, err) = pose(&["codegen", spec]);
+        assert_eq!(code, 1, "{spec}");
+        assert!(err.contains(want), "{spec}\n{err}");
+    }
 }

@@ -301,7 +301,7 @@ impl Eval<'_> {
         if jacobian::NAMES.contains(&name) || name == "with_jacobians" || name == "jacobian" {
             return err(
                 span,
-                format!("`{name}` must be the whole body (it returns a value with its Jacobians)"),
+                format!("`{name}` must be the whole body (a Jacobian, or a value with its Jacobians, is the kernel's whole result)"),
             );
         }
         match name {
