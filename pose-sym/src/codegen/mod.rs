@@ -527,8 +527,8 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
             }
         }
     }
-    let (parts, ret_span) = match &sig.output {
-        syn::ReturnType::Type(_, ty) => (kinds_of(ty)?, ty.span()),
+    let parts = match &sig.output {
+        syn::ReturnType::Type(_, ty) => kinds_of(ty)?,
         syn::ReturnType::Default => return err(sig.span(), "a kernel spec needs a return kind"),
     };
     let ret = match parts.as_slice() {
@@ -556,7 +556,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
             }
         };
         return err(
-            ret_span,
+            body_expr.span(),
             format!(
                 "the body is a {} but the spec returns {}",
                 names(&got),
