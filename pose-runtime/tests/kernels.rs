@@ -350,7 +350,39 @@ fn rpy_matrix(order: &str, v: &[f64]) -> na::Matrix3<f64> {
 /// The independent reference, or `None` where the check is a round trip done in `check`.
 fn reference(name: &str, a: &[Vec<f64>]) -> Option<Vec<f64>> {
     let x = |i: usize| &a[i];
+    // The antisymmetric part of an n×n row-major matrix as nalgebra computes it.
+    let anti = |m: &[f64], n: usize, at: usize| -> na::DMatrix<f64> {
+        let d = na::DMatrix::from_fn(n, n, |i, j| m[i * at + j]);
+        (&d - d.transpose()) * 0.5
+    };
     Some(match name {
+        "so2_hat" => vec![0.0, -x(0)[0], x(0)[0], 0.0],
+        "so3_hat" => rows(&na::Vector3::new(x(0)[0], x(0)[1], x(0)[2]).cross_matrix()),
+        "se2_hat" => {
+            let (v1, v2, w) = (x(0)[0], x(0)[1], x(0)[2]);
+            vec![0.0, -w, v1, w, 0.0, v2, 0.0, 0.0, 0.0]
+        }
+        "se3_hat" => {
+            let w = na::Vector3::new(x(0)[3], x(0)[4], x(0)[5]).cross_matrix();
+            let mut m = na::Matrix4::zeros();
+            m.fixed_view_mut::<3, 3>(0, 0).copy_from(&w);
+            for i in 0..3 {
+                m[(i, 3)] = x(0)[i];
+            }
+            (0..4)
+                .flat_map(|i| (0..4).map(move |j| m[(i, j)]))
+                .collect()
+        }
+        "so2_vee" => vec![anti(x(0), 2, 2)[(1, 0)]],
+        "so3_vee" => {
+            let k = anti(x(0), 3, 3);
+            vec![k[(2, 1)], k[(0, 2)], k[(1, 0)]]
+        }
+        "se2_vee" => vec![x(0)[2], x(0)[5], anti(x(0), 2, 3)[(1, 0)]],
+        "se3_vee" => {
+            let k = anti(x(0), 3, 4);
+            vec![x(0)[3], x(0)[7], x(0)[11], k[(2, 1)], k[(0, 2)], k[(1, 0)]]
+        }
         "so2_compose" | "so2_act" => {
             let r = na::Matrix2::new(x(0)[0], -x(0)[1], x(0)[1], x(0)[0]);
             // [c, s] of a composition is the first column of the product, as is R·p.
