@@ -57,6 +57,15 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
+    // A session makes and drops matrices of millions of elements statement after statement:
+    // keep them in the heap rather than mapping fresh pages for each (a million points is
+    // 24 MB; mapping it costs more than the arithmetic on it).
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only tunes the allocator's thresholds.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 256 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 512 << 20);
+    }
     match std::thread::Builder::new()
         .name("pose".into())
         .stack_size(STACK)

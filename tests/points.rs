@@ -99,3 +99,39 @@ fn points_round_trip_through_csv_and_bad_files_are_named() {
     assert_eq!(num(&s, "P").shape(), (4, 40));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn objects_act_on_a_million_columns_by_the_batch_path() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run("rng(3); P = rand(3, 1e6); T = SE3(1, -2, 0.5) * SE3.rpy(0.1, 0.2, 0.3); Q = T * P; R = T.R; t = T.t; q = UnitQuaternion(R); Qq = q * P; S = SO3(R) * P;")
+        .unwrap();
+    let (p, q, qq, so) = (num(&s, "P"), num(&s, "Q"), num(&s, "Qq"), num(&s, "S"));
+    let r = nalgebra::Matrix3::from_iterator(num(&s, "R").iter().copied());
+    let t = num(&s, "t");
+    for j in (0..1_000_000).step_by(991) {
+        let x = nalgebra::Vector3::new(p[(0, j)], p[(1, j)], p[(2, j)]);
+        let rx = r * x;
+        for i in 0..3 {
+            assert!((q[(i, j)] - rx[i] - t[i]).abs() < 1e-14, "T * P column {j}");
+            assert!((qq[(i, j)] - rx[i]).abs() < 1e-14, "q * P column {j}");
+            assert!((so[(i, j)] - rx[i]).abs() < 1e-14, "R * P column {j}");
+        }
+    }
+}
+
+#[test]
+fn tic_and_toc_time_a_statement() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run("tic; x = 1; e = toc;").unwrap();
+    let e = num(&s, "e")[(0, 0)];
+    assert!((0.0..10.0).contains(&e), "{e}");
+    s.run("tic; toc").unwrap();
+    let out = s.take_output();
+    assert!(
+        out.starts_with("Elapsed time is ") && out.ends_with(" seconds.\n"),
+        "{out}"
+    );
+    let mut fresh = Session::new();
+    let err = fresh.run("toc").unwrap_err();
+    assert!(err.message.contains("call tic first"), "{err}");
+}

@@ -18,6 +18,7 @@
 #![warn(missing_docs)]
 
 mod atan2;
+pub mod batch;
 pub mod classic;
 #[cfg(feature = "std")]
 pub mod format;

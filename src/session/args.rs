@@ -179,6 +179,15 @@ impl Args {
     }
 
     /// Argument i as a numeric matrix (a pose object gives its matrix).
+    /// Argument `i` as a numeric matrix, borrowed where it is one (a million-column point
+    /// set is not copied).
+    pub fn mat_ref(&self, i: usize) -> R<std::borrow::Cow<'_, DMatrix<f64>>> {
+        match self.items.get(i).map(|x| &x.0) {
+            Some(Value::Num(m)) => Ok(std::borrow::Cow::Borrowed(m)),
+            _ => self.mat(i).map(std::borrow::Cow::Owned),
+        }
+    }
+
     pub fn mat(&self, i: usize) -> R<DMatrix<f64>> {
         match self.items.get(i).map(|x| &x.0) {
             Some(Value::Num(m)) => Ok(m.clone()),

@@ -419,17 +419,41 @@ impl Session {
                 a.count(&[2])?;
                 let t = a.square(0, &[3, 4])?;
                 a.check_bottom(0, &t)?;
-                let p = a.mat(1)?;
+                let p = a.mat_ref(1)?;
                 let n = t.nrows() - 1;
-                let p = if p.nrows() == 1 && p.ncols() == n { p.transpose() } else { p };
+                let p = if p.nrows() == 1 && p.ncols() == n {
+                    std::borrow::Cow::Owned(p.transpose())
+                } else {
+                    p
+                };
                 if p.nrows() != n {
                     return a.fail(1, format!("homtrans: the points must be {n}-vector columns"));
                 }
-                let mut out = t.view((0, 0), (n, n)) * &p;
-                for mut col in out.column_iter_mut() {
-                    col += t.view((0, n), (n, 1));
+                if n == 3 {
+                    // R·p + t for each column by the batch path (the kernel is R·p + t for any
+                    // 3×3 R, so a homogeneous matrix need not be rigid).
+                    let a: [f64; 12] = std::array::from_fn(|k| {
+                        if k < 9 {
+                            t[(k / 3, k % 3)]
+                        } else {
+                            t[(k - 9, 3)]
+                        }
+                    });
+                    let mut out = DMatrix::zeros(3, p.ncols());
+                    pose_runtime::batch::se3_act(
+                        &a,
+                        p.as_slice().as_chunks().0,
+                        out.as_mut_slice().as_chunks_mut().0,
+                    )
+                    .expect("sized as the input");
+                    Value::Num(out)
+                } else {
+                    let mut out = t.view((0, 0), (n, n)) * &*p;
+                    for mut col in out.column_iter_mut() {
+                        col += t.view((0, n), (n, 1));
+                    }
+                    Value::Num(out)
                 }
-                Value::Num(out)
             }
             "r2q" => {
                 a.count(&[1])?;
@@ -550,6 +574,24 @@ impl Session {
                 let m = a.mat(0)?;
                 super::files::write(&m, &path, a.span_of(1))?;
                 Value::Nothing
+            }
+            "tic" => {
+                a.arity(&[0])?;
+                self.tic = Some(std::time::Instant::now());
+                Value::Nothing
+            }
+            "toc" => {
+                a.arity(&[0])?;
+                let Some(t) = self.tic else {
+                    return err(s, "toc: call tic first to start the stopwatch");
+                };
+                let secs = t.elapsed().as_secs_f64();
+                if nargout == 0 {
+                    self.out.push_str(&format!("Elapsed time is {secs:.6} seconds.\n"));
+                    Value::Nothing
+                } else {
+                    scalar(secs)
+                }
             }
             "rng" => {
                 let seed = match a.len() {

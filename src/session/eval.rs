@@ -258,7 +258,7 @@ impl Session {
         for (p, (v, _)) in f.params.iter().zip(args) {
             scope.insert(p.clone(), v);
         }
-        let outer = std::mem::replace(&mut self.vars, scope);
+        let outer = std::mem::replace(&mut self.vars, scope.into());
         self.depth += 1;
         let r = self.eval(&f.body);
         self.depth -= 1;
@@ -316,7 +316,7 @@ impl Session {
         }
         scope.insert("nargin".to_string(), scalar(nargin as f64));
         scope.insert("nargout".to_string(), scalar(nargout as f64));
-        let outer = std::mem::replace(&mut self.vars, scope);
+        let outer = std::mem::replace(&mut self.vars, scope.into());
         self.depth += 1;
         let r = self.block(&f.body);
         self.depth -= 1;

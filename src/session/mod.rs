@@ -36,6 +36,7 @@ pub mod registry;
 mod symbolic;
 pub mod text;
 pub mod value;
+mod vars;
 
 use pose_sym::assume::Assumptions;
 use pose_sym::lang::ast::{Ex, ExKind, FunctionDef, Span, Stmt, StmtKind, Target};
@@ -91,14 +92,16 @@ enum Flow {
 /// An interpreter session: variables, the symbolic engine, the figures drawn so far and the
 /// text printed since the last [`Session::take_output`].
 pub struct Session {
-    vars: BTreeMap<String, Value>,
+    vars: vars::Vars,
     /// What `syms x positive`, `assume` and `--assume` said about the symbols.
     assumptions: Assumptions,
     /// The result and report of the latest `simplify`.
     last_simplified: Option<(SymValue, Report)>,
-    /// `pose simplify`'s reading: numbers are exact and unknown names are symbols.
     /// The generator of `rand` and `randn` (`rng(seed)` reseeds it).
     random: random::Twister,
+    /// When `tic` last started the stopwatch.
+    tic: Option<std::time::Instant>,
+    /// `pose simplify`'s reading: numbers are exact and unknown names are symbols.
     exact: bool,
     /// The script's local `function` blocks.
     functions: BTreeMap<String, Rc<FunctionDef>>,
@@ -133,7 +136,7 @@ impl Session {
     /// A session whose figures are written as SVG files into `dir`.
     pub fn with_plot_dir(dir: PathBuf) -> Session {
         Session {
-            vars: BTreeMap::new(),
+            vars: vars::Vars::new(),
             assumptions: Assumptions::new(),
             last_simplified: None,
             exact: false,
@@ -143,6 +146,7 @@ impl Session {
             out: String::new(),
             plots: plot::Plots::new(dir),
             random: random::Twister::default(),
+            tic: None,
             depth: 0,
         }
     }

@@ -72,10 +72,7 @@ fn act(p: &Pose, v: &DMatrix<f64>, s: Span) -> R<Value> {
     };
     if v.nrows() == n {
         let mut out = DMatrix::zeros(n, v.ncols());
-        for (j, col) in v.column_iter().enumerate() {
-            let q = p.act(col.as_slice());
-            out.column_mut(j).copy_from_slice(&q);
-        }
+        p.act_many(v.as_slice(), out.as_mut_slice());
         return Ok(Value::Num(out));
     }
     if kind.rigid() && v.nrows() == n + 1 {
@@ -157,8 +154,15 @@ impl Session {
                 Ok(Value::Quat(qunit(&qmul(&a, &qinv(&b)))))
             }
             (BinOp::Mul, Value::Quat(q), Value::Num(v)) if v.nrows() == 3 => {
-                let r = c::q2r(&qv(&q));
-                Ok(Value::Num(dm(&r) * v))
+                // q·p·q⁻¹ for each column, by the batch path.
+                let mut out = DMatrix::zeros(3, v.ncols());
+                pose_runtime::batch::quat_act(
+                    &q,
+                    v.as_slice().as_chunks().0,
+                    out.as_mut_slice().as_chunks_mut().0,
+                )
+                .expect("sized as the input");
+                Ok(Value::Num(out))
             }
             (BinOp::Mul, Value::Twist3(a), Value::Twist3(b)) => Ok(Value::Twist3(a.compose(&b))),
             (BinOp::Mul, Value::Twist2(a), Value::Twist2(b)) => Ok(Value::Twist2(a.compose(&b))),

@@ -31,14 +31,29 @@ impl Twister {
         }
     }
 
+    /// Regenerates the 624 words (the reference implementation's three loops, so no index
+    /// wraps with a division).
+    fn twist(&mut self) {
+        const N: usize = 624;
+        const M: usize = 397;
+        let mt = &mut *self.mt;
+        let step = |hi: u32, lo: u32, far: u32| {
+            let y = (hi & 0x8000_0000) | (lo & 0x7fff_ffff);
+            far ^ (y >> 1) ^ (if y & 1 == 1 { 0x9908_b0df } else { 0 })
+        };
+        for k in 0..N - M {
+            mt[k] = step(mt[k], mt[k + 1], mt[k + M]);
+        }
+        for k in N - M..N - 1 {
+            mt[k] = step(mt[k], mt[k + 1], mt[k + M - N]);
+        }
+        mt[N - 1] = step(mt[N - 1], mt[0], mt[M - 1]);
+        self.i = 0;
+    }
+
     fn next_u32(&mut self) -> u32 {
         if self.i >= 624 {
-            for k in 0..624 {
-                let y = (self.mt[k] & 0x8000_0000) | (self.mt[(k + 1) % 624] & 0x7fff_ffff);
-                let mag = if y & 1 == 1 { 0x9908_b0df } else { 0 };
-                self.mt[k] = self.mt[(k + 397) % 624] ^ (y >> 1) ^ mag;
-            }
-            self.i = 0;
+            self.twist();
         }
         let mut y = self.mt[self.i];
         self.i += 1;
@@ -52,7 +67,8 @@ impl Twister {
     pub fn uniform(&mut self) -> f64 {
         let a = (self.next_u32() >> 5) as f64;
         let b = (self.next_u32() >> 6) as f64;
-        (a * 67_108_864.0 + b) / 9_007_199_254_740_992.0
+        // Division by 2⁵³ is the exact multiplication by 2⁻⁵³.
+        (a * 67_108_864.0 + b) * (1.0 / 9_007_199_254_740_992.0)
     }
 
     /// A standard normal deviate.

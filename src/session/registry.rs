@@ -190,6 +190,8 @@ pub static FUNCTIONS: &[Function] = &[
     f!(MAT, "rand", "rand(n) | rand(m, n)", "uniform random numbers in (0, 1), MATLAB's Mersenne Twister stream", "", false),
     f!(MAT, "randn", "randn(n) | randn(m, n)", "standard normal random numbers (the same stream; not MATLAB's ziggurat values)", "", false),
     f!(MAT, "rng", "rng(seed) | rng('default')", "reseeds rand and randn (MATLAB's seeds: rng(1); rand gives 0.4170)", "", flags: &["default"], keys: &[], Options, false),
+    f!(MAT, "tic", "tic", "starts a stopwatch", "", false),
+    f!(MAT, "toc", "toc | t = toc", "the seconds since tic (printed as MATLAB prints them, or returned)", "", false),
     f!(MAT, "det", "det(A)", "the determinant", "", true),
     f!(MAT, "inv", "inv(A)", "the inverse (of a matrix, quaternion or pose)", "", true),
     f!(MAT, "trace", "trace(A)", "the sum of the diagonal", "", true),

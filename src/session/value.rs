@@ -181,6 +181,20 @@ impl Pose {
         }
     }
 
+    /// The pose acting on many points: `flat` holds them one after another (a 2×N or 3×N
+    /// column-major matrix), `out` the results — pose-runtime's batch path (the cores share
+    /// a long batch).
+    pub fn act_many(&self, flat: &[f64], out: &mut [f64]) {
+        use pose_runtime::batch as b;
+        let done = match self {
+            Pose::SO2(a) => b::so2_act(a.as_array(), flat.as_chunks().0, out.as_chunks_mut().0),
+            Pose::SE2(a) => b::se2_act(a.as_array(), flat.as_chunks().0, out.as_chunks_mut().0),
+            Pose::SO3(a) => b::so3_act(a.as_array(), flat.as_chunks().0, out.as_chunks_mut().0),
+            Pose::SE3(a) => b::se3_act(a.as_array(), flat.as_chunks().0, out.as_chunks_mut().0),
+        };
+        done.expect("the caller sized the output as the input");
+    }
+
     /// The pose acting on one point (2 or 3 coordinates, as its class).
     pub fn act(&self, p: &[f64]) -> Vec<f64> {
         match self {

@@ -1,0 +1,237 @@
+//! Batches: one generated kernel over many elements — a point cloud by one pose, a trajectory
+//! of compositions, conversions of many rotations — as array-of-structures slices
+//! (`&[[f64; 3]]`, the layout of a 3×N column-major matrix, nalgebra's `Point3` slices cast
+//! with `as_chunks`) and, for the actions, structure-of-arrays (`x`, `y`, `z` slices, which
+//! the compiler vectorises: the kernels are straight-line code).
+//!
+//! Every function checks that its output has the input's length (a [`LengthMismatch`]
+//! otherwise) and is the scalar kernel applied element by element, so results equal the
+//! scalar kernels bit for bit. With the `rayon` feature, batches of at least
+//! [`PARALLEL_MIN`] elements are split over the cores in chunks of [`CHUNK`].
+//!
+//! ```
+//! use pose_runtime::batch;
+//! use pose_runtime::types::{SE3, SO3};
+//! let t = SE3::from_parts(SO3::rz(0.5), [1.0, 2.0, 3.0]);
+//! let points = vec![[1.0, 0.0, 0.0]; 1000];
+//! let mut out = vec![[0.0; 3]; 1000];
+//! batch::se3_act(t.as_array(), &points, &mut out).unwrap();
+//! assert_eq!(out[999], t * [1.0, 0.0, 0.0]);
+//! assert!(batch::se3_act(t.as_array(), &points, &mut out[..10]).is_err());
+//! ```
+
+use crate::kernels as k;
+use crate::Real;
+use core::fmt;
+
+/// Batches at least this long are split over the cores (with the `rayon` feature).
+pub const PARALLEL_MIN: usize = 65_536;
+
+/// The elements each parallel task takes.
+pub const CHUNK: usize = 16_384;
+
+/// An output slice whose length is not the input's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LengthMismatch {
+    /// The input's length (the shorter, for two inputs).
+    pub input: usize,
+    /// The output's length.
+    pub output: usize,
+}
+
+impl fmt::Display for LengthMismatch {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "a batch of {} elements needs an output of {} elements, not {}",
+            self.input, self.input, self.output
+        )
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for LengthMismatch {}
+
+fn check(input: usize, output: usize) -> Result<(), LengthMismatch> {
+    if input == output {
+        Ok(())
+    } else {
+        Err(LengthMismatch { input, output })
+    }
+}
+
+/// `f` on each (input, output) pair, over the cores for a long batch.
+fn each<A: Sync, O: Send>(a: &[A], out: &mut [O], f: impl Fn(&A, &mut O) + Sync) {
+    #[cfg(feature = "rayon")]
+    if a.len() >= PARALLEL_MIN {
+        use rayon::prelude::*;
+        a.par_chunks(CHUNK)
+            .zip(out.par_chunks_mut(CHUNK))
+            .for_each(|(a, o)| a.iter().zip(o).for_each(|(x, y)| f(x, y)));
+        return;
+    }
+    a.iter().zip(out).for_each(|(x, y)| f(x, y));
+}
+
+/// `f` on each (input, input, output) triple, over the cores for a long batch.
+fn each2<A: Sync, B: Sync, O: Send>(
+    a: &[A],
+    b: &[B],
+    out: &mut [O],
+    f: impl Fn(&A, &B, &mut O) + Sync,
+) {
+    #[cfg(feature = "rayon")]
+    if a.len() >= PARALLEL_MIN {
+        use rayon::prelude::*;
+        a.par_chunks(CHUNK)
+            .zip(b.par_chunks(CHUNK))
+            .zip(out.par_chunks_mut(CHUNK))
+            .for_each(|((a, b), o)| a.iter().zip(b).zip(o).for_each(|((x, y), z)| f(x, y, z)));
+        return;
+    }
+    a.iter().zip(b).zip(out).for_each(|((x, y), z)| f(x, y, z));
+}
+
+macro_rules! act {
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal, $p:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Real + Send + Sync>(
+            a: &[T; $n],
+            points: &[[T; $p]],
+            out: &mut [[T; $p]],
+        ) -> Result<(), LengthMismatch> {
+            check(points.len(), out.len())?;
+            each(points, out, |p, o| *o = k::$kernel(a, p));
+            Ok(())
+        }
+    )*};
+}
+
+act! {
+    /// `R·p` for each point (`so3_act`).
+    so3_act, so3_act, 9, 3;
+    /// `R·p + t` for each point (`se3_act`).
+    se3_act, se3_act, 12, 3;
+    /// `q·p·q⁻¹` for each point (`quat_act`).
+    quat_act, quat_act, 4, 3;
+    /// `q·p·q⁻¹ + t` for each point (`vq_act`).
+    vq_act, vq_act, 7, 3;
+    /// The unit dual quaternion's action on each point (`udq_act`).
+    udq_act, udq_act, 8, 3;
+    /// `R·p` in the plane for each point (`so2_act`).
+    so2_act, so2_act, 2, 2;
+    /// `R·p + t` in the plane for each point (`se2_act`).
+    se2_act, se2_act, 4, 2;
+}
+
+macro_rules! pairwise {
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Real + Send + Sync>(
+            a: &[[T; $n]],
+            b: &[[T; $n]],
+            out: &mut [[T; $n]],
+        ) -> Result<(), LengthMismatch> {
+            check(a.len().min(b.len()), out.len())?;
+            check(a.len(), b.len())?;
+            each2(a, b, out, |x, y, o| *o = k::$kernel(x, y));
+            Ok(())
+        }
+    )*};
+}
+
+pairwise! {
+    /// `aᵢ·bᵢ` for rotation matrices.
+    so3_compose, so3_compose, 9;
+    /// `aᵢ·bᵢ` for (R, t) poses.
+    se3_compose, se3_compose, 12;
+    /// `aᵢ·bᵢ` for unit quaternions.
+    quat_compose, quat_compose, 4;
+    /// `aᵢ·bᵢ` for vector–quaternion poses.
+    vq_compose, vq_compose, 7;
+    /// `aᵢ·bᵢ` for unit dual quaternions.
+    udq_compose, udq_compose, 8;
+    /// `aᵢ·bᵢ` in SE(2).
+    se2_compose, se2_compose, 4;
+}
+
+macro_rules! map {
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $a:literal, $o:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Real + Send + Sync>(
+            input: &[[T; $a]],
+            out: &mut [[T; $o]],
+        ) -> Result<(), LengthMismatch> {
+            check(input.len(), out.len())?;
+            each(input, out, |x, o| *o = k::$kernel(x));
+            Ok(())
+        }
+    )*};
+}
+
+map! {
+    /// The inverse of each (R, t) pose.
+    se3_inverse, se3_inverse, 12, 12;
+    /// The inverse of each vector–quaternion pose.
+    vq_inverse, vq_inverse, 7, 7;
+    /// The inverse (conjugate) of each unit quaternion.
+    quat_inverse, quat_inverse, 4, 4;
+    /// The rotation matrix of each (roll, pitch, yaw), zyx (Eq. 2.15).
+    so3_from_rpy_zyx, so3_from_rpy_zyx, 3, 9;
+    /// The (roll, pitch, yaw), zyx, of each rotation matrix.
+    so3_to_rpy_zyx, so3_to_rpy_zyx, 9, 3;
+    /// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0).
+    quat_from_matrix, quat_from_matrix, 9, 4;
+    /// The rotation matrix of each unit quaternion.
+    quat_to_matrix, quat_to_matrix, 4, 9;
+    /// The unit quaternion of each rotation vector.
+    quat_exp, quat_exp, 3, 4;
+    /// The rotation vector of each unit quaternion.
+    quat_log, quat_log, 4, 3;
+}
+
+/// `R·p + t` on points given as three coordinate slices (structure of arrays), written to
+/// three output slices; the loop is straight-line code the compiler vectorises.
+///
+/// ```
+/// use pose_runtime::batch::se3_act_soa;
+/// let t = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+/// let (x, y, z) = (vec![1.0; 8], vec![0.0; 8], vec![0.0; 8]);
+/// let (mut ox, mut oy, mut oz) = (vec![0.0; 8], vec![0.0; 8], vec![0.0; 8]);
+/// se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+/// assert_eq!((ox[7], oy[7], oz[7]), (2.0, 2.0, 3.0));
+/// ```
+pub fn se3_act_soa<T: Real + Send + Sync>(
+    a: &[T; 12],
+    p: [&[T]; 3],
+    out: [&mut [T]; 3],
+) -> Result<(), LengthMismatch> {
+    let n = p[0].len();
+    for s in &p[1..] {
+        check(n, s.len())?;
+    }
+    for s in &out {
+        check(n, s.len())?;
+    }
+    let [ox, oy, oz] = out;
+    for i in 0..n {
+        let r = k::se3_act(a, &[p[0][i], p[1][i], p[2][i]]);
+        ox[i] = r[0];
+        oy[i] = r[1];
+        oz[i] = r[2];
+    }
+    Ok(())
+}
+
+/// The points of a 3×N column-major buffer (nalgebra's `Matrix3xX`, the session's point
+/// sets) as `[x, y, z]` elements: `None` unless its length is a multiple of 3.
+pub fn as_points<T>(flat: &[T]) -> Option<&[[T; 3]]> {
+    let (p, rest) = flat.as_chunks::<3>();
+    rest.is_empty().then_some(p)
+}
+
+/// [`as_points`] for a buffer to write.
+pub fn as_points_mut<T>(flat: &mut [T]) -> Option<&mut [[T; 3]]> {
+    let (p, rest) = flat.as_chunks_mut::<3>();
+    rest.is_empty().then_some(p)
+}

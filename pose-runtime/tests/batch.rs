@@ -1,0 +1,111 @@
+//! The batch functions equal the scalar kernels bit for bit, element by element — below and
+//! above the size at which (with the `rayon` feature) a batch is split over the cores — and
+//! refuse an output of the wrong length.
+
+use pose_runtime::batch as b;
+use pose_runtime::kernels as k;
+
+struct Rng(u64);
+impl Rng {
+    fn f(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+    fn quat(&mut self) -> [f64; 4] {
+        let q = [self.f(), self.f(), self.f(), self.f()];
+        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        q.map(|x| x / n)
+    }
+    fn se3(&mut self) -> [f64; 12] {
+        let mut a = [0.0; 12];
+        a[..9].copy_from_slice(&k::quat_to_matrix(&self.quat()));
+        for x in &mut a[9..] {
+            *x = 3.0 * self.f();
+        }
+        a
+    }
+}
+
+#[test]
+fn batches_equal_the_scalar_kernels_bit_for_bit() {
+    let mut r = Rng(1);
+    // 10,000 elements, and 100,000 (past PARALLEL_MIN: split over the cores with rayon).
+    const { assert!(10_000 < b::PARALLEL_MIN && 100_000 >= b::PARALLEL_MIN) };
+    for n in [10_000, 100_000] {
+        let t = r.se3();
+        let q = r.quat();
+        let v: [f64; 7] = k::vq_from_se3(&t);
+        let pts: Vec<[f64; 3]> = (0..n).map(|_| [r.f(), r.f(), r.f()]).collect();
+        let poses: Vec<[f64; 12]> = (0..n).map(|_| r.se3()).collect();
+        let poses2: Vec<[f64; 12]> = (0..n).map(|_| r.se3()).collect();
+        let quats: Vec<[f64; 4]> = (0..n).map(|_| r.quat()).collect();
+        let quats2: Vec<[f64; 4]> = (0..n).map(|_| r.quat()).collect();
+        let rpys: Vec<[f64; 3]> = (0..n)
+            .map(|_| [3.0 * r.f(), 1.5 * r.f(), 3.0 * r.f()])
+            .collect();
+        let mats: Vec<[f64; 9]> = quats.iter().map(k::quat_to_matrix).collect();
+
+        let mut o3 = vec![[0.0; 3]; n];
+        b::se3_act(&t, &pts, &mut o3).unwrap();
+        assert!(o3.iter().zip(&pts).all(|(o, p)| *o == k::se3_act(&t, p)));
+        b::vq_act(&v, &pts, &mut o3).unwrap();
+        assert!(o3.iter().zip(&pts).all(|(o, p)| *o == k::vq_act(&v, p)));
+        b::quat_act(&q, &pts, &mut o3).unwrap();
+        assert!(o3.iter().zip(&pts).all(|(o, p)| *o == k::quat_act(&q, p)));
+        let mut o12 = vec![[0.0; 12]; n];
+        b::se3_compose(&poses, &poses2, &mut o12).unwrap();
+        assert!((0..n).all(|i| o12[i] == k::se3_compose(&poses[i], &poses2[i])));
+        b::se3_inverse(&poses, &mut o12).unwrap();
+        assert!((0..n).all(|i| o12[i] == k::se3_inverse(&poses[i])));
+        let mut o4 = vec![[0.0; 4]; n];
+        b::quat_compose(&quats, &quats2, &mut o4).unwrap();
+        assert!((0..n).all(|i| o4[i] == k::quat_compose(&quats[i], &quats2[i])));
+        b::quat_from_matrix(&mats, &mut o4).unwrap();
+        assert!((0..n).all(|i| o4[i] == k::quat_from_matrix(&mats[i])));
+        let mut o9 = vec![[0.0; 9]; n];
+        b::so3_from_rpy_zyx(&rpys, &mut o9).unwrap();
+        assert!((0..n).all(|i| o9[i] == k::so3_from_rpy_zyx(&rpys[i])));
+        b::so3_to_rpy_zyx(&mats, &mut o3).unwrap();
+        assert!((0..n).all(|i| o3[i] == k::so3_to_rpy_zyx(&mats[i])));
+        b::quat_log(&quats, &mut o3).unwrap();
+        assert!((0..n).all(|i| o3[i] == k::quat_log(&quats[i])));
+        // Structure of arrays.
+        let (x, y, z): (Vec<f64>, Vec<f64>, Vec<f64>) = (
+            pts.iter().map(|p| p[0]).collect(),
+            pts.iter().map(|p| p[1]).collect(),
+            pts.iter().map(|p| p[2]).collect(),
+        );
+        let (mut ox, mut oy, mut oz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        b::se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+        assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::se3_act(&t, &pts[i])));
+        // A 3×N column-major buffer is a slice of points.
+        let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+        assert_eq!(b::as_points(&flat).unwrap(), &pts[..]);
+        assert!(b::as_points(&flat[1..]).is_none());
+    }
+}
+
+#[test]
+fn a_wrong_output_length_is_an_error_not_a_panic() {
+    let pts = vec![[0.0; 3]; 5];
+    let mut out = vec![[0.0; 3]; 4];
+    let t = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+    let e = b::se3_act(&t, &pts, &mut out).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "a batch of 5 elements needs an output of 5 elements, not 4"
+    );
+    let a = vec![[1.0, 0.0, 0.0, 0.0]; 3];
+    let c = vec![[1.0, 0.0, 0.0, 0.0]; 2];
+    let mut o = vec![[0.0; 4]; 2];
+    assert!(
+        b::quat_compose(&a, &c, &mut o).is_err(),
+        "inputs of two lengths"
+    );
+    let (x, y) = (vec![0.0; 3], vec![0.0; 2]);
+    let (mut ox, mut oy, mut oz) = (vec![0.0; 3], vec![0.0; 3], vec![0.0; 3]);
+    assert!(b::se3_act_soa(&t, [&x, &y, &x], [&mut ox, &mut oy, &mut oz]).is_err());
+}
