@@ -1,8 +1,9 @@
 //! Batches: one generated kernel over many elements — a point cloud by one pose, a trajectory
 //! of compositions, conversions of many rotations — as array-of-structures slices
 //! (`&[[f64; 3]]`, the layout of a 3×N column-major matrix, nalgebra's `Point3` slices cast
-//! with `as_chunks`) and, for the actions, structure-of-arrays (`x`, `y`, `z` slices, which
-//! the compiler vectorises: the kernels are straight-line code).
+//! with `as_chunks`) and, for the actions, structure-of-arrays (`x`, `y`, `z` slices), which
+//! run four points at a time through the kernels' lane forms (`kernels::*_lanes` over
+//! [`crate::lanes::F64x4`]: straight-line code, IEEE per lane, so equal bit for bit).
 //!
 //! Every function checks that its output has the input's length (a [`LengthMismatch`]
 //! otherwise) and is the scalar kernel applied element by element, so results equal the
@@ -21,6 +22,7 @@
 //! ```
 
 use crate::kernels as k;
+use crate::lanes::Wide;
 use crate::Real;
 use core::fmt;
 
@@ -93,9 +95,9 @@ fn each2<A: Sync, B: Sync, O: Send>(
 }
 
 macro_rules! act {
-    ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal, $p:literal;)*) => {$(
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal, $p:literal;)*) => {$(
         $(#[$m])*
-        pub fn $name<T: Real + Send + Sync>(
+        pub fn $name<T: Wide>(
             a: &[T; $n],
             points: &[[T; $p]],
             out: &mut [[T; $p]],
@@ -109,25 +111,25 @@ macro_rules! act {
 
 act! {
     /// `R·p` for each point (`so3_act`).
-    so3_act, so3_act, 9, 3;
+    so3_act, so3_act, so3_act_lanes, 9, 3;
     /// `R·p + t` for each point (`se3_act`).
-    se3_act, se3_act, 12, 3;
+    se3_act, se3_act, se3_act_lanes, 12, 3;
     /// `q·p·q⁻¹` for each point (`quat_act`).
-    quat_act, quat_act, 4, 3;
+    quat_act, quat_act, quat_act_lanes, 4, 3;
     /// `q·p·q⁻¹ + t` for each point (`vq_act`).
-    vq_act, vq_act, 7, 3;
+    vq_act, vq_act, vq_act_lanes, 7, 3;
     /// The unit dual quaternion's action on each point (`udq_act`).
-    udq_act, udq_act, 8, 3;
+    udq_act, udq_act, udq_act_lanes, 8, 3;
     /// `R·p` in the plane for each point (`so2_act`).
-    so2_act, so2_act, 2, 2;
+    so2_act, so2_act, so2_act_lanes, 2, 2;
     /// `R·p + t` in the plane for each point (`se2_act`).
-    se2_act, se2_act, 4, 2;
+    se2_act, se2_act, se2_act_lanes, 4, 2;
 }
 
 macro_rules! pairwise {
-    ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal;)*) => {$(
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal;)*) => {$(
         $(#[$m])*
-        pub fn $name<T: Real + Send + Sync>(
+        pub fn $name<T: Wide>(
             a: &[[T; $n]],
             b: &[[T; $n]],
             out: &mut [[T; $n]],
@@ -142,17 +144,42 @@ macro_rules! pairwise {
 
 pairwise! {
     /// `aᵢ·bᵢ` for rotation matrices.
-    so3_compose, so3_compose, 9;
+    so3_compose, so3_compose, so3_compose_lanes, 9;
     /// `aᵢ·bᵢ` for (R, t) poses.
-    se3_compose, se3_compose, 12;
+    se3_compose, se3_compose, se3_compose_lanes, 12;
     /// `aᵢ·bᵢ` for unit quaternions.
-    quat_compose, quat_compose, 4;
+    quat_compose, quat_compose, quat_compose_lanes, 4;
     /// `aᵢ·bᵢ` for vector–quaternion poses.
-    vq_compose, vq_compose, 7;
+    vq_compose, vq_compose, vq_compose_lanes, 7;
     /// `aᵢ·bᵢ` for unit dual quaternions.
-    udq_compose, udq_compose, 8;
+    udq_compose, udq_compose, udq_compose_lanes, 8;
     /// `aᵢ·bᵢ` in SE(2).
-    se2_compose, se2_compose, 4;
+    se2_compose, se2_compose, se2_compose_lanes, 4;
+}
+
+macro_rules! lanes_map {
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $a:literal, $o:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Wide>(
+            input: &[[T; $a]],
+            out: &mut [[T; $o]],
+        ) -> Result<(), LengthMismatch> {
+            check(input.len(), out.len())?;
+            each(input, out, |x, o| *o = k::$kernel(x));
+            Ok(())
+        }
+    )*};
+}
+
+lanes_map! {
+    /// The inverse of each (R, t) pose.
+    se3_inverse, se3_inverse, se3_inverse_lanes, 12, 12;
+    /// The inverse of each vector–quaternion pose.
+    vq_inverse, vq_inverse, vq_inverse_lanes, 7, 7;
+    /// The inverse (conjugate) of each unit quaternion.
+    quat_inverse, quat_inverse, quat_inverse_lanes, 4, 4;
+    /// The rotation matrix of each unit quaternion.
+    quat_to_matrix, quat_to_matrix, quat_to_matrix_lanes, 4, 9;
 }
 
 macro_rules! map {
@@ -170,57 +197,73 @@ macro_rules! map {
 }
 
 map! {
-    /// The inverse of each (R, t) pose.
-    se3_inverse, se3_inverse, 12, 12;
-    /// The inverse of each vector–quaternion pose.
-    vq_inverse, vq_inverse, 7, 7;
-    /// The inverse (conjugate) of each unit quaternion.
-    quat_inverse, quat_inverse, 4, 4;
     /// The rotation matrix of each (roll, pitch, yaw), zyx (Eq. 2.15).
     so3_from_rpy_zyx, so3_from_rpy_zyx, 3, 9;
     /// The (roll, pitch, yaw), zyx, of each rotation matrix.
     so3_to_rpy_zyx, so3_to_rpy_zyx, 9, 3;
     /// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0).
     quat_from_matrix, quat_from_matrix, 9, 4;
-    /// The rotation matrix of each unit quaternion.
-    quat_to_matrix, quat_to_matrix, 4, 9;
     /// The unit quaternion of each rotation vector.
     quat_exp, quat_exp, 3, 4;
     /// The rotation vector of each unit quaternion.
     quat_log, quat_log, 4, 3;
 }
 
-/// `R·p + t` on points given as three coordinate slices (structure of arrays), written to
-/// three output slices; the loop is straight-line code the compiler vectorises.
-///
-/// ```
-/// use pose_runtime::batch::se3_act_soa;
-/// let t = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
-/// let (x, y, z) = (vec![1.0; 8], vec![0.0; 8], vec![0.0; 8]);
-/// let (mut ox, mut oy, mut oz) = (vec![0.0; 8], vec![0.0; 8], vec![0.0; 8]);
-/// se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
-/// assert_eq!((ox[7], oy[7], oz[7]), (2.0, 2.0, 3.0));
-/// ```
-pub fn se3_act_soa<T: Real + Send + Sync>(
-    a: &[T; 12],
-    p: [&[T]; 3],
-    out: [&mut [T]; 3],
-) -> Result<(), LengthMismatch> {
-    let n = p[0].len();
-    for s in &p[1..] {
-        check(n, s.len())?;
-    }
-    for s in &out {
-        check(n, s.len())?;
-    }
-    let [ox, oy, oz] = out;
-    for i in 0..n {
-        let r = k::se3_act(a, &[p[0][i], p[1][i], p[2][i]]);
-        ox[i] = r[0];
-        oy[i] = r[1];
-        oz[i] = r[2];
-    }
-    Ok(())
+macro_rules! act_soa {
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Wide>(
+            a: &[T; $n],
+            p: [&[T]; 3],
+            out: [&mut [T]; 3],
+        ) -> Result<(), LengthMismatch> {
+            let n = p[0].len();
+            for s in &p[1..] {
+                check(n, s.len())?;
+            }
+            for s in &out {
+                check(n, s.len())?;
+            }
+            let [ox, oy, oz] = out;
+            let al: [T::X4; $n] = core::array::from_fn(|i| T::splat(a[i]));
+            let four = n - n % 4;
+            for i in (0..four).step_by(4) {
+                let ld = |s: &[T]| T::load4(&s[i..i + 4]);
+                let r = k::$lanes(&al, &[ld(p[0]), ld(p[1]), ld(p[2])]);
+                T::store4(r[0], &mut ox[i..i + 4]);
+                T::store4(r[1], &mut oy[i..i + 4]);
+                T::store4(r[2], &mut oz[i..i + 4]);
+            }
+            for i in four..n {
+                let r = k::$kernel(a, &[p[0][i], p[1][i], p[2][i]]);
+                ox[i] = r[0];
+                oy[i] = r[1];
+                oz[i] = r[2];
+            }
+            Ok(())
+        }
+    )*};
+}
+
+act_soa! {
+    /// `R·p + t` on points given as three coordinate slices (structure of arrays), written
+    /// to three output slices, four points at a time through `se3_act_lanes` (one core).
+    ///
+    /// ```
+    /// use pose_runtime::batch::se3_act_soa;
+    /// let t = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+    /// let (x, y, z) = (vec![1.0; 7], vec![0.0; 7], vec![0.0; 7]);
+    /// let (mut ox, mut oy, mut oz) = (vec![0.0; 7], vec![0.0; 7], vec![0.0; 7]);
+    /// se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+    /// assert_eq!((ox[6], oy[6], oz[6]), (2.0, 2.0, 3.0));
+    /// ```
+    se3_act_soa, se3_act, se3_act_lanes, 12;
+    /// `R·p` on points as three coordinate slices.
+    so3_act_soa, so3_act, so3_act_lanes, 9;
+    /// `q·p·q⁻¹` on points as three coordinate slices.
+    quat_act_soa, quat_act, quat_act_lanes, 4;
+    /// `q·p·q⁻¹ + t` on points as three coordinate slices.
+    vq_act_soa, vq_act, vq_act_lanes, 7;
 }
 
 /// The points of a 3×N column-major buffer (nalgebra's `Matrix3xX`, the session's point

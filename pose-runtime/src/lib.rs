@@ -23,6 +23,7 @@ pub mod classic;
 #[cfg(feature = "std")]
 pub mod format;
 pub mod group;
+pub mod lanes;
 pub mod plucker;
 mod real;
 pub mod types;
@@ -31,5 +32,5 @@ pub use real::Real;
 /// The generated kernels, one per (group, operation) of `pose_sym::codegen::catalog`.
 /// Each function's documentation carries its formula and op count.
 pub mod kernels {
-    pose_codegen::catalog!(crate::Real);
+    pose_codegen::catalog!(crate::Real, crate::lanes::Lanes);
 }

@@ -81,6 +81,20 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
         let (mut ox, mut oy, mut oz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         b::se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
         assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::se3_act(&t, &pts[i])));
+        b::vq_act_soa(&v, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+        assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::vq_act(&v, &pts[i])));
+        b::quat_act_soa(&q, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+        assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::quat_act(&q, &pts[i])));
+        // An odd length: the last points through the scalar kernel.
+        let m = n - 3;
+        b::so3_act_soa(
+            &t[..9].try_into().unwrap(),
+            [&x[..m], &y[..m], &z[..m]],
+            [&mut ox[..m], &mut oy[..m], &mut oz[..m]],
+        )
+        .unwrap();
+        let r: [f64; 9] = t[..9].try_into().unwrap();
+        assert!((0..m).all(|i| [ox[i], oy[i], oz[i]] == k::so3_act(&r, &pts[i])));
         // A 3×N column-major buffer is a slice of points.
         let flat: Vec<f64> = pts.iter().flatten().copied().collect();
         assert_eq!(b::as_points(&flat).unwrap(), &pts[..]);

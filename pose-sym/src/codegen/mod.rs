@@ -775,13 +775,27 @@ pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
 /// `BY_NAME`: each kernel by name on flat `f64` buffers (its parameters' elements in order,
 /// its result's elements), so any kernel can be run generically — what the C and JavaScript
 /// back ends are tested against.
-pub fn expand_catalog(real: &syn::Path) -> syn::Result<TokenStream> {
+///
+/// With `lanes`, every kernel that is straight-line arithmetic (no branch, no call) is also
+/// emitted as `NAME_lanes`, generic over that trait instead — the operations a SIMD lane type
+/// has (`+ − × ÷`, negation, literals), so a batch can run it on several elements at once.
+pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Result<TokenStream> {
     let mut out = TokenStream::new();
     let mut table = Vec::new();
     for e in catalog::CATALOG {
         let item: syn::ItemFn = syn::parse_str(e.spec)?;
         let k = generate(&item, real)?;
         out.extend(k.tokens.clone());
+        if let Some(lanes) = lanes {
+            if k.ops.call == 0 && !has_branch(&k.body) {
+                let mut lane_item = item.clone();
+                lane_item.sig.ident = format_ident!("{}_lanes", k.name);
+                lane_item.attrs.push(syn::parse_quote!(
+                    #[doc = " The same kernel over a lane type (straight-line arithmetic)."]
+                ));
+                out.extend(generate(&lane_item, lanes)?.tokens);
+            }
+        }
         let name = format_ident!("{}", k.name);
         let flat = format_ident!("flat_{}", k.name);
         let mut offset = 0usize;
@@ -847,6 +861,14 @@ pub fn expand_catalog(real: &syn::Path) -> syn::Result<TokenStream> {
         pub const BY_NAME: &[(&str, usize, usize, fn(&[f64], &mut [f64]) -> bool)] = &[#(#table),*];
     });
     Ok(out)
+}
+
+fn has_branch(b: &Body) -> bool {
+    match b {
+        Body::Leaf(_) => false,
+        Body::Let { body, .. } => has_branch(body),
+        Body::Branch { .. } => true,
+    }
 }
 
 /// Generates one kernel from spec text (for `pose codegen` and tests).
