@@ -1,0 +1,80 @@
+//! One path over N elements, for counting instructions per element with callgrind (steady
+//! where timings are noisy): run it at N and 2N and divide the difference by N.
+//!
+//! `valgrind --tool=callgrind target/release/examples/per_element se3_act_batch 100000`
+//!
+//! Paths: `setup` (the inputs only, to subtract), `se3_act_scalar` (a loop over the kernel), `se3_act_batch`, `se3_act_soa`,
+//! `se3_act_nalgebra`, `quat_exp`, `quat_log`, `to_rpy_batch`, `to_rpy_nalgebra`.
+
+use nalgebra as na;
+use pose_runtime::batch as b;
+use pose_runtime::kernels as k;
+use std::hint::black_box;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let (Some(path), Some(n)) = (
+        args.get(1),
+        args.get(2).and_then(|n| n.parse::<usize>().ok()),
+    ) else {
+        eprintln!("usage: per_element PATH N");
+        std::process::exit(2);
+    };
+    let t = [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.5, -1.0, 2.0];
+    let pts: Vec<[f64; 3]> = (0..n)
+        .map(|i| {
+            let x = i as f64 * 1e-3;
+            [x.sin(), x.cos(), x]
+        })
+        .collect();
+    // Every path makes the same inputs, so `setup` (which stops here) is what to subtract.
+    let quats: Vec<[f64; 4]> = pts
+        .iter()
+        .map(|w| {
+            let q = k::quat_exp(w);
+            k::quat_compose(&q, &q)
+        })
+        .collect();
+    let mats: Vec<[f64; 9]> = pts.iter().map(k::so3_from_rpy_zyx).collect();
+    let cols: [Vec<f64>; 3] = core::array::from_fn(|j| pts.iter().map(|p| p[j]).collect());
+    let mut ocols: [Vec<f64>; 3] = core::array::from_fn(|_| vec![0.0; n]);
+    let mut q4 = vec![[0.0; 4]; n];
+    let mut out = vec![[0.0; 3]; n];
+    match path.as_str() {
+        "setup" => {}
+        "se3_act_scalar" => {
+            for (o, p) in out.iter_mut().zip(&pts) {
+                *o = k::se3_act(&t, p);
+            }
+        }
+        "se3_act_batch" => b::se3_act(&t, &pts, &mut out).unwrap(),
+        "se3_act_soa" => {
+            let [x, y, z] = &mut ocols;
+            b::se3_act_soa(&t, [&cols[0], &cols[1], &cols[2]], [x, y, z]).unwrap();
+        }
+        "se3_act_nalgebra" => {
+            let iso = na::IsometryMatrix3::from_parts(
+                na::Translation3::new(t[9], t[10], t[11]),
+                na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(&t[..9])),
+            );
+            for (o, p) in out.iter_mut().zip(&pts) {
+                *o = (iso * na::Point3::from(*p)).coords.into();
+            }
+        }
+        "quat_exp" => b::quat_exp(&pts, &mut q4).unwrap(),
+        "quat_log" => b::quat_log(&quats, &mut out).unwrap(),
+        "to_rpy_batch" => b::so3_to_rpy_zyx(&mats, &mut out).unwrap(),
+        "to_rpy_nalgebra" => {
+            for (o, m) in out.iter_mut().zip(&mats) {
+                let r = na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(m));
+                let (a, b, c) = r.euler_angles();
+                *o = [a, b, c];
+            }
+        }
+        other => {
+            eprintln!("unknown path {other}");
+            std::process::exit(2);
+        }
+    }
+    black_box((&out, &ocols, &q4));
+}
