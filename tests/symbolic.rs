@@ -179,3 +179,41 @@ fn numbers_and_symbols_agree_where_coefficients_overflow() {
     );
     assert!((num(&s, "M") - num(&s, "N")).abs().max() < 1e-12);
 }
+
+#[test]
+fn transforms_written_as_literals_reason_like_the_constructors() {
+    // [R t; 0 0 0 1] keeps R's product of generators: a chain of sixteen such literals and its
+    // inverse is the identity without expanding the entries, and the literal's entries are
+    // the ones written.
+    let mut s = Session::new();
+    let mut src = String::from("syms q1 q2 q3 q4 q5 q6 q7 q8 l real\nT = eye(4);\n");
+    for i in 1..=8 {
+        src.push_str(&format!(
+            "T = T * [rotz(q{i}) [l; 0; 0]; 0 0 0 1] * [roty(q{i}) [0; 0; l]; 0 0 0 1];\n"
+        ));
+    }
+    src.push_str(
+        "I = simplify(T * inv(T)); D = simplify(det(T));\nA = [rotz(q1) [l; 2; 0]; 0 0 0 1];",
+    );
+    run(&mut s, &src);
+    let i = sym(&s, "I").to_matrix().unwrap();
+    for r in 0..4 {
+        for c in 0..4 {
+            let e = i.entry(r, c);
+            assert!(
+                if r == c { e.is_one() } else { e.is_zero() },
+                "({r}, {c}) = {e}"
+            );
+        }
+    }
+    assert!(sym(&s, "D").to_matrix().unwrap().entry(0, 0).is_one());
+    let a = sym(&s, "A").to_matrix().unwrap();
+    assert_eq!(a.entry(0, 0).to_string(), "cos(q1)");
+    assert_eq!(a.entry(0, 3).to_string(), "l");
+    assert_eq!(a.entry(1, 3).to_string(), "2");
+    assert!(a.entry(3, 3).is_one() && a.entry(3, 0).is_zero());
+    assert!(
+        a.word().is_some(),
+        "the literal carries its product of generators"
+    );
+}

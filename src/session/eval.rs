@@ -967,7 +967,38 @@ fn pick<T, M>(
 }
 
 /// A matrix literal with a symbolic element: every element lifted, concatenated exactly.
+/// `[R t; 0 … 0 1]` written as a literal: the homogeneous transform of R and t, which keeps
+/// R's product of generators (`transl(t)·r2t(R)`), so products of such literals are reasoned
+/// about as the constructors' are.
+fn homogeneous_literal(vals: &[Vec<(Value, Span)>]) -> R<Option<Matrix>> {
+    let [top, bottom] = vals else {
+        return Ok(None);
+    };
+    let [(r, ra), (t, ta)] = top.as_slice() else {
+        return Ok(None);
+    };
+    let (Some(r), Some(t)) = (lift(r, *ra)?.to_matrix(), lift(t, *ta)?.to_matrix()) else {
+        return Ok(None);
+    };
+    let n = r.rows();
+    if !(2..=3).contains(&n) || r.cols() != n || t.shape() != (n, 1) {
+        return Ok(None);
+    }
+    let mut last = Vec::new();
+    for (v, at) in bottom {
+        match lift(v, *at)?.to_matrix() {
+            Some(m) if m.rows() == 1 => last.extend(m.entries().iter().cloned()),
+            _ => return Ok(None),
+        }
+    }
+    let ok = last.len() == n + 1 && last[..n].iter().all(|e| e.is_zero()) && last[n].is_one();
+    Ok(ok.then(|| Matrix::homogeneous(&r, &t)))
+}
+
 fn sym_literal(vals: &[Vec<(Value, Span)>]) -> R<Value> {
+    if let Some(m) = homogeneous_literal(vals)? {
+        return Ok(Value::Sym(SymValue::from_matrix(m)));
+    }
     let mut acc: Option<Matrix> = None;
     for row in vals {
         let mut r: Option<Matrix> = None;
