@@ -493,10 +493,10 @@ pub fn build(
             }
             let n = t.dim();
             // The exponential's own leaves, then Jr at its argument.
-            let x = entries[0].clone();
+            // The argument's own entries (a parameter's symbols), so that the exponential's
+            // θ², θ and half-angle functions are shared with Jr's.
+            let xs = entries[0].clone();
             let body = value.body.flat_map(&mut |v| {
-                let names = fresh.names(x.len());
-                let xs: Vec<Expr> = names.iter().map(Expr::symbol).collect();
                 let arm = |form: Form| leaf(v, &[lie::jacobian(t, Which::Right, &xs, form)]);
                 let b = if t == Tangent::SO2 {
                     leaf(v, &[Matrix::identity(1)])
@@ -507,7 +507,7 @@ pub fn build(
                         otherwise: Box::new(arm(Form::Exact)),
                     }
                 };
-                lets(names, x.clone(), b)
+                b
             });
             Ok((vec![target, jac(n, n)], body))
         }
