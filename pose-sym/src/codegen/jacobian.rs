@@ -179,14 +179,7 @@ fn quat_log_jr_inverse(fresh: &mut Fresh, q: &[Expr]) -> Body {
     let n2 = Expr::symbol(&n2n[0]);
     let n = n2.sqrt();
     let mut arm = |sign: i64, small: bool| {
-        let s = &q[0] * Expr::int(sign);
-        let (f, d) = if small {
-            (Expr::int(2 * sign) / &s, Expr::frac(1, 12))
-        } else {
-            let at = n.atan2(&s);
-            let d = (Expr::one() - &at * &s / &n) / (Expr::int(4) * at.powi(2));
-            (Expr::int(2 * sign) * &at / &n, d)
-        };
+        let (f, d) = super::model::quat_log_factors(&q[0], &n, sign, small);
         let wn = fresh.names(3);
         let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
         let j = lie_so3_inverse(&w, &d);
@@ -498,7 +491,7 @@ pub fn build(
             let xs = entries[0].clone();
             let body = value.body.flat_map(&mut |v| {
                 let arm = |form: Form| leaf(v, &[lie::jacobian(t, Which::Right, &xs, form)]);
-                let b = if t == Tangent::SO2 {
+                if t == Tangent::SO2 {
                     leaf(v, &[Matrix::identity(1)])
                 } else {
                     Body::Branch {
@@ -506,8 +499,7 @@ pub fn build(
                         then: Box::new(arm(Form::Series)),
                         otherwise: Box::new(arm(Form::Exact)),
                     }
-                };
-                b
+                }
             });
             Ok((vec![target, jac(n, n)], body))
         }

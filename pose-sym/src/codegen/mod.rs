@@ -180,9 +180,20 @@ impl Eval<'_> {
             let v = self.expr(e, true)?;
             return Ok((vec![v.kind], v.body));
         }
-        let mut vals = Vec::new();
-        let mut opts = Vec::new();
-        for a in &c.args {
+        let args: Vec<&syn::Expr> = c.args.iter().collect();
+        let (vals, opts) = self.values_and_options(Vec::new(), &args)?;
+        jacobian::build(&name, &vals, &opts, self.ret, &mut self.fresh).or_else(|m| err(sp, m))
+    }
+
+    /// A call's arguments: the values (after `first`, a method's receiver) and the string
+    /// options (`"zyx"`, `"split"`), in order.
+    fn values_and_options(
+        &mut self,
+        first: Vec<Value>,
+        args: &[&syn::Expr],
+    ) -> syn::Result<(Vec<Value>, Vec<String>)> {
+        let (mut vals, mut opts) = (first, Vec::new());
+        for a in args {
             if matches!(
                 a,
                 syn::Expr::Lit(syn::ExprLit {
@@ -195,7 +206,7 @@ impl Eval<'_> {
                 vals.push(self.expr(a, false)?);
             }
         }
-        jacobian::build(&name, &vals, &opts, self.ret, &mut self.fresh).or_else(|m| err(sp, m))
+        Ok((vals, opts))
     }
 
     fn expr(&mut self, e: &syn::Expr, top: bool) -> syn::Result<Value> {
@@ -272,21 +283,7 @@ impl Eval<'_> {
         top: bool,
     ) -> syn::Result<Value> {
         let lift = |r: Result<Value, String>| r.or_else(|m| err(span, m));
-        let mut vals: Vec<Value> = recv.into_iter().collect();
-        let mut opts: Vec<String> = Vec::new();
-        for a in args {
-            if matches!(
-                a,
-                syn::Expr::Lit(syn::ExprLit {
-                    lit: syn::Lit::Str(_),
-                    ..
-                })
-            ) {
-                opts.push(str_arg(a)?);
-            } else {
-                vals.push(self.expr(a, false)?);
-            }
-        }
+        let (vals, opts) = self.values_and_options(recv.into_iter().collect(), args)?;
         let want = |n: usize| -> syn::Result<()> {
             if vals.len() == n {
                 Ok(())

@@ -1347,6 +1347,21 @@ fn vq_exp(fresh: &mut Fresh, a: &[Expr]) -> Body {
     )
 }
 
+/// What a quaternion's logarithm is made of, for the arm with s's sign `sign` (q flipped to
+/// s ≥ 0) and |u| tiny or not: the factor f with ω = f·u (2·atan2(|u|, s)/|u|, or 2/s when
+/// tiny) and D = (1 − (θ/2)·cot(θ/2))/θ² from θ/2 = atan2(|u|, s), cot(θ/2) = s/|u| (1/12 when
+/// tiny) — the ω×² coefficient of V⁻¹ and of Jr⁻¹, with no further trigonometry.
+pub(super) fn quat_log_factors(s0: &Expr, n: &Expr, sign: i64, small: bool) -> (Expr, Expr) {
+    let s = s0 * Expr::int(sign);
+    if small {
+        (Expr::int(2 * sign) / &s, Expr::frac(1, 12))
+    } else {
+        let at = n.atan2(&s);
+        let d = (Expr::one() - &at * &s / n) / (Expr::int(4) * at.powi(2));
+        (Expr::int(2 * sign) * &at / n, d)
+    }
+}
+
 /// The logarithm of a vector–quaternion pose as a twist: ω from the atan2 quaternion log, and
 /// v = t − ½ ω×t + D ω×(ω×t) with D = (1 − (θ/2)·cot(θ/2))/θ², where θ/2 = atan2(|u|, s) and
 /// cot(θ/2) = s/|u| come from the quaternion itself.
@@ -1358,14 +1373,7 @@ fn vq_log(fresh: &mut Fresh, a: &[Expr]) -> Body {
     let n2v = Expr::add(u.iter().map(|x| x.powi(2)).collect());
     let n = n2.sqrt();
     let mut arm = |sign: i64, small: bool| {
-        let s = s0 * Expr::int(sign);
-        let (f, d) = if small {
-            (Expr::int(2 * sign) / &s, Expr::frac(1, 12))
-        } else {
-            let at = n.atan2(&s);
-            let d = (Expr::one() - &at * &s / &n) / (Expr::int(4) * at.powi(2));
-            (Expr::int(2 * sign) * &at / &n, d)
-        };
+        let (f, d) = quat_log_factors(s0, &n, sign, small);
         let wn = fresh.names(3);
         let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
         let cn = fresh.names(3);
