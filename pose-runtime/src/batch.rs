@@ -1,7 +1,6 @@
 //! Batches: one generated kernel over many elements — a point cloud by one pose, a trajectory
 //! of compositions, conversions of many rotations — as array-of-structures slices
-//! (`&[[f64; 3]]`, the layout of a 3×N column-major matrix, nalgebra's `Point3` slices cast
-//! with `as_chunks`) and, for the actions, structure-of-arrays (`x`, `y`, `z` slices), which
+//! (`&[[f64; 3]]`: a 3×N column-major buffer is one through the standard `as_chunks`) and, for the actions, structure-of-arrays (`x`, `y`, `z` slices), which
 //! run four points at a time through the kernels' lane forms (`kernels::*_lanes` over
 //! [`crate::lanes::F64x4`]: straight-line code, IEEE per lane, so equal bit for bit).
 //!
@@ -95,9 +94,9 @@ fn each2<A: Sync, B: Sync, O: Send>(
 }
 
 macro_rules! act {
-    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal, $p:literal;)*) => {$(
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal, $p:literal;)*) => {$(
         $(#[$m])*
-        pub fn $name<T: Wide>(
+        pub fn $name<T: Real + Send + Sync>(
             a: &[T; $n],
             points: &[[T; $p]],
             out: &mut [[T; $p]],
@@ -111,25 +110,25 @@ macro_rules! act {
 
 act! {
     /// `R·p` for each point (`so3_act`).
-    so3_act, so3_act, so3_act_lanes, 9, 3;
+    so3_act, so3_act, 9, 3;
     /// `R·p + t` for each point (`se3_act`).
-    se3_act, se3_act, se3_act_lanes, 12, 3;
+    se3_act, se3_act, 12, 3;
     /// `q·p·q⁻¹` for each point (`quat_act`).
-    quat_act, quat_act, quat_act_lanes, 4, 3;
+    quat_act, quat_act, 4, 3;
     /// `q·p·q⁻¹ + t` for each point (`vq_act`).
-    vq_act, vq_act, vq_act_lanes, 7, 3;
+    vq_act, vq_act, 7, 3;
     /// The unit dual quaternion's action on each point (`udq_act`).
-    udq_act, udq_act, udq_act_lanes, 8, 3;
+    udq_act, udq_act, 8, 3;
     /// `R·p` in the plane for each point (`so2_act`).
-    so2_act, so2_act, so2_act_lanes, 2, 2;
+    so2_act, so2_act, 2, 2;
     /// `R·p + t` in the plane for each point (`se2_act`).
-    se2_act, se2_act, se2_act_lanes, 4, 2;
+    se2_act, se2_act, 4, 2;
 }
 
 macro_rules! pairwise {
-    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal;)*) => {$(
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal;)*) => {$(
         $(#[$m])*
-        pub fn $name<T: Wide>(
+        pub fn $name<T: Real + Send + Sync>(
             a: &[[T; $n]],
             b: &[[T; $n]],
             out: &mut [[T; $n]],
@@ -144,42 +143,17 @@ macro_rules! pairwise {
 
 pairwise! {
     /// `aᵢ·bᵢ` for rotation matrices.
-    so3_compose, so3_compose, so3_compose_lanes, 9;
+    so3_compose, so3_compose, 9;
     /// `aᵢ·bᵢ` for (R, t) poses.
-    se3_compose, se3_compose, se3_compose_lanes, 12;
+    se3_compose, se3_compose, 12;
     /// `aᵢ·bᵢ` for unit quaternions.
-    quat_compose, quat_compose, quat_compose_lanes, 4;
+    quat_compose, quat_compose, 4;
     /// `aᵢ·bᵢ` for vector–quaternion poses.
-    vq_compose, vq_compose, vq_compose_lanes, 7;
+    vq_compose, vq_compose, 7;
     /// `aᵢ·bᵢ` for unit dual quaternions.
-    udq_compose, udq_compose, udq_compose_lanes, 8;
+    udq_compose, udq_compose, 8;
     /// `aᵢ·bᵢ` in SE(2).
-    se2_compose, se2_compose, se2_compose_lanes, 4;
-}
-
-macro_rules! lanes_map {
-    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $a:literal, $o:literal;)*) => {$(
-        $(#[$m])*
-        pub fn $name<T: Wide>(
-            input: &[[T; $a]],
-            out: &mut [[T; $o]],
-        ) -> Result<(), LengthMismatch> {
-            check(input.len(), out.len())?;
-            each(input, out, |x, o| *o = k::$kernel(x));
-            Ok(())
-        }
-    )*};
-}
-
-lanes_map! {
-    /// The inverse of each (R, t) pose.
-    se3_inverse, se3_inverse, se3_inverse_lanes, 12, 12;
-    /// The inverse of each vector–quaternion pose.
-    vq_inverse, vq_inverse, vq_inverse_lanes, 7, 7;
-    /// The inverse (conjugate) of each unit quaternion.
-    quat_inverse, quat_inverse, quat_inverse_lanes, 4, 4;
-    /// The rotation matrix of each unit quaternion.
-    quat_to_matrix, quat_to_matrix, quat_to_matrix_lanes, 4, 9;
+    se2_compose, se2_compose, 4;
 }
 
 macro_rules! map {
@@ -197,6 +171,14 @@ macro_rules! map {
 }
 
 map! {
+    /// The inverse of each (R, t) pose.
+    se3_inverse, se3_inverse, 12, 12;
+    /// The inverse of each vector–quaternion pose.
+    vq_inverse, vq_inverse, 7, 7;
+    /// The inverse (conjugate) of each unit quaternion.
+    quat_inverse, quat_inverse, 4, 4;
+    /// The rotation matrix of each unit quaternion.
+    quat_to_matrix, quat_to_matrix, 4, 9;
     /// The rotation matrix of each (roll, pitch, yaw), zyx (Eq. 2.15).
     so3_from_rpy_zyx, so3_from_rpy_zyx, 3, 9;
     /// The (roll, pitch, yaw), zyx, of each rotation matrix.
@@ -264,17 +246,4 @@ act_soa! {
     quat_act_soa, quat_act, quat_act_lanes, 4;
     /// `q·p·q⁻¹ + t` on points as three coordinate slices.
     vq_act_soa, vq_act, vq_act_lanes, 7;
-}
-
-/// The points of a 3×N column-major buffer (nalgebra's `Matrix3xX`, the session's point
-/// sets) as `[x, y, z]` elements: `None` unless its length is a multiple of 3.
-pub fn as_points<T>(flat: &[T]) -> Option<&[[T; 3]]> {
-    let (p, rest) = flat.as_chunks::<3>();
-    rest.is_empty().then_some(p)
-}
-
-/// [`as_points`] for a buffer to write.
-pub fn as_points_mut<T>(flat: &mut [T]) -> Option<&mut [[T; 3]]> {
-    let (p, rest) = flat.as_chunks_mut::<3>();
-    rest.is_empty().then_some(p)
 }

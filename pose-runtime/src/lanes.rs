@@ -5,7 +5,8 @@
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-/// What a straight-line kernel needs of its scalar: `+ − × ÷`, negation and literals.
+/// What a straight-line kernel needs of its scalar: `+ − × ÷`, negation and literals (every
+/// [`crate::Real`] is one; a SIMD vector is one too).
 ///
 /// ```
 /// use pose_runtime::lanes::{F64x4, Lanes};
@@ -24,7 +25,7 @@ pub trait Lanes:
     + Div<Output = Self>
     + Neg<Output = Self>
 {
-    /// A literal in every lane.
+    /// A literal (rounded to this type), in every lane.
     fn lit(v: f64) -> Self;
 }
 
@@ -121,7 +122,7 @@ lane_type!(
 
 /// A scalar with a four-lane vector type: how a structure-of-arrays batch loads four
 /// consecutive values into lanes and stores them back.
-pub trait Wide: crate::Real + Lanes + Send + Sync {
+pub trait Wide: crate::Real + Send + Sync {
     /// The vector of four.
     type X4: Lanes + Send + Sync;
     /// Every lane `v`.

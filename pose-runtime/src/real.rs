@@ -1,26 +1,17 @@
 //! The scalar trait the generated kernels are generic over.
 
-use core::ops::{Add, Div, Mul, Neg, Sub};
+use crate::lanes::Lanes;
 
-/// A real scalar: `f32` or `f64`. The kernels use only these operations, so they need no
+/// A real scalar: `f32` or `f64`. The kernels use only these operations — a lane type's
+/// arithmetic and literals ([`Lanes`]), comparisons and the functions below — so they need no
 /// allocation and nothing beyond `core` (with the `libm` feature, no `std` either).
 ///
 /// ```
-/// use pose_runtime::Real;
-/// assert_eq!(<f64 as Real>::lit(0.5), 0.5);
+/// use pose_runtime::{lanes::Lanes, Real};
+/// assert_eq!(<f64 as Lanes>::lit(0.5), 0.5);
 /// assert_eq!(Real::atan2(1.0f32, 1.0), core::f32::consts::FRAC_PI_4);
 /// ```
-pub trait Real:
-    Copy
-    + PartialOrd
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-{
-    /// A literal, rounded to this type.
-    fn lit(v: f64) -> Self;
+pub trait Real: Lanes + PartialOrd {
     /// The value as an `f64` (for validation and display).
     fn to_f64(self) -> f64;
     /// Square root.
@@ -52,10 +43,6 @@ pub trait Real:
 macro_rules! real_impl {
     ($t:ty, $m:ident) => {
         impl Real for $t {
-            #[inline]
-            fn lit(v: f64) -> Self {
-                v as $t
-            }
             #[inline]
             fn to_f64(self) -> f64 {
                 self as f64

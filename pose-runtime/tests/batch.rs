@@ -95,10 +95,13 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
         .unwrap();
         let r: [f64; 9] = t[..9].try_into().unwrap();
         assert!((0..m).all(|i| [ox[i], oy[i], oz[i]] == k::so3_act(&r, &pts[i])));
-        // A 3×N column-major buffer is a slice of points.
+        // A 3×N column-major buffer (the session's point sets) is a slice of points.
         let flat: Vec<f64> = pts.iter().flatten().copied().collect();
-        assert_eq!(b::as_points(&flat).unwrap(), &pts[..]);
-        assert!(b::as_points(&flat[1..]).is_none());
+        let (cols, rest) = flat.as_chunks::<3>();
+        assert!(rest.is_empty());
+        let mut o = vec![[0.0; 3]; n];
+        b::se3_act(&t, cols, &mut o).unwrap();
+        assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::se3_act(&t, p)));
     }
 }
 

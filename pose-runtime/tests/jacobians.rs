@@ -73,10 +73,13 @@ impl Neg for D {
     }
 }
 
-impl Real for D {
+impl pose_runtime::lanes::Lanes for D {
     fn lit(v: f64) -> D {
         D::c(v)
     }
+}
+
+impl Real for D {
     fn to_f64(self) -> f64 {
         self.v
     }

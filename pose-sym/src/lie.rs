@@ -151,7 +151,7 @@ fn coefficients(t2: &Expr, form: Form) -> Coef {
 }
 
 /// `[a]×` of a 3-vector.
-fn hat3(a: &[Expr]) -> Matrix {
+pub(crate) fn hat3(a: &[Expr]) -> Matrix {
     skew(a).expect("a 3-vector")
 }
 
@@ -159,7 +159,7 @@ fn add(a: &Matrix, b: &Matrix) -> Matrix {
     a.try_add(b).expect("same shape")
 }
 
-fn mul(a: &Matrix, b: &Matrix) -> Matrix {
+pub(crate) fn mul(a: &Matrix, b: &Matrix) -> Matrix {
     a.try_mul(b).expect("compatible shapes")
 }
 
@@ -173,15 +173,29 @@ pub fn blocks(a: &Matrix, b: &Matrix, c: &Matrix, d: &Matrix) -> Matrix {
 /// The so(3) Jacobians: Jr = I − B ω× + C ω×², Jl = I + B ω× + C ω×²,
 /// Jr⁻¹ = I + ½ω× + D ω×², Jl⁻¹ = I − ½ω× + D ω×².
 fn so3(which: Which, w: &[Expr], k: &Coef) -> Matrix {
-    let wx = hat3(w);
-    let wx2 = mul(&wx, &wx);
     let (a, b) = match which {
         Which::Right => (-&k.b, k.c.clone()),
         Which::Left => (k.b.clone(), k.c.clone()),
         Which::RightInverse => (Expr::frac(1, 2), k.d.clone()),
         Which::LeftInverse => (Expr::frac(-1, 2), k.d.clone()),
     };
-    add(&add(&Matrix::identity(3), &wx.scale(&a)), &wx2.scale(&b))
+    so3_form(w, &a, &b)
+}
+
+/// `I + a·[ω]× + b·[ω]×²`: the shape of every so(3) Jacobian, for coefficients computed
+/// elsewhere (the quaternion log's D, from its own half angle).
+///
+/// ```
+/// use pose_sym::lie::so3_form;
+/// use pose_sym::Expr;
+/// let w = [Expr::zero(), Expr::zero(), Expr::sym("t")];
+/// let j = so3_form(&w, &Expr::frac(1, 2), &Expr::zero());
+/// assert_eq!(j.entry(1, 0).to_string(), "t/2");
+/// ```
+pub fn so3_form(w: &[Expr], a: &Expr, b: &Expr) -> Matrix {
+    let wx = hat3(w);
+    let wx2 = mul(&wx, &wx);
+    add(&add(&Matrix::identity(3), &wx.scale(a)), &wx2.scale(b))
 }
 
 /// se(3)'s Q(v, ω), the upper-right block of Jl(v, ω) (Barfoot's form).
@@ -329,7 +343,7 @@ pub fn jacobian(tangent: Tangent, which: Which, xi: &[Expr], form: Form) -> Matr
 pub fn adjoint(r: &Matrix, t: Option<&[Expr]>) -> Matrix {
     match (r.rows(), t) {
         (2, None) => Matrix::identity(1),
-        (3, None) => r.clone(),
+        (_, None) => r.clone(),
         (2, Some(t)) => {
             let e = r.entries();
             Matrix::new(
@@ -349,7 +363,6 @@ pub fn adjoint(r: &Matrix, t: Option<&[Expr]>) -> Matrix {
             )
         }
         (_, Some(t)) => blocks(r, &mul(&hat3(t), r), &Matrix::zeros(3, 3), r),
-        (_, None) => r.clone(),
     }
 }
 

@@ -160,24 +160,11 @@ impl Pose {
     /// `[R, (t₂, −t₁)ᵀ; 0, 1]` for SE2, `[1]` for SO2.
     pub fn adjoint(&self) -> DMatrix<f64> {
         use pose_runtime::group::Jacobians;
-        let d = |m: &dyn Fn(usize, usize) -> f64, n: usize| DMatrix::from_fn(n, n, m);
         match self {
-            Pose::SO2(a) => {
-                let m = a.adjoint();
-                d(&|i, j| m[(i, j)], 1)
-            }
-            Pose::SE2(a) => {
-                let m = a.adjoint();
-                d(&|i, j| m[(i, j)], 3)
-            }
-            Pose::SO3(a) => {
-                let m = a.adjoint();
-                d(&|i, j| m[(i, j)], 3)
-            }
-            Pose::SE3(a) => {
-                let m = a.adjoint();
-                d(&|i, j| m[(i, j)], 6)
-            }
+            Pose::SO2(a) => DMatrix::from_column_slice(1, 1, a.adjoint().as_slice()),
+            Pose::SE2(a) => DMatrix::from_column_slice(3, 3, a.adjoint().as_slice()),
+            Pose::SO3(a) => DMatrix::from_column_slice(3, 3, a.adjoint().as_slice()),
+            Pose::SE3(a) => DMatrix::from_column_slice(6, 6, a.adjoint().as_slice()),
         }
     }
 

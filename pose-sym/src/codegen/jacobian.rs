@@ -32,7 +32,7 @@
 use super::emit::Body;
 use super::model::{lets, mat, quat, quat_to_matrix, Fresh, Kind, OpError, Value};
 use crate::expr::{Expr, Func, Symbol};
-use crate::lie::{self, Form, Tangent, Which};
+use crate::lie::{self, hat3, mul, Form, Tangent, Which};
 use crate::matrix::Matrix;
 
 /// The spec functions this module defines.
@@ -107,10 +107,6 @@ fn neg(m: &Matrix) -> Matrix {
     m.map(|e| -e)
 }
 
-fn mul(a: &Matrix, b: &Matrix) -> Matrix {
-    a.try_mul(b).expect("compatible shapes")
-}
-
 /// `Ad(x⁻¹)` from x's rotation and translation: the adjoint of (Rᵀ, −Rᵀt).
 fn adjoint_inverse(r: &Matrix, t: &Option<Vec<Expr>>) -> Matrix {
     let rt = r.transpose();
@@ -122,10 +118,6 @@ fn adjoint_inverse(r: &Matrix, t: &Option<Vec<Expr>>) -> Matrix {
             .collect::<Vec<_>>()
     });
     lie::adjoint(&rt, ti.as_deref())
-}
-
-fn hat3(v: &[Expr]) -> Matrix {
-    crate::construct::skew(v).expect("a 3-vector")
 }
 
 /// A body whose leaves are `value` then each matrix's entries.
@@ -149,25 +141,39 @@ fn append_exp_jacobian(
     body.flat_map(&mut |xi| {
         let names = fresh.names(xi.len());
         let x: Vec<Expr> = names.iter().map(Expr::symbol).collect();
-        let arm = |form: Form| {
-            let j = lie::jacobian(tangent, which, &x, form);
-            leaf(if keep { &x } else { &[] }, &[j])
-        };
-        let branch = Body::Branch {
-            cond: Expr::call(
-                Func::Lt,
-                vec![tangent.angle_squared(&x), tangent.series_below()],
-            ),
-            then: Box::new(arm(Form::Series)),
-            otherwise: Box::new(arm(Form::Exact)),
-        };
-        let branch = if tangent == Tangent::SO2 {
-            leaf(if keep { &x } else { &[] }, &[Matrix::identity(1)])
-        } else {
-            branch
-        };
-        lets(names, xi.to_vec(), branch)
+        let j = exp_jacobian(tangent, which, &x, if keep { &x } else { &[] });
+        lets(names, xi.to_vec(), j)
     })
+}
+
+/// `prefix` then one Jacobian of the exponential at ξ: a branch on θ² between its series and
+/// its closed form (so(2)'s, `[1]`, needs none).
+fn exp_jacobian(tangent: Tangent, which: Which, xi: &[Expr], prefix: &[Expr]) -> Body {
+    if tangent == Tangent::SO2 {
+        return leaf(prefix, &[Matrix::identity(1)]);
+    }
+    let arm = |form: Form| leaf(prefix, &[lie::jacobian(tangent, which, xi, form)]);
+    Body::Branch {
+        cond: Expr::call(
+            Func::Lt,
+            vec![tangent.angle_squared(xi), tangent.series_below()],
+        ),
+        then: Box::new(arm(Form::Series)),
+        otherwise: Box::new(arm(Form::Exact)),
+    }
+}
+
+/// The tangent space of a tangent-vector argument of `op`.
+fn tangent_arg(op: &str, kind: Kind) -> Result<Tangent, OpError> {
+    match kind {
+        Kind::Scalar | Kind::Vec(3) | Kind::Twist2 | Kind::Twist3 => {
+            Ok(tangent_of(kind).expect("a tangent kind"))
+        }
+        other => Err(format!(
+            "`{op}` takes a tangent vector (Scalar, Vec3, Twist2, Twist3), not {}",
+            other.name()
+        )),
+    }
 }
 
 /// ω = Log q and Jr⁻¹(ω) = I + ½[ω]× + D[ω]×² from the quaternion itself: with s ≥ 0 (q's
@@ -182,7 +188,7 @@ fn quat_log_jr_inverse(fresh: &mut Fresh, q: &[Expr]) -> Body {
         let (f, d) = super::model::quat_log_factors(&q[0], &n, sign, small);
         let wn = fresh.names(3);
         let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
-        let j = lie_so3_inverse(&w, &d);
+        let j = lie::so3_form(&w, &Expr::frac(1, 2), &d);
         lets(wn, v.iter().map(|x| &f * x).collect(), leaf(&w, &[j]))
     };
     let tiny = Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]);
@@ -201,21 +207,6 @@ fn quat_log_jr_inverse(fresh: &mut Fresh, q: &[Expr]) -> Body {
             otherwise: Box::new(pos),
         },
     )
-}
-
-/// I + ½[ω]× + D[ω]×² (Jr⁻¹ of so(3) with its coefficient D given).
-fn lie_so3_inverse(w: &[Expr], d: &Expr) -> Matrix {
-    let k = hat3(w);
-    let k2 = mul(&k, &k);
-    Matrix::identity(3)
-        .try_add(&k.scale(&Expr::frac(1, 2)))
-        .and_then(|m| m.try_add(&k2.scale(d)))
-        .expect("3x3")
-}
-
-/// The kinds of a Jacobian of `dim_out` rows and `dim_in` columns.
-fn jac(rows: usize, cols: usize) -> Kind {
-    Kind::matrix(rows, cols)
 }
 
 /// The split (SymForce Pose3) convention's Jacobians of a `VQPose` or `SE3`.
@@ -387,21 +378,10 @@ pub fn build(
     }
     let jacobian_of_exp = |which: Which, fresh: &mut Fresh| -> Result<(Vec<Kind>, Body), OpError> {
         want(1)?;
-        let k = args[0].kind;
-        let t = match k {
-            Kind::Scalar | Kind::Vec(3) | Kind::Twist2 | Kind::Twist3 => {
-                tangent_of(k).expect("a tangent kind")
-            }
-            other => {
-                return Err(format!(
-                    "`{op}` takes a tangent vector (Scalar, Vec3, Twist2, Twist3), not {}",
-                    other.name()
-                ))
-            }
-        };
+        let t = tangent_arg(op, args[0].kind)?;
         let n = t.dim();
         Ok((
-            vec![jac(n, n)],
+            vec![Kind::matrix(n, n)],
             append_exp_jacobian(fresh, t, which, &args[0].body, false),
         ))
     };
@@ -412,28 +392,16 @@ pub fn build(
         "left_jacobian_inverse" => jacobian_of_exp(Which::LeftInverse, fresh),
         "ad" => {
             want(1)?;
-            let t = match args[0].kind {
-                k @ (Kind::Scalar | Kind::Vec(3) | Kind::Twist2 | Kind::Twist3) => {
-                    tangent_of(k).expect("tangent")
-                }
-                other => return Err(format!("`ad` takes a tangent vector, not {}", other.name())),
-            };
+            let t = tangent_arg(op, args[0].kind)?;
             let n = t.dim();
-            Ok((vec![jac(n, n)], leaf(&[], &[lie::ad(t, &entries[0])])))
+            Ok((
+                vec![Kind::matrix(n, n)],
+                leaf(&[], &[lie::ad(t, &entries[0])]),
+            ))
         }
         "hat" => {
             want(1)?;
-            let t = match args[0].kind {
-                k @ (Kind::Scalar | Kind::Vec(3) | Kind::Twist2 | Kind::Twist3) => {
-                    tangent_of(k).expect("tangent")
-                }
-                other => {
-                    return Err(format!(
-                        "`hat` takes a tangent vector, not {}",
-                        other.name()
-                    ))
-                }
-            };
+            let t = tangent_arg(op, args[0].kind)?;
             let m = match t {
                 Tangent::SO2 | Tangent::SO3 => crate::construct::skew(&entries[0]),
                 _ => crate::construct::skewa(&entries[0]),
@@ -443,8 +411,8 @@ pub fn build(
         }
         "vee" => {
             want(1)?;
-            // The tangent kind of an algebra matrix: Mat2 → so(2), Mat3 → so(3) (or se(2) with
-            // the option "se2"), Mat4 → se(3).
+            // The tangent kind of an algebra matrix: Mat2 → so(2), Mat3 → so(3) (se(2) when
+            // the spec returns a Twist2), Mat4 → se(3).
             let n = match args[0].kind {
                 Kind::Mat(n) => n,
                 other => {
@@ -469,7 +437,7 @@ pub fn build(
             let n = group_tangent(k)?.dim();
             let (r, t) = rt(k, &entries[0]);
             Ok((
-                vec![jac(n, n)],
+                vec![Kind::matrix(n, n)],
                 leaf(&[], &[lie::adjoint(&r, t.as_deref())]),
             ))
         }
@@ -485,23 +453,13 @@ pub fn build(
                 ));
             }
             let n = t.dim();
-            // The exponential's own leaves, then Jr at its argument.
-            // The argument's own entries (a parameter's symbols), so that the exponential's
-            // θ², θ and half-angle functions are shared with Jr's.
-            let xs = entries[0].clone();
-            let body = value.body.flat_map(&mut |v| {
-                let arm = |form: Form| leaf(v, &[lie::jacobian(t, Which::Right, &xs, form)]);
-                if t == Tangent::SO2 {
-                    leaf(v, &[Matrix::identity(1)])
-                } else {
-                    Body::Branch {
-                        cond: Expr::call(Func::Lt, vec![t.angle_squared(&xs), t.series_below()]),
-                        then: Box::new(arm(Form::Series)),
-                        otherwise: Box::new(arm(Form::Exact)),
-                    }
-                }
-            });
-            Ok((vec![target, jac(n, n)], body))
+            // The exponential's own leaves, then Jr at its argument's own entries (a
+            // parameter's symbols), so that θ², θ and the half-angle functions are shared.
+            let xs = &entries[0];
+            let body = value
+                .body
+                .flat_map(&mut |v| exp_jacobian(t, Which::Right, xs, v));
+            Ok((vec![target, Kind::matrix(n, n)], body))
         }
         "log_with_jacobian" if matches!(args[0].kind, Kind::UnitQuaternion | Kind::SO3) => {
             want(1)?;
@@ -510,7 +468,7 @@ pub fn build(
                 _ => Body::Leaf(entries[0].clone()),
             };
             Ok((
-                vec![Kind::Vec(3), jac(3, 3)],
+                vec![Kind::Vec(3), Kind::matrix(3, 3)],
                 q.flat_map(&mut |q| quat_log_jr_inverse(fresh, q)),
             ))
         }
@@ -521,7 +479,7 @@ pub fn build(
             let value = args[0].log()?;
             let n = t.dim();
             let body = append_exp_jacobian(fresh, t, Which::RightInverse, &value.body, true);
-            Ok((vec![value.kind, jac(n, n)], body))
+            Ok((vec![value.kind, Kind::matrix(n, n)], body))
         }
         "inverse_with_jacobian" => {
             want(1)?;
@@ -532,7 +490,7 @@ pub fn build(
             let j = neg(&lie::adjoint(&r, tr.as_deref()));
             let n = t.dim();
             Ok((
-                vec![k, jac(n, n)],
+                vec![k, Kind::matrix(n, n)],
                 value
                     .body
                     .flat_map(&mut |v| leaf(v, std::slice::from_ref(&j))),
@@ -566,7 +524,7 @@ pub fn build(
                     leaf(c, &[neg(&adjoint_inverse(&rc, &tc)), eye.clone()])
                 })
             };
-            Ok((vec![k, jac(n, n), jac(n, n)], body))
+            Ok((vec![k, Kind::matrix(n, n), Kind::matrix(n, n)], body))
         }
         "act_with_jacobians" => {
             want(2)?;
@@ -598,7 +556,10 @@ pub fn build(
             let body = value
                 .body
                 .flat_map(&mut |v| leaf(v, &[ja.clone(), r.clone()]));
-            Ok((vec![Kind::Vec(d), jac(d, n), jac(d, d)], body))
+            Ok((
+                vec![Kind::Vec(d), Kind::matrix(d, n), Kind::matrix(d, d)],
+                body,
+            ))
         }
         other => Err(format!("unknown Jacobian function `{other}`")),
     }
@@ -778,7 +739,7 @@ pub fn differentiate(value: &Value, wrt: &[(String, Kind)]) -> Result<(Vec<Kind>
     };
     let mut kinds = vec![value.kind];
     for (_, k) in wrt {
-        kinds.push(jac(out_dim, dim(*k)?));
+        kinds.push(Kind::matrix(out_dim, dim(*k)?));
     }
     let mut err = None;
     let inlined = value.body.inline_lets();

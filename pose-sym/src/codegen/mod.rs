@@ -784,7 +784,7 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
         let k = generate(&item, real)?;
         out.extend(k.tokens.clone());
         if let Some(lanes) = lanes {
-            if k.ops.call == 0 && !has_branch(&k.body) {
+            if k.ops.call == 0 && k.body.leaves().len() == 1 {
                 let mut lane_item = item.clone();
                 lane_item.sig.ident = format_ident!("{}_lanes", k.name);
                 lane_item.attrs.push(syn::parse_quote!(
@@ -858,14 +858,6 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
         pub const BY_NAME: &[(&str, usize, usize, fn(&[f64], &mut [f64]) -> bool)] = &[#(#table),*];
     });
     Ok(out)
-}
-
-fn has_branch(b: &Body) -> bool {
-    match b {
-        Body::Leaf(_) => false,
-        Body::Let { body, .. } => has_branch(body),
-        Body::Branch { .. } => true,
-    }
 }
 
 /// Generates one kernel from spec text (for `pose codegen` and tests).
