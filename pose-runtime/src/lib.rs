@@ -26,6 +26,7 @@ pub mod group;
 pub mod lanes;
 pub mod plucker;
 mod real;
+mod sincos;
 pub mod types;
 pub use real::Real;
 

@@ -16,9 +16,10 @@ pub trait Real: Lanes + PartialOrd {
     fn to_f64(self) -> f64;
     /// Square root.
     fn sqrt(self) -> Self;
-    /// Sine.
+    /// Sine. For f64 this is pose's own, inlined and branch-free below |x| = 1e6 (within
+    /// 1 ulp of the library's), sharing its reduction with the cosine of the same angle.
     fn sin(self) -> Self;
-    /// Cosine.
+    /// Cosine (for f64, pose's own, as the sine).
     fn cos(self) -> Self;
     /// Tangent.
     fn tan(self) -> Self;
@@ -26,6 +27,11 @@ pub trait Real: Lanes + PartialOrd {
     fn asin(self) -> Self;
     /// Inverse cosine.
     fn acos(self) -> Self;
+    /// cos √x (cosh √−x for x < 0): an entire function of x, so the exponentials need no
+    /// branch at θ = 0. For f64, pose's own: a polynomial below x = (π/4)², within 1 ulp.
+    fn cos_sqrt(self) -> Self;
+    /// sin √x / √x (sinh √−x / √−x for x < 0, 1 at 0), entire like [`Real::cos_sqrt`].
+    fn sinc_sqrt(self) -> Self;
     /// Four-quadrant inverse tangent of `self / x`. For f64 this is pose's own, inlined and
     /// branch-free (within 3 ulp of the library's; the library's at zeros, infinities and
     /// NaN) — the kernels that extract angles spend most of their time here.
@@ -76,6 +82,14 @@ macro_rules! real_impl {
                 $m::atan2(self, x)
             }
             #[inline]
+            fn cos_sqrt(self) -> Self {
+                $m::cos_sinc_sqrt(self).0
+            }
+            #[inline]
+            fn sinc_sqrt(self) -> Self {
+                $m::cos_sinc_sqrt(self).1
+            }
+            #[inline]
             fn abs(self) -> Self {
                 $m::abs(self)
             }
@@ -109,57 +123,119 @@ macro_rules! real_impl {
     };
 }
 
+/// `(cos √x, sin √x/√x)` for f32 from the library's functions, with sin √x/√x's series
+/// 1 − x/6 + x²/120 below |x| = 1e-3 (where its next term is below f32's rounding).
+#[cfg(any(feature = "std", feature = "libm"))]
+#[inline]
+fn cos_sinc_sqrt_f32(
+    x: f32,
+    sqrt: fn(f32) -> f32,
+    sin_cos: fn(f32) -> (f32, f32),
+    cosh_sinh: fn(f32) -> (f32, f32),
+) -> (f32, f32) {
+    if x >= 0.0 {
+        let r = sqrt(x);
+        let (s, c) = sin_cos(r);
+        let sinc = if x < 1e-3 {
+            1.0 - x / 6.0 + x * x / 120.0
+        } else {
+            s / r
+        };
+        (c, sinc)
+    } else {
+        let r = sqrt(-x);
+        let (c, s) = cosh_sinh(r);
+        let sinc = if x > -1e-3 {
+            1.0 - x / 6.0 + x * x / 120.0
+        } else {
+            s / r
+        };
+        (c, sinc)
+    }
+}
+
 #[cfg(feature = "std")]
 mod imp {
     use super::Real;
     mod f64m {
+        #[inline]
         pub fn sqrt(x: f64) -> f64 {
             x.sqrt()
         }
+        fn library(x: f64) -> (f64, f64) {
+            (x.sin(), x.cos())
+        }
+        #[inline(always)]
         pub fn sin(x: f64) -> f64 {
-            x.sin()
+            crate::sincos::sin_cos(x, library).0
         }
+        #[inline(always)]
         pub fn cos(x: f64) -> f64 {
-            x.cos()
+            crate::sincos::sin_cos(x, library).1
         }
+        #[inline]
         pub fn tan(x: f64) -> f64 {
             x.tan()
         }
+        #[inline]
         pub fn asin(x: f64) -> f64 {
             x.asin()
         }
+        #[inline]
         pub fn acos(x: f64) -> f64 {
             x.acos()
         }
+        #[inline]
         pub fn atan2(y: f64, x: f64) -> f64 {
             crate::atan2::atan2(y, x, f64::atan2)
         }
+        fn hyperbolic(x: f64) -> (f64, f64) {
+            let r = (-x).sqrt();
+            (r.cosh(), r.sinh() / r)
+        }
+        #[inline(always)]
+        pub fn cos_sinc_sqrt(x: f64) -> (f64, f64) {
+            crate::sincos::cos_sinc_sqrt(x, library, hyperbolic)
+        }
+        #[inline]
         pub fn abs(x: f64) -> f64 {
             x.abs()
         }
     }
     mod f32m {
+        #[inline]
         pub fn sqrt(x: f32) -> f32 {
             x.sqrt()
         }
+        #[inline]
         pub fn sin(x: f32) -> f32 {
             x.sin()
         }
+        #[inline]
         pub fn cos(x: f32) -> f32 {
             x.cos()
         }
+        #[inline]
         pub fn tan(x: f32) -> f32 {
             x.tan()
         }
+        #[inline]
         pub fn asin(x: f32) -> f32 {
             x.asin()
         }
+        #[inline]
         pub fn acos(x: f32) -> f32 {
             x.acos()
         }
+        #[inline]
         pub fn atan2(y: f32, x: f32) -> f32 {
             y.atan2(x)
         }
+        #[inline]
+        pub fn cos_sinc_sqrt(x: f32) -> (f32, f32) {
+            super::super::cos_sinc_sqrt_f32(x, f32::sqrt, f32::sin_cos, |r| (r.cosh(), r.sinh()))
+        }
+        #[inline]
         pub fn abs(x: f32) -> f32 {
             x.abs()
         }
@@ -172,10 +248,31 @@ mod imp {
 mod imp {
     use super::Real;
     mod f64m {
-        pub use libm::{acos, asin, cos, sin, sqrt, tan};
+        pub use libm::{acos, asin, sqrt, tan};
+        fn library(x: f64) -> (f64, f64) {
+            (libm::sin(x), libm::cos(x))
+        }
+        #[inline(always)]
+        pub fn sin(x: f64) -> f64 {
+            crate::sincos::sin_cos(x, library).0
+        }
+        #[inline(always)]
+        pub fn cos(x: f64) -> f64 {
+            crate::sincos::sin_cos(x, library).1
+        }
+        fn hyperbolic(x: f64) -> (f64, f64) {
+            let r = libm::sqrt(-x);
+            (libm::cosh(r), libm::sinh(r) / r)
+        }
+        #[inline(always)]
+        pub fn cos_sinc_sqrt(x: f64) -> (f64, f64) {
+            crate::sincos::cos_sinc_sqrt(x, library, hyperbolic)
+        }
+        #[inline]
         pub fn atan2(y: f64, x: f64) -> f64 {
             crate::atan2::atan2(y, x, libm::atan2)
         }
+        #[inline]
         pub fn abs(x: f64) -> f64 {
             libm::fabs(x)
         }
@@ -185,8 +282,18 @@ mod imp {
             acosf as acos, asinf as asin, atan2f as atan2, cosf as cos, sinf as sin, sqrtf as sqrt,
             tanf as tan,
         };
+        #[inline]
         pub fn abs(x: f32) -> f32 {
             libm::fabsf(x)
+        }
+        #[inline]
+        pub fn cos_sinc_sqrt(x: f32) -> (f32, f32) {
+            super::super::cos_sinc_sqrt_f32(
+                x,
+                libm::sqrtf,
+                |r| (libm::sinf(r), libm::cosf(r)),
+                |r| (libm::coshf(r), libm::sinhf(r)),
+            )
         }
     }
     real_impl!(f64, f64m);

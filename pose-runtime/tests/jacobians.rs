@@ -121,6 +121,26 @@ impl Real for D {
             d: -self.d / (1.0 - self.v * self.v).sqrt(),
         }
     }
+    fn cos_sqrt(self) -> D {
+        // d cos √x/dx = −(sin √x/√x)/2.
+        D {
+            v: Real::cos_sqrt(self.v),
+            d: -self.d * Real::sinc_sqrt(self.v) / 2.0,
+        }
+    }
+    fn sinc_sqrt(self) -> D {
+        // d (sin √x/√x)/dx = (cos √x − sin √x/√x)/(2x), or its series near 0.
+        let x = self.v;
+        let g = if x.abs() < 1e-3 {
+            -1.0 / 6.0 + x / 60.0 - x * x / 2520.0
+        } else {
+            (Real::cos_sqrt(x) - Real::sinc_sqrt(x)) / (2.0 * x)
+        };
+        D {
+            v: Real::sinc_sqrt(x),
+            d: self.d * g,
+        }
+    }
     fn atan2(self, x: D) -> D {
         let r2 = self.v * self.v + x.v * x.v;
         D {

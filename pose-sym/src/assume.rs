@@ -484,6 +484,9 @@ impl Assumptions {
             }
             Func::Asin => Interval::closed(-FRAC_PI_2, FRAC_PI_2),
             Func::Acos => Interval::closed(0.0, PI),
+            // Bounded for x ≥ 0 (cos and sinc of a real angle); cosh and sinh beyond.
+            Func::CosSqrt if b(0).is_nonneg() => Interval::closed(-1.0, 1.0),
+            Func::SincSqrt if b(0).is_nonneg() => Interval::closed(-0.22, 1.0),
             Func::Atan2 => {
                 let y = b(0);
                 if y.is_positive() {

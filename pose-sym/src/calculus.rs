@@ -89,6 +89,16 @@ fn call(f: Func, a: &[Expr], x: &Symbol, memo: &mut FxHashMap<Expr, Expr>) -> Ex
             let (y, xx) = (&a[0], &a[1]);
             (xx * &da[0] - y * &da[1]) * (xx.powi(2) + y.powi(2)).recip()
         }
+        // d cos√u/du = −sin√u/(2√u); d (sin√u/√u)/du = (cos√u − sin√u/√u)/(2u), which
+        // cancels towards u = 0, where its series −1/6 + u/60 − u²/2520 is taken instead.
+        Func::CosSqrt => -(du * &half * u.sinc_sqrt()),
+        Func::SincSqrt => {
+            let series =
+                Expr::frac(-1, 6) + u * Expr::frac(1, 60) - u.powi(2) * Expr::frac(1, 2520);
+            let exact = (u.cos_sqrt() - u.sinc_sqrt()) * (Expr::int(2) * u).recip();
+            let small = Expr::call(Func::Lt, vec![u.abs(), Expr::frac(1, 1000)]);
+            du * Expr::call(Func::Select, vec![small, series, exact])
+        }
         Func::Abs => du * Expr::call(Func::Sign, vec![u.clone()]),
         Func::Min | Func::Max => {
             let pick_first = if f == Func::Min { Func::Le } else { Func::Ge };

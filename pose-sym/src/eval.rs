@@ -78,6 +78,26 @@ fn eval_memo(
     Ok(v)
 }
 
+/// cos √x, and cosh √−x for x < 0.
+pub fn cos_sqrt(x: f64) -> f64 {
+    if x >= 0.0 {
+        x.sqrt().cos()
+    } else {
+        (-x).sqrt().cosh()
+    }
+}
+
+/// sin √x / √x, sinh √−x / √−x for x < 0, and its series 1 − x/6 + x²/120 for |x| < 1e-4.
+pub fn sinc_sqrt(x: f64) -> f64 {
+    if x.abs() < 1e-4 {
+        1.0 - x / 6.0 + x * x / 120.0
+    } else if x > 0.0 {
+        x.sqrt().sin() / x.sqrt()
+    } else {
+        (-x).sqrt().sinh() / (-x).sqrt()
+    }
+}
+
 /// Applies a function to numeric arguments (comparisons give 1.0 or 0.0).
 pub fn apply(f: Func, a: &[f64]) -> f64 {
     let b = |t: bool| if t { 1.0 } else { 0.0 };
@@ -89,6 +109,8 @@ pub fn apply(f: Func, a: &[f64]) -> f64 {
         Func::Asin => a[0].asin(),
         Func::Acos => a[0].acos(),
         Func::Atan2 => a[0].atan2(a[1]),
+        Func::CosSqrt => cos_sqrt(a[0]),
+        Func::SincSqrt => sinc_sqrt(a[0]),
         Func::Abs => a[0].abs(),
         Func::Sign => {
             if a[0] > 0.0 {

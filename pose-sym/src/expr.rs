@@ -58,6 +58,13 @@ pub enum Func {
     Acos,
     /// Four-quadrant inverse tangent `atan2(y, x)`, in (−π, π].
     Atan2,
+    /// `cos_sqrt(x)` = cos √x (cosh √−x for x < 0): an entire function of x, so the
+    /// exponentials' cos(θ/2) is `cos_sqrt(θ²/4)` with no square root and no branch at θ = 0
+    /// (Stumpff's c₀).
+    CosSqrt,
+    /// `sinc_sqrt(x)` = sin √x / √x (sinh √−x / √−x for x < 0, 1 at 0): entire, so the
+    /// exponentials' sin(θ/2)/θ is `sinc_sqrt(θ²/4)/2` (Stumpff's c₁).
+    SincSqrt,
     /// Absolute value.
     Abs,
     /// Sign: −1, 0 or 1.
@@ -93,6 +100,8 @@ impl Func {
             Func::Asin => "asin",
             Func::Acos => "acos",
             Func::Atan2 => "atan2",
+            Func::CosSqrt => "cos_sqrt",
+            Func::SincSqrt => "sinc_sqrt",
             Func::Abs => "abs",
             Func::Sign => "sign",
             Func::Min => "min",
@@ -116,6 +125,8 @@ impl Func {
             | Func::Tan
             | Func::Asin
             | Func::Acos
+            | Func::CosSqrt
+            | Func::SincSqrt
             | Func::Abs
             | Func::Sign => 1,
             Func::Select => 3,
@@ -129,7 +140,7 @@ impl Func {
     }
 
     /// Every function.
-    pub const ALL: [Func; 18] = [
+    pub const ALL: [Func; 20] = [
         Func::Sqrt,
         Func::Sin,
         Func::Cos,
@@ -137,6 +148,8 @@ impl Func {
         Func::Asin,
         Func::Acos,
         Func::Atan2,
+        Func::CosSqrt,
+        Func::SincSqrt,
         Func::Abs,
         Func::Sign,
         Func::Min,
@@ -575,6 +588,14 @@ impl Expr {
     pub fn acos(&self) -> Expr {
         Expr::call(Func::Acos, vec![self.clone()])
     }
+    /// `cos_sqrt(self)` = cos √self.
+    pub fn cos_sqrt(&self) -> Expr {
+        Expr::call(Func::CosSqrt, vec![self.clone()])
+    }
+    /// `sinc_sqrt(self)` = sin √self / √self.
+    pub fn sinc_sqrt(&self) -> Expr {
+        Expr::call(Func::SincSqrt, vec![self.clone()])
+    }
 
     /// Whether it has a leading minus sign that can be pulled out (`-x`, `-2*x*y`, `-3`).
     pub fn is_negated(&self) -> bool {
@@ -742,6 +763,7 @@ fn fold_call(f: Func, a: &[Expr]) -> Option<Expr> {
             r if r == Rat::MINUS_ONE && f == Func::Acos => Some(Expr::pi()),
             _ => None,
         },
+        Func::CosSqrt | Func::SincSqrt => n(0).filter(|r| r.is_zero()).map(|_| Expr::one()),
         Func::Sqrt => {
             let r = n(0)?;
             r.sqrt_exact().map(Expr::num)

@@ -249,6 +249,8 @@ pub fn latex(e: &Expr) -> String {
                 Func::Asin | Func::Acos => {
                     format!("\\{}\\left({}\\right)", &f.name().replace('a', "arc"), a[0])
                 }
+                Func::CosSqrt => format!("\\cos\\sqrt{{{}}}", a[0]),
+                Func::SincSqrt => format!("\\frac{{\\sin\\sqrt{{{0}}}}}{{\\sqrt{{{0}}}}}", a[0]),
                 Func::Lt => format!("{} < {}", a[0], a[1]),
                 Func::Le => format!("{} \\le {}", a[0], a[1]),
                 Func::Gt => format!("{} > {}", a[0], a[1]),
@@ -333,6 +335,15 @@ pub fn rust(e: &Expr) -> String {
                 Func::Eq => cmp("=="),
                 Func::Ne => cmp("!="),
                 Func::Select => format!("(if {} != 0.0 {{ {} }} else {{ {} }})", a[0], a[1], a[2]),
+                Func::CosSqrt => format!(
+                    "(if {0} >= 0.0 {{ {0}.sqrt().cos() }} else {{ (-{0}).sqrt().cosh() }})",
+                    a[0]
+                ),
+                Func::SincSqrt => format!(
+                    "(if {0}.abs() < 1e-4 {{ 1.0 - {0} / 6.0 + {0} * {0} / 120.0 }} else if {0} > 0.0 \
+                     {{ {0}.sqrt().sin() / {0}.sqrt() }} else {{ (-{0}).sqrt().sinh() / (-{0}).sqrt() }})",
+                    a[0]
+                ),
                 _ => format!("{}.{}()", a[0], f.name()),
             }
         }

@@ -60,6 +60,13 @@ impl Syntax for CSyntax {
             Func::Max => format!("fmax({}, {})", a[0], a[1]),
             Func::Sign => format!("(({ty})(({x} > 0) - ({x} < 0)))", x = a[0]),
             Func::Atan2 => format!("atan2({}, {})", a[0], a[1]),
+            Func::CosSqrt => format!("({x} >= 0 ? cos(sqrt({x})) : cosh(sqrt(-({x}))))", x = a[0]),
+            Func::SincSqrt => format!(
+                "(fabs({x}) < {small} ? 1 - {x} / 6 + {x} * {x} / 120 : \
+                 ({x} > 0 ? sin(sqrt({x})) / sqrt({x}) : sinh(sqrt(-({x}))) / sqrt(-({x}))))",
+                x = a[0],
+                small = self.lit("1e-4")
+            ),
             _ => format!("{}({})", f.name(), a[0]),
         }
     }
@@ -106,6 +113,16 @@ impl Syntax for JsSyntax {
             Func::Atan2 | Func::Min | Func::Max => {
                 format!("Math.{}({}, {})", f.name(), a[0], a[1])
             }
+            Func::CosSqrt => format!(
+                "({x} >= 0 ? Math.cos(Math.sqrt({x})) : Math.cosh(Math.sqrt(-({x}))))",
+                x = a[0]
+            ),
+            Func::SincSqrt => format!(
+                "(Math.abs({x}) < 1e-4 ? 1 - {x} / 6 + {x} * {x} / 120 : \
+                 ({x} > 0 ? Math.sin(Math.sqrt({x})) / Math.sqrt({x}) \
+                 : Math.sinh(Math.sqrt(-({x}))) / Math.sqrt(-({x}))))",
+                x = a[0]
+            ),
             _ => format!("Math.{}({})", f.name(), a[0]),
         }
     }

@@ -500,29 +500,18 @@ impl Value {
             }
             (Vec(3), UnitQuaternion) => {
                 let w = self.single()?;
+                // q = cos(θ/2) < sin(θ/2)/θ · w > (Eq. 2.22), as the entire functions
+                // cos √x and sin √x/√x of x = θ²/4: no square root, no branch at θ = 0, and
+                // (in pose-runtime's f64) a polynomial below 90° with no trigonometry at all.
                 let t2n = fresh.names(1);
                 let t2v = Expr::add(w.iter().map(|x| x.powi(2)).collect());
-                let t2 = Expr::symbol(&t2n[0]);
-                let t = t2.sqrt();
-                let h = &t / Expr::int(2);
-                // q = cos(θ/2) < sin(θ/2)/θ · w > (Eq. 2.22); near 0 the Taylor forms.
-                let k = h.sin() / &t;
-                let mut exact = vec![h.cos()];
-                exact.extend(w.iter().map(|x| &k * x));
-                let kt = Expr::frac(1, 2) - &t2 / Expr::int(48);
-                let mut taylor = vec![Expr::one() - &t2 / Expr::int(8)];
-                taylor.extend(w.iter().map(|x| &kt * x));
+                let x = Expr::symbol(&t2n[0]) * Expr::frac(1, 4);
+                let k = x.sinc_sqrt() * Expr::frac(1, 2);
+                let mut q = vec![x.cos_sqrt()];
+                q.extend(w.iter().map(|c| &k * c));
                 Value {
                     kind: UnitQuaternion,
-                    body: lets(
-                        t2n,
-                        vec![t2v],
-                        Body::Branch {
-                            cond: small(&t2),
-                            then: Box::new(Body::Leaf(taylor)),
-                            otherwise: Box::new(Body::Leaf(exact)),
-                        },
-                    ),
+                    body: lets(t2n, vec![t2v], Body::Leaf(q)),
                 }
             }
             (Twist3, SE3) => {
@@ -1183,25 +1172,27 @@ impl Value {
 
 /// The principal logarithm of a unit quaternion as a rotation vector: θ = 2·atan2(|v|, |s|)
 /// is accurate at every angle; the sign of s picks the representative with s ≥ 0, so the
-/// angle is in [0, π]; below |v|² = 1e-16 the first-order form 2v/s is exact to rounding.
+/// angle is in [0, π] — by a select of ±2, not a branch, since random rotations have random
+/// signs; below |v|² = 1e-16 the first-order form 2v/|s| is exact to rounding.
 fn quat_log(q: &[Expr]) -> Body {
     let v = &q[1..4];
     let n2 = Expr::add(v.iter().map(|x| x.powi(2)).collect());
     let n = n2.sqrt();
-    let arm = |sign: i64| {
-        let s = &q[0] * Expr::int(sign);
-        let f = Expr::int(2 * sign) * n.atan2(&s) / &n;
-        let small = Expr::int(2 * sign) / &s;
-        Body::Branch {
-            cond: Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]),
-            then: Box::new(Body::Leaf(v.iter().map(|x| &small * x).collect())),
-            otherwise: Box::new(Body::Leaf(v.iter().map(|x| &f * x).collect())),
-        }
-    };
+    let s = q[0].abs();
+    let two = Expr::call(
+        Func::Select,
+        vec![
+            Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
+            Expr::int(-2),
+            Expr::int(2),
+        ],
+    );
+    let f = &two * n.atan2(&s) / &n;
+    let small = &two / &s;
     Body::Branch {
-        cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
-        then: Box::new(arm(-1)),
-        otherwise: Box::new(arm(1)),
+        cond: Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]),
+        then: Box::new(Body::Leaf(v.iter().map(|x| &small * x).collect())),
+        otherwise: Box::new(Body::Leaf(v.iter().map(|x| &f * x).collect())),
     }
 }
 
