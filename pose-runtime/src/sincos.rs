@@ -89,16 +89,17 @@ pub(crate) fn sin_cos(x: f64, library: fn(f64) -> (f64, f64)) -> (f64, f64) {
 /// Below this, cos √x and sin √x/√x are the polynomials themselves: (π/4)².
 const X_POLY: f64 = 0.6168502750680849;
 
-/// `(cos √x, sin √x/√x)`: for |x| < (π/4)² the two polynomials at t = x itself (no square
+/// `(cos √x, sin √x/√x)`: for 0 ≤ x < (π/4)² the two polynomials at t = x itself (no square
 /// root, no reduction, no division; x exact, so more accurate than through √x), above it
-/// through [`sin_cos`] of √x, and for x ≤ −(π/4)² or NaN `library` (cosh and sinh).
+/// through [`sin_cos`] of √x, and for x < 0 (where the fits do not hold) or NaN `library`
+/// (cosh and sinh).
 #[inline(always)]
 pub(crate) fn cos_sinc_sqrt(
     x: f64,
     trig: fn(f64) -> (f64, f64),
     library: fn(f64) -> (f64, f64),
 ) -> (f64, f64) {
-    if f64::from_bits(x.to_bits() & !(1 << 63)) < X_POLY {
+    if (0.0..X_POLY).contains(&x) {
         let half = 0.5 * x;
         let w = 1.0 - half;
         let c = w + (((1.0 - w) - half) + x * x * poly5(&C, x));
