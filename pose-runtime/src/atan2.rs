@@ -67,7 +67,10 @@ pub(crate) fn atan2(y: f64, x: f64, library: fn(f64, f64) -> f64) -> f64 {
     let (ax, ay) = (abs(x), abs(y));
     let swap = ay > ax;
     let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
-    if !(den > 0.0 && den < f64::INFINITY && !num.is_nan()) {
+    // The library for a zero, infinite or NaN larger magnitude, by one unsigned comparison
+    // of its bits (den is non-negative: its bits minus one are below those of ∞ minus one
+    // exactly when it is positive and finite). A NaN num (with a finite den) makes NaN below.
+    if den.to_bits().wrapping_sub(1) >= f64::INFINITY.to_bits() - 1 {
         return library(y, x);
     }
     let k = (num > BOUND[0] * den) as usize
