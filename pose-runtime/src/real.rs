@@ -16,10 +16,9 @@ pub trait Real: Lanes + PartialOrd {
     fn to_f64(self) -> f64;
     /// Square root.
     fn sqrt(self) -> Self;
-    /// Sine. For f64 this is pose's own, inlined and branch-free below |x| = 1e6 (within
-    /// 1 ulp of the library's), sharing its reduction with the cosine of the same angle.
+    /// Sine.
     fn sin(self) -> Self;
-    /// Cosine (for f64, pose's own, as the sine).
+    /// Cosine.
     fn cos(self) -> Self;
     /// Tangent.
     fn tan(self) -> Self;
@@ -162,16 +161,16 @@ mod imp {
         pub fn sqrt(x: f64) -> f64 {
             x.sqrt()
         }
-        fn library(x: f64) -> (f64, f64) {
+        fn trig(x: f64) -> (f64, f64) {
             (x.sin(), x.cos())
         }
-        #[inline(always)]
+        #[inline]
         pub fn sin(x: f64) -> f64 {
-            crate::sincos::sin_cos(x, library).0
+            x.sin()
         }
-        #[inline(always)]
+        #[inline]
         pub fn cos(x: f64) -> f64 {
-            crate::sincos::sin_cos(x, library).1
+            x.cos()
         }
         #[inline]
         pub fn tan(x: f64) -> f64 {
@@ -195,7 +194,7 @@ mod imp {
         }
         #[inline(always)]
         pub fn cos_sinc_sqrt(x: f64) -> (f64, f64) {
-            crate::sincos::cos_sinc_sqrt(x, library, hyperbolic)
+            crate::stumpff::cos_sinc_sqrt(x, trig, hyperbolic)
         }
         #[inline]
         pub fn abs(x: f64) -> f64 {
@@ -248,17 +247,9 @@ mod imp {
 mod imp {
     use super::Real;
     mod f64m {
-        pub use libm::{acos, asin, sqrt, tan};
-        fn library(x: f64) -> (f64, f64) {
+        pub use libm::{acos, asin, cos, sin, sqrt, tan};
+        fn trig(x: f64) -> (f64, f64) {
             (libm::sin(x), libm::cos(x))
-        }
-        #[inline(always)]
-        pub fn sin(x: f64) -> f64 {
-            crate::sincos::sin_cos(x, library).0
-        }
-        #[inline(always)]
-        pub fn cos(x: f64) -> f64 {
-            crate::sincos::sin_cos(x, library).1
         }
         fn hyperbolic(x: f64) -> (f64, f64) {
             let r = libm::sqrt(-x);
@@ -266,7 +257,7 @@ mod imp {
         }
         #[inline(always)]
         pub fn cos_sinc_sqrt(x: f64) -> (f64, f64) {
-            crate::sincos::cos_sinc_sqrt(x, library, hyperbolic)
+            crate::stumpff::cos_sinc_sqrt(x, trig, hyperbolic)
         }
         #[inline]
         pub fn atan2(y: f64, x: f64) -> f64 {
