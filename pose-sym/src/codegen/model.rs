@@ -703,14 +703,7 @@ impl Value {
         }
         Ok(Value {
             kind: Kind::UnitQuaternion,
-            body: self
-                .body
-                .flat_map(&mut shepperd)
-                .flat_map(&mut |q| Body::Branch {
-                    cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
-                    then: Box::new(Body::Leaf(q.iter().map(|x| -x).collect())),
-                    otherwise: Box::new(Body::Leaf(q.to_vec())),
-                }),
+            body: self.body.flat_map(&mut shepperd_nonneg),
         })
     }
 
@@ -755,13 +748,7 @@ impl Value {
         let from_se3 = |f: &LeafFn| {
             self.body.flat_map(&mut |a| {
                 let t = a[9..12].to_vec();
-                shepperd(&a[..9])
-                    .flat_map(&mut |q| Body::Branch {
-                        cond: Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
-                        then: Box::new(Body::Leaf(q.iter().map(|x| -x).collect())),
-                        otherwise: Box::new(Body::Leaf(q.to_vec())),
-                    })
-                    .map(&mut |q| f(q, &t))
+                shepperd_nonneg(&a[..9]).map(&mut |q| f(q, &t))
             })
         };
         Ok(match (self.kind, target) {
@@ -1199,6 +1186,18 @@ fn quat_log(q: &[Expr]) -> Body {
 /// Shepperd's method: the quaternion of a rotation matrix from its largest of (trace,
 /// diagonal), so the square root is never of a small number.
 pub(super) fn shepperd(r: &[Expr]) -> Body {
+    shepperd_with(r, false)
+}
+
+/// Shepperd's method with the representative s ≥ 0: the trace case's s = √(1 + tr)/2 is
+/// never negative, and each diagonal case is multiplied by select(s < 0, −1, 1) — a product,
+/// not a branch, since a random rotation's sign is random (the branch mispredicted half the
+/// time: R → q at 1M rotations ran at 0.78× nalgebra).
+pub(super) fn shepperd_nonneg(r: &[Expr]) -> Body {
+    shepperd_with(r, true)
+}
+
+fn shepperd_with(r: &[Expr], nonneg: bool) -> Body {
     let e = |i: usize, j: usize| r[i * 3 + j].clone();
     let one = Expr::one();
     let quarter = Expr::frac(1, 4);
@@ -1235,6 +1234,17 @@ pub(super) fn shepperd(r: &[Expr]) -> Body {
                 &big * &quarter,
             ],
         };
+        if nonneg && which != 0 {
+            let sign = Expr::call(
+                Func::Select,
+                vec![
+                    Expr::call(Func::Lt, vec![sxyz[0].clone(), Expr::zero()]),
+                    Expr::int(-1),
+                    Expr::one(),
+                ],
+            );
+            return Body::Leaf(sxyz.iter().map(|x| x * &sign).collect());
+        }
         Body::Leaf(sxyz)
     };
     let ge = |a: Expr, b: Expr| Expr::call(Func::Ge, vec![a, b]);
