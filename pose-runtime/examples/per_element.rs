@@ -4,7 +4,9 @@
 //! `valgrind --tool=callgrind target/release/examples/per_element se3_act_batch 100000`
 //!
 //! Paths: `setup` (the inputs only, to subtract), `se3_act_scalar` (a loop over the kernel), `se3_act_batch`, `se3_act_soa`,
-//! `se3_act_nalgebra`, `quat_exp`, `quat_log`, `to_rpy_batch`, `to_rpy_nalgebra`.
+//! `se3_act_nalgebra`, `quat_exp`, `quat_exp_small` (|ω| < 0.6), `quat_exp_nalgebra`,
+//! `quat_exp_small_nalgebra`, `quat_log`, `quat_log_nalgebra`, `to_rpy_batch`,
+//! `to_rpy_nalgebra`.
 
 use nalgebra as na;
 use pose_runtime::batch as b;
@@ -36,6 +38,11 @@ fn main() {
         })
         .collect();
     let mats: Vec<[f64; 9]> = pts.iter().map(k::so3_from_rpy_zyx).collect();
+    // Rotation vectors within 90° (|ω| < 0.6), the exponential's polynomial range.
+    let small: Vec<[f64; 3]> = pts
+        .iter()
+        .map(|p| [0.4 * p[0], 0.4 * p[1], 0.4 * p[0] * p[1]])
+        .collect();
     let cols: [Vec<f64>; 3] = core::array::from_fn(|j| pts.iter().map(|p| p[j]).collect());
     let mut ocols: [Vec<f64>; 3] = core::array::from_fn(|_| vec![0.0; n]);
     let mut q4 = vec![[0.0; 4]; n];
@@ -62,7 +69,22 @@ fn main() {
             }
         }
         "quat_exp" => b::quat_exp(&pts, &mut q4).unwrap(),
+        "quat_exp_small" => b::quat_exp(&small, &mut q4).unwrap(),
+        "quat_exp_nalgebra" | "quat_exp_small_nalgebra" => {
+            let w = if path.contains("small") { &small } else { &pts };
+            for (o, w) in q4.iter_mut().zip(w) {
+                let q = na::UnitQuaternion::from_scaled_axis(na::Vector3::from(*w));
+                *o = [q.w, q.i, q.j, q.k];
+            }
+        }
         "quat_log" => b::quat_log(&quats, &mut out).unwrap(),
+        "quat_log_nalgebra" => {
+            for (o, q) in out.iter_mut().zip(&quats) {
+                let q =
+                    na::UnitQuaternion::new_unchecked(na::Quaternion::new(q[0], q[1], q[2], q[3]));
+                *o = q.scaled_axis().into();
+            }
+        }
         "to_rpy_batch" => b::so3_to_rpy_zyx(&mats, &mut out).unwrap(),
         "to_rpy_nalgebra" => {
             for (o, m) in out.iter_mut().zip(&mats) {
