@@ -850,17 +850,19 @@ pub fn atom_expr(a: &Atom) -> Expr {
     atom_expr_in(a, &mut Default::default())
 }
 
-/// Rendered opaque atoms, by the address of their shared payload: nested normal forms share
-/// their inner atoms, so rendering each once keeps the work linear in the shared form.
-type RenderMemo = crate::fxhash::FxHashMap<usize, Expr>;
+/// Rendered opaque atoms, by the address of their shared payload and the function applied
+/// to it: nested normal forms share their inner atoms, so rendering each once keeps the work
+/// linear in the shared form. (Calls share an argument list — `asin(x)` and `acos(x)` hold
+/// the same `[x]` — so the function is part of the key.)
+type RenderMemo = crate::fxhash::FxHashMap<(usize, Option<Func>), Expr>;
 
 fn atom_expr_in(a: &Atom, memo: &mut RenderMemo) -> Expr {
     let key = match a {
-        Atom::Fun(_, args) => Arc::as_ptr(&args.value) as *const () as usize,
-        Atom::Recip(p) => Arc::as_ptr(&p.value) as *const () as usize,
-        _ => 0,
+        Atom::Fun(f, args) => (Arc::as_ptr(&args.value) as *const () as usize, Some(*f)),
+        Atom::Recip(p) => (Arc::as_ptr(&p.value) as *const () as usize, None),
+        _ => (0, None),
     };
-    if let Some(e) = memo.get(&key).filter(|_| key != 0) {
+    if let Some(e) = memo.get(&key).filter(|_| key.0 != 0) {
         return e.clone();
     }
     let e = match a {
@@ -871,7 +873,7 @@ fn atom_expr_in(a: &Atom, memo: &mut RenderMemo) -> Expr {
         Atom::Fun(f, args) => Expr::call(*f, args.iter().map(|p| poly_expr_in(p, memo)).collect()),
         Atom::Recip(p) => poly_expr_in(p, memo).recip(),
     };
-    if key != 0 {
+    if key.0 != 0 {
         memo.insert(key, e.clone());
     }
     e

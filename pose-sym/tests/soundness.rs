@@ -30,3 +30,29 @@ fn square_roots_of_squared_absolute_values_are_quick() {
         assert!(t.elapsed().as_millis() < 500);
     }
 }
+
+/// Calls of different functions on the same argument stay different (the rendering memo was
+/// keyed by the shared argument list alone, so asin(x) − acos(x) simplified to 0 and
+/// abs(x)·sign(x) to abs(x)²).
+#[test]
+fn different_functions_of_one_argument_stay_different() {
+    let x = Expr::sym("x");
+    let simp = Simplifier::new();
+    for (e, at) in [
+        (x.asin() - x.acos(), 0.3),
+        (
+            x.abs() * Expr::call(pose_sym::expr::Func::Sign, vec![x.clone()]),
+            -0.5,
+        ),
+        (x.cos_sqrt() - x.sinc_sqrt(), 2.0),
+        (x.abs() - x.sqrt(), 0.25),
+    ] {
+        let s = simp.simplify(&e);
+        let env = [(pose_sym::Symbol::new("x"), at)].into_iter().collect();
+        let (a, b) = (eval(&e, &env).unwrap(), eval(&s, &env).unwrap());
+        assert!(
+            (a - b).abs() < 1e-12,
+            "{e} simplified to {s}: {a} vs {b} at x = {at}"
+        );
+    }
+}
