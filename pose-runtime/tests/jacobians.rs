@@ -1032,6 +1032,37 @@ pose_codegen::kernel! {
     pub fn camera_point_vq(t: VQPose, p: Vec3) -> (Vec3, Mat3x6, Mat3) { with_jacobians(inverse(t) * p, t, p) }
     /// A relative rotation's Jacobian alone, with respect to the first rotation.
     pub fn relative_rotation_jacobian(a: UnitQuaternion, b: UnitQuaternion) -> Mat3 { jacobian(inverse(a) * b, a) }
+    /// The exponential's Jacobian by the chain rule through cos √x and sin √x/√x.
+    pub fn exp_chain_rule_jacobian(w: Vec3) -> (UnitQuaternion, Mat3) { with_jacobians(exp(w), w) }
+}
+
+/// The chain rule through the exponential's cos √x and sin √x/√x (whose derivative switches
+/// to its series near 0) gives the right Jacobian Jr(ω) of the closed form in `pose_sym::lie`
+/// (the catalog's `quat_exp_with_jacobian`), at every angle from 0 to π.
+#[test]
+fn the_exponential_differentiated_is_the_right_jacobian() {
+    let mut rng = Rng(5);
+    let mut ws: Vec<[f64; 3]> = (0..1000).map(|_| rng.rotvec(None)).collect();
+    for th in [
+        0.0,
+        1e-12,
+        1e-8,
+        1e-4,
+        0.5,
+        1.5,
+        2.0,
+        3.0,
+        std::f64::consts::PI - 1e-10,
+    ] {
+        let a = [0.48f64, -0.6, 0.64];
+        ws.push(a.map(|x| x * th));
+    }
+    for w in &ws {
+        let (q, got) = exp_chain_rule_jacobian(w);
+        assert_eq!(q, k::quat_exp(w));
+        let (_, want) = k::quat_exp_with_jacobian(w);
+        close(&format!("d exp(w)/dw at {w:?}"), &got, &want, TOL);
+    }
 }
 
 /// A user's residual written once, differentiated by the generator (`with_jacobians`).
