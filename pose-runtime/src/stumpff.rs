@@ -1,48 +1,55 @@
 //! The entire functions cos √x and sin √x/√x for f64 (Real::cos_sqrt, Real::sinc_sqrt),
-//! which the exponentials of rotations are made of: for 0 ≤ x < (π/4)² — a rotation of up to
-//! 90° in the quaternion exponential, where x = θ²/4 — they are two polynomials in x itself,
-//! with no square root, no range reduction, no division and no library call; above, √x and
-//! the library's sine and cosine. The polynomials are those of a sine and cosine kernel on
-//! |r| ≤ π/4 at t = r² = x: sin r/r = 1 + t·S(t) and cos r = 1 − t/2 + t²·C(t), the cosine's
-//! 1 − t/2 carrying its own rounding error forward; x is exact where r² would be rounded, so
-//! they are more accurate than the library through √x (within 2 ulp of it, tested at a
-//! million points in `tests/sincos.rs`; the quaternion exponential within 2 ulp of an mpmath
-//! reference in `tests/explog.rs`).
+//! which the exponentials of rotations are made of: for 0 ≤ x < 2.2 — every rotation up to
+//! 170° in the quaternion exponential, where x = θ²/4 — they are two polynomials in x
+//! itself, with no square root, no range reduction, no division and no library call; above,
+//! √x and the library's sine and cosine. sin √x/√x = 1 + x·S(x) and cos √x = 1 − x/2 +
+//! x²·C(x), the cosine's 1 − x/2 carrying its own rounding error forward; x is exact where a
+//! square r² would be rounded, so they are more accurate than the library through √x (within
+//! 2 ulp of it, tested at a million points in `tests/stumpff.rs`; the quaternion exponential
+//! within 2 ulp of an mpmath reference in `tests/explog.rs`).
 //!
-//! The coefficients were fitted in 60-digit arithmetic (mpmath's `chebyfit` of
-//! (sin √t/√t − 1)/t and (cos √t − 1 + t/2)/t² on [0, (π/4)²·(1 + 1e-6)]; fit errors 2.0e-17
-//! and 1.3e-18).
+//! The coefficients were fitted in 60-digit arithmetic (mpmath's `chebyfit`, 8 terms, of
+//! (sin √t/√t − 1)/t and (cos √t − 1 + t/2)/t² on [0, (π/2)²·(1 + 1e-6)]; fit errors 3.4e-19
+//! and 1.7e-20, below 1e-18 of the values once multiplied by t and t²).
 
-/// sin r = r + r·t·S(t), t = r², highest degree first.
-const S: [f64; 6] = [
-    1.5918129154550544e-10,
-    -2.5051131843056034e-08,
-    2.7557316102543096e-06,
-    -0.00019841269836758557,
-    0.008333333333330948,
+/// sin √t/√t = 1 + t·S(t), highest degree first.
+const S: [f64; 8] = [
+    2.731444688085806e-15,
+    -7.643970290470771e-13,
+    1.6058977312265895e-10,
+    -2.5052107616993125e-08,
+    2.755731921916321e-06,
+    -0.00019841269841254974,
+    0.008333333333333316,
     -0.16666666666666666,
 ];
-/// cos r = 1 − t/2 + t²·C(t), highest degree first.
-const C: [f64; 6] = [
-    -1.1382632337741214e-11,
-    2.087614626718481e-09,
-    -2.755731727172395e-07,
-    2.4801587298765676e-05,
-    -0.0013888888888887398,
+/// cos √t = 1 − t/2 + t²·C(t), highest degree first.
+const C: [f64; 8] = [
+    -1.5218637973736607e-16,
+    4.777877922073926e-14,
+    -1.1470712272650119e-11,
+    2.0876756602873932e-09,
+    -2.755731922156955e-07,
+    2.480158730157985e-05,
+    -0.001388888888888888,
     0.041666666666666664,
 ];
 
-/// A degree-5 polynomial, highest degree first, by Estrin's scheme (three independent pairs).
+/// A degree-7 polynomial, highest degree first, by Estrin's scheme (four independent pairs).
 #[inline(always)]
-fn poly5(p: &[f64; 6], t: f64) -> f64 {
+fn poly7(p: &[f64; 8], t: f64) -> f64 {
     let t2 = t * t;
-    ((p[0] * t + p[1]) * t2 + (p[2] * t + p[3])) * t2 + (p[4] * t + p[5])
+    let t4 = t2 * t2;
+    ((p[0] * t + p[1]) * t2 + (p[2] * t + p[3])) * t4 + ((p[4] * t + p[5]) * t2 + (p[6] * t + p[7]))
 }
 
-/// Below this, cos √x and sin √x/√x are the polynomials themselves: (π/4)².
-const X_POLY: f64 = 0.6168502750680849;
+/// Below this, cos √x and sin √x/√x are the polynomials themselves: 2.2, θ < 2.97 (170°) in
+/// the quaternion exponential's x = θ²/4. The fit holds to (π/2)², but between 2.2 and
+/// (π/2)² the rounding of the evaluation reached 3 ulp of sin √x/√x in `tests/explog.rs`,
+/// where the library through √x stays within 2.
+const X_POLY: f64 = 2.2;
 
-/// `(cos √x, sin √x/√x)`: for 0 ≤ x < (π/4)² the two polynomials at t = x itself, above it
+/// `(cos √x, sin √x/√x)`: for 0 ≤ x < 2.2 the two polynomials at t = x itself, above it
 /// `trig` (the library's sine and cosine) of √x, and for x < 0 (where the fits do not hold)
 /// or NaN `library` (cosh and sinh).
 #[inline(always)]
@@ -54,8 +61,8 @@ pub(crate) fn cos_sinc_sqrt(
     if (0.0..X_POLY).contains(&x) {
         let half = 0.5 * x;
         let w = 1.0 - half;
-        let c = w + (((1.0 - w) - half) + x * x * poly5(&C, x));
-        let s = 1.0 + x * poly5(&S, x);
+        let c = w + (((1.0 - w) - half) + x * x * poly7(&C, x));
+        let s = 1.0 + x * poly7(&S, x);
         (c, s)
     } else if x >= X_POLY {
         let r = x.sqrt();
