@@ -169,6 +169,38 @@ fn rows(n: usize, rounds: usize, reps: usize) {
         &tm,
         true,
     );
+    let tm = race(
+        rounds,
+        reps,
+        &mut [
+            &mut || {
+                let [x, y, z] = &mut ocols;
+                b::vq_act_soa(&vq, [&cols[0], &cols[1], &cols[2]], [x, y, z]).unwrap()
+            },
+            &mut || {
+                for (o, p) in na_out.iter_mut().zip(&na_pts) {
+                    *o = na_iso * p;
+                }
+            },
+            &mut || {
+                for (o, p) in gl_out.iter_mut().zip(&gl_pts) {
+                    *o = gl_q * *p + gl_t;
+                }
+            },
+            &mut || {
+                for c in 0..3 {
+                    fcols[c].copy_from_slice(&cols[c]);
+                }
+            },
+        ],
+    );
+    black_box((&ocols, &na_out, &gl_out));
+    report(
+        &format!("VQPose · {n} points, SoA"),
+        &["pose", "nalgebra", "glam"],
+        &tm,
+        true,
+    );
 
     // Compositions of two trajectories.
     let poses: Vec<[f64; 12]> = (0..n)
