@@ -1,6 +1,8 @@
 //! Batches: one generated kernel over many elements — a point cloud by one pose, a trajectory
 //! of compositions, conversions of many rotations — as array-of-structures slices
-//! (`&[[f64; 3]]`: a 3×N column-major buffer is one through the standard `as_chunks`) and, for the actions, structure-of-arrays (`x`, `y`, `z` slices), which
+//! (`&[[f64; 3]]`: a 3×N column-major buffer is one through the standard `as_chunks`, a
+//! slice of nalgebra `Point3`s one through [`points`]) and, for the actions,
+//! structure-of-arrays (`x`, `y`, `z` slices), which
 //! run four points at a time through the kernels' lane forms (`kernels::*_lanes` over
 //! [`crate::lanes::F64x4`]: straight-line code, IEEE per lane, so equal bit for bit).
 //!
@@ -24,6 +26,43 @@ use crate::kernels as k;
 use crate::lanes::Wide;
 use crate::Real;
 use core::fmt;
+
+/// nalgebra points as the arrays every batch takes, without a copy: a `Point3<T>` is laid out
+/// as `[T; 3]` (`#[repr(C)]` over a `#[repr(C)]` matrix over a `#[repr(transparent)]`
+/// array), so `se3_act(&t, points(&p), points_mut(&mut out))` transforms a `Vec<Point3>`.
+///
+/// ```
+/// use nalgebra::Point3;
+/// use pose_runtime::batch::{points, points_mut, se3_act};
+/// let t = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+/// let p = vec![Point3::new(1.0, 0.0, 0.0); 5];
+/// let mut out = vec![Point3::origin(); 5];
+/// se3_act(&t, points(&p), points_mut(&mut out)).unwrap();
+/// assert_eq!(out[4], Point3::new(2.0, 2.0, 3.0));
+/// ```
+pub fn points<T: nalgebra::Scalar>(p: &[nalgebra::Point3<T>]) -> &[[T; 3]] {
+    same_layout::<T>();
+    // SAFETY: Point3<T> has the size, alignment and layout of [T; 3] (see above), and the
+    // slice keeps the borrow's lifetime and length.
+    unsafe { core::slice::from_raw_parts(p.as_ptr().cast::<[T; 3]>(), p.len()) }
+}
+
+/// The layout `points` relies on, checked (at compile time in effect: both sides are
+/// constants).
+fn same_layout<T: nalgebra::Scalar>() {
+    use core::mem::{align_of, size_of};
+    assert!(
+        size_of::<nalgebra::Point3<T>>() == size_of::<[T; 3]>()
+            && align_of::<nalgebra::Point3<T>>() == align_of::<[T; 3]>()
+    );
+}
+
+/// [`points`] for an output.
+pub fn points_mut<T: nalgebra::Scalar>(p: &mut [nalgebra::Point3<T>]) -> &mut [[T; 3]] {
+    same_layout::<T>();
+    // SAFETY: as for `points`; the exclusive borrow is carried over.
+    unsafe { core::slice::from_raw_parts_mut(p.as_mut_ptr().cast::<[T; 3]>(), p.len()) }
+}
 
 /// Batches at least this long are split over the cores (with the `rayon` feature).
 pub const PARALLEL_MIN: usize = 65_536;

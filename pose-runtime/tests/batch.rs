@@ -126,3 +126,28 @@ fn a_wrong_output_length_is_an_error_not_a_panic() {
     let (mut ox, mut oy, mut oz) = (vec![0.0; 3], vec![0.0; 3], vec![0.0; 3]);
     assert!(b::se3_act_soa(&t, [&x, &y, &x], [&mut ox, &mut oy, &mut oz]).is_err());
 }
+
+/// nalgebra points go through the batches in place of arrays, and agree with nalgebra's own
+/// isometry applied point by point.
+#[test]
+fn nalgebra_points_are_batches() {
+    use nalgebra as na;
+    let mut r = Rng(9);
+    let t = r.se3();
+    let iso = na::Isometry3::from_parts(
+        na::Translation3::new(t[9], t[10], t[11]),
+        na::UnitQuaternion::from_rotation_matrix(&na::Rotation3::from_matrix_unchecked(
+            na::Matrix3::from_row_slice(&t[..9]),
+        )),
+    );
+    let p: Vec<na::Point3<f64>> = (0..10_001)
+        .map(|_| na::Point3::new(r.f(), r.f(), r.f()))
+        .collect();
+    let mut out = vec![na::Point3::origin(); p.len()];
+    b::se3_act(&t, b::points(&p), b::points_mut(&mut out)).unwrap();
+    for (o, x) in out.iter().zip(&p) {
+        assert_eq!(*o, na::Point3::from(k::se3_act(&t, &[x.x, x.y, x.z])));
+        assert!((o - iso * x).norm() < 1e-14);
+    }
+    assert!(b::se3_act(&t, b::points(&p), b::points_mut(&mut out[..3])).is_err());
+}
