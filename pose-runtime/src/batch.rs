@@ -132,6 +132,71 @@ fn each2<A: Sync, B: Sync, O: Send>(
     a.iter().zip(b).zip(out).for_each(|((x, y), z)| f(x, y, z));
 }
 
+/// Outputs of at least this many bytes are written with non-temporal stores by the actions on
+/// point sets (f32 and f64 on x86_64): past the caches an ordinary store first reads its
+/// line, a third of the memory traffic of a transform; streaming skips the read (1M points by
+/// one SE3 on one core: 1.18× → 0.86× a plain copy's time). Below it the output stays in the
+/// cache for what reads it next.
+pub const STREAM_MIN_BYTES: usize = 8 << 20;
+
+/// Whether `out` is written with non-temporal stores: x86_64, plain bits ([`Real::PLAIN`]),
+/// at least [`STREAM_MIN_BYTES`], 16-byte aligned.
+fn streams<T: Real, const P: usize>(out: &[[T; P]]) -> bool {
+    cfg!(target_arch = "x86_64")
+        && T::PLAIN
+        && core::mem::size_of_val(out) >= STREAM_MIN_BYTES
+        && (out.as_ptr() as usize).is_multiple_of(16)
+}
+
+/// `kernel(a, p)` for each point, two points (a multiple of 16 bytes) at a time written by
+/// SSE2 non-temporal stores; over the cores for a long batch. Out of line, and only where
+/// [`streams`] holds, so that the ordinary path's inlining is untouched.
+#[cfg(target_arch = "x86_64")]
+#[inline(never)]
+fn stream_act<T: Real + Send + Sync, const N: usize, const P: usize>(
+    a: &[T; N],
+    points: &[[T; P]],
+    out: &mut [[T; P]],
+    kernel: fn(&[T; N], &[T; P]) -> [T; P],
+) {
+    let run = |points: &[[T; P]], out: &mut [[T; P]]| {
+        use core::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_sfence, _mm_stream_si128};
+        let (pairs, rest) = points.as_chunks::<2>();
+        let (opairs, orest) = out.as_chunks_mut::<2>();
+        for (p, o) in pairs.iter().zip(opairs) {
+            let r = [kernel(a, &p[0]), kernel(a, &p[1])];
+            let (dst, src) = (o.as_mut_ptr().cast::<u8>(), r.as_ptr().cast::<u8>());
+            for j in (0..core::mem::size_of::<[[T; P]; 2]>()).step_by(16) {
+                // SAFETY: `r` holds the pair's initialised bytes (plain floats, no padding:
+                // T::PLAIN), a multiple of 16 (the caller checked); `o` is the pair's place in
+                // `out`, 16-byte aligned (`out` is, and each pair is a multiple of 16 bytes).
+                unsafe {
+                    _mm_stream_si128(
+                        dst.add(j).cast::<__m128i>(),
+                        _mm_loadu_si128(src.add(j).cast::<__m128i>()),
+                    );
+                }
+            }
+        }
+        for (p, o) in rest.iter().zip(orest) {
+            *o = kernel(a, p);
+        }
+        // SAFETY: SSE2 is part of x86_64; the fence orders the streamed stores before what
+        // follows.
+        unsafe { _mm_sfence() };
+    };
+    #[cfg(feature = "rayon")]
+    if points.len() >= PARALLEL_MIN {
+        use rayon::prelude::*;
+        points
+            .par_chunks(CHUNK)
+            .zip(out.par_chunks_mut(CHUNK))
+            .for_each(|(p, o)| run(p, o));
+        return;
+    }
+    run(points, out);
+}
+
 macro_rules! act {
     ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal, $p:literal;)*) => {$(
         $(#[$m])*
@@ -141,6 +206,11 @@ macro_rules! act {
             out: &mut [[T; $p]],
         ) -> Result<(), LengthMismatch> {
             check(points.len(), out.len())?;
+            #[cfg(target_arch = "x86_64")]
+            if streams(out) && core::mem::size_of::<[[T; $p]; 2]>().is_multiple_of(16) {
+                stream_act(a, points, out, k::$kernel::<T>);
+                return Ok(());
+            }
             each(points, out, |p, o| *o = k::$kernel(a, p));
             Ok(())
         }

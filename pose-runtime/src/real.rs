@@ -12,6 +12,9 @@ use crate::lanes::Lanes;
 /// assert_eq!(Real::atan2(1.0f32, 1.0), core::f32::consts::FRAC_PI_4);
 /// ```
 pub trait Real: Lanes + PartialOrd {
+    /// Whether the type is plain IEEE bits with no padding (f32, f64: true), so that a batch
+    /// may write its results with non-temporal stores (`batch::STREAM_MIN_BYTES`).
+    const PLAIN: bool = false;
     /// The value as an `f64` (for validation and display).
     fn to_f64(self) -> f64;
     /// Square root.
@@ -48,6 +51,7 @@ pub trait Real: Lanes + PartialOrd {
 macro_rules! real_impl {
     ($t:ty, $m:ident) => {
         impl Real for $t {
+            const PLAIN: bool = true;
             #[inline]
             fn to_f64(self) -> f64 {
                 self as f64

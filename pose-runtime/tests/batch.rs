@@ -151,3 +151,38 @@ fn nalgebra_points_are_batches() {
     }
     assert!(b::se3_act(&t, b::points(&p), b::points_mut(&mut out[..3])).is_err());
 }
+
+/// Outputs past `STREAM_MIN_BYTES` are written with non-temporal stores: still the scalar
+/// kernels' results bit for bit, for every action, an odd length, and an output that is not
+/// 16-byte aligned (which takes the ordinary path).
+#[test]
+fn streamed_outputs_equal_the_scalar_kernels() {
+    let mut r = Rng(21);
+    let n = b::STREAM_MIN_BYTES / 24 + 1001;
+    let pts: Vec<[f64; 3]> = (0..n).map(|_| [r.f(), r.f(), r.f()]).collect();
+    let t = r.se3();
+    let q = r.quat();
+    let mut vq = [0.0; 7];
+    vq[..3].copy_from_slice(&[r.f(), r.f(), r.f()]);
+    vq[3..].copy_from_slice(&q);
+    let mut out = vec![[0.0; 3]; n + 1];
+    // The allocator's 16-byte alignment: shift 0 streams, shift 1 does not.
+    assert_eq!(out.as_ptr() as usize % 16, 0);
+    for shift in [0, 1] {
+        let o = &mut out[shift..shift + n];
+        b::se3_act(&t, &pts, o).unwrap();
+        assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::se3_act(&t, p)));
+        b::vq_act(&vq, &pts, o).unwrap();
+        assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::vq_act(&vq, p)));
+        b::quat_act(&q, &pts, o).unwrap();
+        assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::quat_act(&q, p)));
+    }
+    let pts32: Vec<[f32; 3]> = pts.iter().map(|p| p.map(|x| x as f32)).collect();
+    let t32 = t.map(|x| x as f32);
+    let mut o32 = vec![[0.0f32; 3]; n];
+    b::se3_act(&t32, &pts32, &mut o32).unwrap();
+    assert!(o32
+        .iter()
+        .zip(&pts32)
+        .all(|(o, p)| *o == k::se3_act(&t32, p)));
+}

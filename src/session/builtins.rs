@@ -440,11 +440,9 @@ impl Session {
                         }
                     });
                     let mut out = DMatrix::zeros(3, p.ncols());
-                    pose_runtime::batch::se3_act(
-                        &a,
-                        p.as_slice().as_chunks().0,
-                        out.as_mut_slice().as_chunks_mut().0,
-                    )
+                    super::value::in_cache(p.as_slice(), out.as_mut_slice(), |p, o| {
+                        pose_runtime::batch::se3_act(&a, p, o)
+                    })
                     .expect("sized as the input");
                     Value::Num(out)
                 } else {

@@ -156,11 +156,9 @@ impl Session {
             (BinOp::Mul, Value::Quat(q), Value::Num(v)) if v.nrows() == 3 => {
                 // q·p·q⁻¹ for each column, by the batch path.
                 let mut out = DMatrix::zeros(3, v.ncols());
-                pose_runtime::batch::quat_act(
-                    &q,
-                    v.as_slice().as_chunks().0,
-                    out.as_mut_slice().as_chunks_mut().0,
-                )
+                super::value::in_cache(v.as_slice(), out.as_mut_slice(), |p, o| {
+                    pose_runtime::batch::quat_act(&q, p, o)
+                })
                 .expect("sized as the input");
                 Ok(Value::Num(out))
             }

@@ -174,10 +174,10 @@ impl Pose {
     pub fn act_many(&self, flat: &[f64], out: &mut [f64]) {
         use pose_runtime::batch as b;
         let done = match self {
-            Pose::SO2(a) => b::so2_act(a.as_array(), flat.as_chunks().0, out.as_chunks_mut().0),
-            Pose::SE2(a) => b::se2_act(a.as_array(), flat.as_chunks().0, out.as_chunks_mut().0),
-            Pose::SO3(a) => b::so3_act(a.as_array(), flat.as_chunks().0, out.as_chunks_mut().0),
-            Pose::SE3(a) => b::se3_act(a.as_array(), flat.as_chunks().0, out.as_chunks_mut().0),
+            Pose::SO2(a) => in_cache(flat, out, |p, o| b::so2_act(a.as_array(), p, o)),
+            Pose::SE2(a) => in_cache(flat, out, |p, o| b::se2_act(a.as_array(), p, o)),
+            Pose::SO3(a) => in_cache(flat, out, |p, o| b::so3_act(a.as_array(), p, o)),
+            Pose::SE3(a) => in_cache(flat, out, |p, o| b::se3_act(a.as_array(), p, o)),
         };
         done.expect("the caller sized the output as the input");
     }
@@ -191,6 +191,23 @@ impl Pose {
             Pose::SE3(a) => (*a * [p[0], p[1], p[2]]).to_vec(),
         }
     }
+}
+
+/// A batch over a column-major buffer of P-vectors, in pieces below the batches' streaming
+/// threshold (`pose_runtime::batch::STREAM_MIN_BYTES`): the session reads what it computes
+/// next, so its results stay in the cache (streamed, `tic; P = rand(3, 1e6); Q = homtrans(T,
+/// P); toc` took 43–48 ms against 39–44).
+pub fn in_cache<const P: usize, E>(
+    input: &[f64],
+    out: &mut [f64],
+    mut batch: impl FnMut(&[[f64; P]], &mut [[f64; P]]) -> Result<(), E>,
+) -> Result<(), E> {
+    let piece = pose_runtime::batch::STREAM_MIN_BYTES / (2 * 8 * P);
+    let (input, out) = (input.as_chunks::<P>().0, out.as_chunks_mut::<P>().0);
+    for (p, o) in input.chunks(piece).zip(out.chunks_mut(piece)) {
+        batch(p, o)?;
+    }
+    Ok(())
 }
 
 /// An anonymous function `@(params) body` with the variables it captured.
