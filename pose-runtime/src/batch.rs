@@ -133,10 +133,10 @@ fn each2<A: Sync, B: Sync, O: Send>(
 }
 
 /// Outputs of at least this many bytes are written with non-temporal stores by the actions on
-/// point sets (f32 and f64 on x86_64): past the caches an ordinary store first reads its
-/// line, a third of the memory traffic of a transform; streaming skips the read (1M points by
-/// one SE3 on one core: 1.18× → 0.86× a plain copy's time). Below it the output stays in the
-/// cache for what reads it next.
+/// point sets and the pairwise compositions (f32 and f64 on x86_64): past the caches an
+/// ordinary store first reads its line, a third of the memory traffic of a transform;
+/// streaming skips the read (1M points by one SE3 on one core: 1.18× → 0.79× a plain copy's
+/// time). Below it the output stays in the cache for what reads it next.
 pub const STREAM_MIN_BYTES: usize = 8 << 20;
 
 /// Whether `out` is written with non-temporal stores: x86_64, plain bits ([`Real::PLAIN`]),
@@ -148,9 +148,45 @@ fn streams<T: Real, const P: usize>(out: &[[T; P]]) -> bool {
         && (out.as_ptr() as usize).is_multiple_of(16)
 }
 
-/// `kernel(a, p)` for each point, two points (a multiple of 16 bytes) at a time written by
-/// SSE2 non-temporal stores; over the cores for a long batch. Out of line, and only where
-/// [`streams`] holds, so that the ordinary path's inlining is untouched.
+/// `out[i] = g(i)` for each i, two elements (a multiple of 16 bytes) at a time written by
+/// SSE2 non-temporal stores.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn stream_fill<T: Real, const P: usize>(out: &mut [[T; P]], g: impl Fn(usize) -> [T; P]) {
+    use core::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_sfence, _mm_stream_si128};
+    let n = out.len();
+    let (pairs, rest) = out.as_chunks_mut::<2>();
+    for (i, o) in pairs.iter_mut().enumerate() {
+        let r = [g(2 * i), g(2 * i + 1)];
+        let (dst, src) = (o.as_mut_ptr().cast::<u8>(), r.as_ptr().cast::<u8>());
+        for j in (0..core::mem::size_of::<[[T; P]; 2]>()).step_by(16) {
+            // SAFETY: `r` holds the pair's initialised bytes (plain floats, no padding:
+            // T::PLAIN), a multiple of 16 (the caller checked); `o` is the pair's place in
+            // `out`, 16-byte aligned (`out` is, and each pair is a multiple of 16 bytes).
+            unsafe {
+                _mm_stream_si128(
+                    dst.add(j).cast::<__m128i>(),
+                    _mm_loadu_si128(src.add(j).cast::<__m128i>()),
+                );
+            }
+        }
+    }
+    if let Some(o) = rest.first_mut() {
+        *o = g(n - 1);
+    }
+    // SAFETY: SSE2 is part of x86_64; the fence orders the streamed stores before what follows.
+    unsafe { _mm_sfence() };
+}
+
+/// Whether a batch streams its output: [`streams`], and a pair of elements a multiple of 16
+/// bytes.
+fn streams_pairs<T: Real, const P: usize>(out: &[[T; P]]) -> bool {
+    streams(out) && core::mem::size_of::<[[T; P]; 2]>().is_multiple_of(16)
+}
+
+/// `kernel(a, p)` for each point by [`stream_fill`], over the cores for a long batch. Out of
+/// line, and only where [`streams_pairs`] holds, so that the ordinary path's inlining is
+/// untouched.
 #[cfg(target_arch = "x86_64")]
 #[inline(never)]
 fn stream_act<T: Real + Send + Sync, const N: usize, const P: usize>(
@@ -159,42 +195,37 @@ fn stream_act<T: Real + Send + Sync, const N: usize, const P: usize>(
     out: &mut [[T; P]],
     kernel: fn(&[T; N], &[T; P]) -> [T; P],
 ) {
-    let run = |points: &[[T; P]], out: &mut [[T; P]]| {
-        use core::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_sfence, _mm_stream_si128};
-        let (pairs, rest) = points.as_chunks::<2>();
-        let (opairs, orest) = out.as_chunks_mut::<2>();
-        for (p, o) in pairs.iter().zip(opairs) {
-            let r = [kernel(a, &p[0]), kernel(a, &p[1])];
-            let (dst, src) = (o.as_mut_ptr().cast::<u8>(), r.as_ptr().cast::<u8>());
-            for j in (0..core::mem::size_of::<[[T; P]; 2]>()).step_by(16) {
-                // SAFETY: `r` holds the pair's initialised bytes (plain floats, no padding:
-                // T::PLAIN), a multiple of 16 (the caller checked); `o` is the pair's place in
-                // `out`, 16-byte aligned (`out` is, and each pair is a multiple of 16 bytes).
-                unsafe {
-                    _mm_stream_si128(
-                        dst.add(j).cast::<__m128i>(),
-                        _mm_loadu_si128(src.add(j).cast::<__m128i>()),
-                    );
-                }
-            }
-        }
-        for (p, o) in rest.iter().zip(orest) {
-            *o = kernel(a, p);
-        }
-        // SAFETY: SSE2 is part of x86_64; the fence orders the streamed stores before what
-        // follows.
-        unsafe { _mm_sfence() };
-    };
     #[cfg(feature = "rayon")]
     if points.len() >= PARALLEL_MIN {
         use rayon::prelude::*;
         points
             .par_chunks(CHUNK)
             .zip(out.par_chunks_mut(CHUNK))
-            .for_each(|(p, o)| run(p, o));
+            .for_each(|(p, o)| stream_fill(o, |i| kernel(a, &p[i])));
         return;
     }
-    run(points, out);
+    stream_fill(out, |i| kernel(a, &points[i]));
+}
+
+/// `kernel(a, b)` for each pair by [`stream_fill`], as [`stream_act`].
+#[cfg(target_arch = "x86_64")]
+#[inline(never)]
+fn stream_pairwise<T: Real + Send + Sync, const N: usize>(
+    a: &[[T; N]],
+    b: &[[T; N]],
+    out: &mut [[T; N]],
+    kernel: fn(&[T; N], &[T; N]) -> [T; N],
+) {
+    #[cfg(feature = "rayon")]
+    if a.len() >= PARALLEL_MIN {
+        use rayon::prelude::*;
+        a.par_chunks(CHUNK)
+            .zip(b.par_chunks(CHUNK))
+            .zip(out.par_chunks_mut(CHUNK))
+            .for_each(|((a, b), o)| stream_fill(o, |i| kernel(&a[i], &b[i])));
+        return;
+    }
+    stream_fill(out, |i| kernel(&a[i], &b[i]));
 }
 
 macro_rules! act {
@@ -207,7 +238,7 @@ macro_rules! act {
         ) -> Result<(), LengthMismatch> {
             check(points.len(), out.len())?;
             #[cfg(target_arch = "x86_64")]
-            if streams(out) && core::mem::size_of::<[[T; $p]; 2]>().is_multiple_of(16) {
+            if streams_pairs(out) {
                 stream_act(a, points, out, k::$kernel::<T>);
                 return Ok(());
             }
@@ -244,6 +275,11 @@ macro_rules! pairwise {
         ) -> Result<(), LengthMismatch> {
             check(a.len().min(b.len()), out.len())?;
             check(a.len(), b.len())?;
+            #[cfg(target_arch = "x86_64")]
+            if streams_pairs(out) {
+                stream_pairwise(a, b, out, k::$kernel::<T>);
+                return Ok(());
+            }
             each2(a, b, out, |x, y, o| *o = k::$kernel(x, y));
             Ok(())
         }

@@ -153,8 +153,8 @@ fn nalgebra_points_are_batches() {
 }
 
 /// Outputs past `STREAM_MIN_BYTES` are written with non-temporal stores: still the scalar
-/// kernels' results bit for bit, for every action, an odd length, and an output that is not
-/// 16-byte aligned (which takes the ordinary path).
+/// kernels' results bit for bit, for the actions and the compositions, odd lengths, and an
+/// output that is not 16-byte aligned (which takes the ordinary path).
 #[test]
 fn streamed_outputs_equal_the_scalar_kernels() {
     let mut r = Rng(21);
@@ -177,6 +177,15 @@ fn streamed_outputs_equal_the_scalar_kernels() {
         b::quat_act(&q, &pts, o).unwrap();
         assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::quat_act(&q, p)));
     }
+    // Pairwise compositions past the threshold, and one fewer than a whole pair.
+    let m = b::STREAM_MIN_BYTES / 96 + 3;
+    let (ta, tb): (Vec<[f64; 12]>, Vec<[f64; 12]>) = (0..m).map(|_| (r.se3(), r.se3())).unzip();
+    let mut tc = vec![[0.0; 12]; m];
+    b::se3_compose(&ta, &tb, &mut tc).unwrap();
+    assert!(tc
+        .iter()
+        .zip(ta.iter().zip(&tb))
+        .all(|(c, (a, b))| *c == k::se3_compose(a, b)));
     let pts32: Vec<[f32; 3]> = pts.iter().map(|p| p.map(|x| x as f32)).collect();
     let t32 = t.map(|x| x as f32);
     let mut o32 = vec![[0.0f32; 3]; n];
