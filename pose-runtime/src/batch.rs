@@ -133,7 +133,7 @@ fn each2<A: Sync, B: Sync, O: Send>(
 }
 
 /// Outputs of at least this many bytes are written with non-temporal stores by the actions on
-/// point sets and the pairwise compositions (f32 and f64 on x86_64): past the caches an
+/// point sets (on one core) and the pairwise compositions (f32 and f64 on x86_64): past the caches an
 /// ordinary store first reads its line, a third of the memory traffic of a transform;
 /// streaming skips the read (1M points by one SE3 on one core: 1.18× → 0.79× a plain copy's
 /// time). Below it the output stays in the cache for what reads it next.
@@ -184,30 +184,25 @@ fn streams_pairs<T: Real, const P: usize>(out: &[[T; P]]) -> bool {
     streams(out) && core::mem::size_of::<[[T; P]; 2]>().is_multiple_of(16)
 }
 
-/// `kernel(a, p)` for each point by [`stream_fill`], over the cores for a long batch. Out of
+/// `kernel(a, p)` for each point by [`stream_fill`], on one core: split over two cores (the
+/// `rayon` feature) the streamed actions measured slower than the ordinary ones (1M points by
+/// one SE3: 1.56× the copy floor against 0.94×), so a parallel batch does not stream. Out of
 /// line, and only where [`streams_pairs`] holds, so that the ordinary path's inlining is
 /// untouched.
 #[cfg(target_arch = "x86_64")]
 #[inline(never)]
-fn stream_act<T: Real + Send + Sync, const N: usize, const P: usize>(
+fn stream_act<T: Real, const N: usize, const P: usize>(
     a: &[T; N],
     points: &[[T; P]],
     out: &mut [[T; P]],
     kernel: fn(&[T; N], &[T; P]) -> [T; P],
 ) {
-    #[cfg(feature = "rayon")]
-    if points.len() >= PARALLEL_MIN {
-        use rayon::prelude::*;
-        points
-            .par_chunks(CHUNK)
-            .zip(out.par_chunks_mut(CHUNK))
-            .for_each(|(p, o)| stream_fill(o, |i| kernel(a, &p[i])));
-        return;
-    }
     stream_fill(out, |i| kernel(a, &points[i]));
 }
 
-/// `kernel(a, b)` for each pair by [`stream_fill`], as [`stream_act`].
+/// `kernel(a, b)` for each pair by [`stream_fill`], over the cores for a long batch (where
+/// streaming measured faster still: 1M SE3 compositions on two cores 0.79× the copy floor
+/// against 0.87–0.97×). Out of line like [`stream_act`].
 #[cfg(target_arch = "x86_64")]
 #[inline(never)]
 fn stream_pairwise<T: Real + Send + Sync, const N: usize>(
@@ -238,7 +233,7 @@ macro_rules! act {
         ) -> Result<(), LengthMismatch> {
             check(points.len(), out.len())?;
             #[cfg(target_arch = "x86_64")]
-            if streams_pairs(out) {
+            if streams_pairs(out) && !(cfg!(feature = "rayon") && points.len() >= PARALLEL_MIN) {
                 stream_act(a, points, out, k::$kernel::<T>);
                 return Ok(());
             }
