@@ -41,25 +41,23 @@ use core::fmt;
 /// assert_eq!(out[4], Point3::new(2.0, 2.0, 3.0));
 /// ```
 pub fn points<T: nalgebra::Scalar>(p: &[nalgebra::Point3<T>]) -> &[[T; 3]] {
-    same_layout::<T>();
+    const { assert!(same_layout::<T>()) };
     // SAFETY: Point3<T> has the size, alignment and layout of [T; 3] (see above), and the
     // slice keeps the borrow's lifetime and length.
     unsafe { core::slice::from_raw_parts(p.as_ptr().cast::<[T; 3]>(), p.len()) }
 }
 
-/// The layout `points` relies on, checked (at compile time in effect: both sides are
-/// constants).
-fn same_layout<T: nalgebra::Scalar>() {
+/// Whether `Point3<T>` has the size and alignment of `[T; 3]`: the layout `points` relies
+/// on, asserted at compile time.
+const fn same_layout<T: nalgebra::Scalar>() -> bool {
     use core::mem::{align_of, size_of};
-    assert!(
-        size_of::<nalgebra::Point3<T>>() == size_of::<[T; 3]>()
-            && align_of::<nalgebra::Point3<T>>() == align_of::<[T; 3]>()
-    );
+    size_of::<nalgebra::Point3<T>>() == size_of::<[T; 3]>()
+        && align_of::<nalgebra::Point3<T>>() == align_of::<[T; 3]>()
 }
 
 /// [`points`] for an output.
 pub fn points_mut<T: nalgebra::Scalar>(p: &mut [nalgebra::Point3<T>]) -> &mut [[T; 3]] {
-    same_layout::<T>();
+    const { assert!(same_layout::<T>()) };
     // SAFETY: as for `points`; the exclusive borrow is carried over.
     unsafe { core::slice::from_raw_parts_mut(p.as_mut_ptr().cast::<[T; 3]>(), p.len()) }
 }
@@ -69,6 +67,11 @@ pub const PARALLEL_MIN: usize = 65_536;
 
 /// The elements each parallel task takes.
 pub const CHUNK: usize = 16_384;
+
+/// Whether a batch of `n` elements is split over the cores.
+fn parallel(n: usize) -> bool {
+    cfg!(feature = "rayon") && n >= PARALLEL_MIN
+}
 
 /// An output slice whose length is not the input's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -103,7 +106,7 @@ fn check(input: usize, output: usize) -> Result<(), LengthMismatch> {
 /// `f` on each (input, output) pair, over the cores for a long batch.
 fn each<A: Sync, O: Send>(a: &[A], out: &mut [O], f: impl Fn(&A, &mut O) + Sync) {
     #[cfg(feature = "rayon")]
-    if a.len() >= PARALLEL_MIN {
+    if parallel(a.len()) {
         use rayon::prelude::*;
         a.par_chunks(CHUNK)
             .zip(out.par_chunks_mut(CHUNK))
@@ -121,7 +124,7 @@ fn each2<A: Sync, B: Sync, O: Send>(
     f: impl Fn(&A, &B, &mut O) + Sync,
 ) {
     #[cfg(feature = "rayon")]
-    if a.len() >= PARALLEL_MIN {
+    if parallel(a.len()) {
         use rayon::prelude::*;
         a.par_chunks(CHUNK)
             .zip(b.par_chunks(CHUNK))
@@ -133,19 +136,21 @@ fn each2<A: Sync, B: Sync, O: Send>(
 }
 
 /// Outputs of at least this many bytes are written with non-temporal stores by the actions on
-/// point sets (on one core) and the pairwise compositions (f32 and f64 on x86_64): past the caches an
-/// ordinary store first reads its line, a third of the memory traffic of a transform;
-/// streaming skips the read (1M points by one SE3 on one core: 1.18× → 0.79× a plain copy's
-/// time). Below it the output stays in the cache for what reads it next.
+/// point sets (on one core) and the pairwise compositions (f32 and f64 on x86_64): past the
+/// caches an ordinary store first reads its line, a third of the memory traffic of a transform;
+/// streaming skips the read (1M points by one SE3 on one core: 1.18× → 0.78–0.94× a plain
+/// copy's time over runs). Below it the output stays in the cache for what reads it next.
 pub const STREAM_MIN_BYTES: usize = 8 << 20;
 
 /// Whether `out` is written with non-temporal stores: x86_64, plain bits ([`Real::PLAIN`]),
-/// at least [`STREAM_MIN_BYTES`], 16-byte aligned.
+/// at least [`STREAM_MIN_BYTES`], 16-byte aligned, and a pair of elements a multiple of 16
+/// bytes (so every pair stays aligned).
 fn streams<T: Real, const P: usize>(out: &[[T; P]]) -> bool {
     cfg!(target_arch = "x86_64")
         && T::PLAIN
         && core::mem::size_of_val(out) >= STREAM_MIN_BYTES
         && (out.as_ptr() as usize).is_multiple_of(16)
+        && core::mem::size_of::<[[T; P]; 2]>().is_multiple_of(16)
 }
 
 /// `out[i] = g(i)` for each i, two elements (a multiple of 16 bytes) at a time written by
@@ -178,16 +183,10 @@ fn stream_fill<T: Real, const P: usize>(out: &mut [[T; P]], g: impl Fn(usize) ->
     unsafe { _mm_sfence() };
 }
 
-/// Whether a batch streams its output: [`streams`], and a pair of elements a multiple of 16
-/// bytes.
-fn streams_pairs<T: Real, const P: usize>(out: &[[T; P]]) -> bool {
-    streams(out) && core::mem::size_of::<[[T; P]; 2]>().is_multiple_of(16)
-}
-
 /// `kernel(a, p)` for each point by [`stream_fill`], on one core: split over two cores (the
 /// `rayon` feature) the streamed actions measured slower than the ordinary ones (1M points by
-/// one SE3: 1.56× the copy floor against 0.94×), so a parallel batch does not stream. Out of
-/// line, and only where [`streams_pairs`] holds, so that the ordinary path's inlining is
+/// one SE3: 1.56× the copy floor against 0.78×), so a parallel batch does not stream. Out of
+/// line, and only where [`streams`] holds, so that the ordinary path's inlining is
 /// untouched.
 #[cfg(target_arch = "x86_64")]
 #[inline(never)]
@@ -212,7 +211,7 @@ fn stream_pairwise<T: Real + Send + Sync, const N: usize>(
     kernel: fn(&[T; N], &[T; N]) -> [T; N],
 ) {
     #[cfg(feature = "rayon")]
-    if a.len() >= PARALLEL_MIN {
+    if parallel(a.len()) {
         use rayon::prelude::*;
         a.par_chunks(CHUNK)
             .zip(b.par_chunks(CHUNK))
@@ -233,7 +232,7 @@ macro_rules! act {
         ) -> Result<(), LengthMismatch> {
             check(points.len(), out.len())?;
             #[cfg(target_arch = "x86_64")]
-            if streams_pairs(out) && !(cfg!(feature = "rayon") && points.len() >= PARALLEL_MIN) {
+            if streams(out) && !parallel(points.len()) {
                 stream_act(a, points, out, k::$kernel::<T>);
                 return Ok(());
             }
@@ -271,7 +270,7 @@ macro_rules! pairwise {
             check(a.len().min(b.len()), out.len())?;
             check(a.len(), b.len())?;
             #[cfg(target_arch = "x86_64")]
-            if streams_pairs(out) {
+            if streams(out) {
                 stream_pairwise(a, b, out, k::$kernel::<T>);
                 return Ok(());
             }

@@ -1157,6 +1157,20 @@ impl Value {
     }
 }
 
+/// `select(x < 0, −k, k)`: k with x's sign (k for x = 0), as a select rather than a branch —
+/// the kernels choose a quaternion's representative by it, and a random rotation's sign is
+/// random.
+fn signed(x: &Expr, k: i64) -> Expr {
+    Expr::call(
+        Func::Select,
+        vec![
+            Expr::call(Func::Lt, vec![x.clone(), Expr::zero()]),
+            Expr::int(-k),
+            Expr::int(k),
+        ],
+    )
+}
+
 /// The principal logarithm of a unit quaternion as a rotation vector: θ = 2·atan2(|v|, |s|)
 /// is accurate at every angle; the sign of s picks the representative with s ≥ 0, so the
 /// angle is in [0, π] — by a select of ±2, not a branch, since random rotations have random
@@ -1166,14 +1180,7 @@ fn quat_log(q: &[Expr]) -> Body {
     let n2 = Expr::add(v.iter().map(|x| x.powi(2)).collect());
     let n = n2.sqrt();
     let s = q[0].abs();
-    let two = Expr::call(
-        Func::Select,
-        vec![
-            Expr::call(Func::Lt, vec![q[0].clone(), Expr::zero()]),
-            Expr::int(-2),
-            Expr::int(2),
-        ],
-    );
+    let two = signed(&q[0], 2);
     let f = &two * n.atan2(&s) / &n;
     let small = &two / &s;
     Body::Branch {
@@ -1235,14 +1242,7 @@ fn shepperd_with(r: &[Expr], nonneg: bool) -> Body {
             ],
         };
         if nonneg && which != 0 {
-            let sign = Expr::call(
-                Func::Select,
-                vec![
-                    Expr::call(Func::Lt, vec![sxyz[0].clone(), Expr::zero()]),
-                    Expr::int(-1),
-                    Expr::one(),
-                ],
-            );
+            let sign = signed(&sxyz[0], 1);
             return Body::Leaf(sxyz.iter().map(|x| x * &sign).collect());
         }
         Body::Leaf(sxyz)
