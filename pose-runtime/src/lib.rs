@@ -17,6 +17,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
 
+mod atan1p;
 mod atan2;
 pub mod batch;
 pub mod classic;

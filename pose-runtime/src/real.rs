@@ -34,6 +34,10 @@ pub trait Real: Lanes + PartialOrd {
     fn cos_sqrt(self) -> Self;
     /// sin √x / √x (sinh √−x / √−x for x < 0, 1 at 0), entire like [`Real::cos_sqrt`].
     fn sinc_sqrt(self) -> Self;
+    /// atan(√x/(1 + y))/√x of x = `self` (atanh(√−x/(1 + y))/√−x for x < 0, 1/(1 + y) at 0):
+    /// a unit quaternion's logarithm is 4·atan1p_sqrt(|v|², s)·v for s ≥ 0. For f64, pose's own:
+    /// a polynomial and one compensated division for 0 ≤ y ≤ 1.
+    fn atan1p_sqrt(self, y: Self) -> Self;
     /// Four-quadrant inverse tangent of `self / x`. For f64 this is pose's own, inlined and
     /// branch-free (within 3 ulp of the library's; the library's at zeros, infinities and
     /// NaN) — the kernels that extract angles spend most of their time here.
@@ -91,6 +95,10 @@ macro_rules! real_impl {
             #[inline]
             fn sinc_sqrt(self) -> Self {
                 $m::cos_sinc_sqrt(self).1
+            }
+            #[inline]
+            fn atan1p_sqrt(self, y: Self) -> Self {
+                $m::atan1p_sqrt(self, y)
             }
             #[inline]
             fn abs(self) -> Self {
@@ -157,6 +165,29 @@ fn cos_sinc_sqrt_f32(
     }
 }
 
+/// atan(√x/(1 + y))/√x for f64 from a library's square root, atan2 and atanh, outside the
+/// domain of pose's polynomial (`atan1p.rs`).
+#[cfg(any(feature = "std", feature = "libm"))]
+#[inline]
+fn atan1p_sqrt_library(
+    x: f64,
+    y: f64,
+    sqrt: fn(f64) -> f64,
+    atan2: fn(f64, f64) -> f64,
+    atanh: fn(f64) -> f64,
+) -> f64 {
+    let d = 1.0 + y;
+    if x > 0.0 {
+        atan2(sqrt(x), d) / sqrt(x)
+    } else if x < 0.0 {
+        atanh(sqrt(-x) / d) / sqrt(-x)
+    } else if x == 0.0 {
+        1.0 / d
+    } else {
+        x
+    }
+}
+
 #[cfg(feature = "std")]
 mod imp {
     use super::Real;
@@ -200,6 +231,13 @@ mod imp {
         pub fn cos_sinc_sqrt(x: f64) -> (f64, f64) {
             crate::stumpff::cos_sinc_sqrt(x, trig, hyperbolic)
         }
+        fn atan1p_library(x: f64, y: f64) -> f64 {
+            super::super::atan1p_sqrt_library(x, y, f64::sqrt, f64::atan2, f64::atanh)
+        }
+        #[inline(always)]
+        pub fn atan1p_sqrt(x: f64, y: f64) -> f64 {
+            crate::atan1p::atan1p_sqrt(x, y, atan1p_library)
+        }
         #[inline]
         pub fn abs(x: f64) -> f64 {
             x.abs()
@@ -238,6 +276,12 @@ mod imp {
         pub fn cos_sinc_sqrt(x: f32) -> (f32, f32) {
             super::super::cos_sinc_sqrt_f32(x, f32::sqrt, f32::sin_cos, |r| (r.cosh(), r.sinh()))
         }
+        /// In f64 (pose's, within 1 ulp) and rounded once: more accurate than f32's library
+        /// composition (4 ulp), and as fast.
+        #[inline]
+        pub fn atan1p_sqrt(x: f32, y: f32) -> f32 {
+            super::f64m::atan1p_sqrt(x as f64, y as f64) as f32
+        }
         #[inline]
         pub fn abs(x: f32) -> f32 {
             x.abs()
@@ -267,6 +311,13 @@ mod imp {
         pub fn atan2(y: f64, x: f64) -> f64 {
             crate::atan2::atan2(y, x, libm::atan2)
         }
+        fn atan1p_library(x: f64, y: f64) -> f64 {
+            super::super::atan1p_sqrt_library(x, y, libm::sqrt, libm::atan2, libm::atanh)
+        }
+        #[inline(always)]
+        pub fn atan1p_sqrt(x: f64, y: f64) -> f64 {
+            crate::atan1p::atan1p_sqrt(x, y, atan1p_library)
+        }
         #[inline]
         pub fn abs(x: f64) -> f64 {
             libm::fabs(x)
@@ -280,6 +331,12 @@ mod imp {
         #[inline]
         pub fn abs(x: f32) -> f32 {
             libm::fabsf(x)
+        }
+        /// In f64 (pose's, within 1 ulp) and rounded once: more accurate than f32's library
+        /// composition (4 ulp), and as fast.
+        #[inline]
+        pub fn atan1p_sqrt(x: f32, y: f32) -> f32 {
+            super::f64m::atan1p_sqrt(x as f64, y as f64) as f32
         }
         #[inline]
         pub fn cos_sinc_sqrt(x: f32) -> (f32, f32) {

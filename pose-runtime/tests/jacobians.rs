@@ -141,6 +141,24 @@ impl Real for D {
             d: self.d * g,
         }
     }
+    fn atan1p_sqrt(self, y: D) -> D {
+        // F = atan(√x/(1 + y))/√x: ∂F/∂y = −1/((1 + y)² + x), and ∂F/∂x =
+        // ((1 + y)/((1 + y)² + x) − F)/(2x), or r³ times g′'s series at u = x/(1 + y)² near 0.
+        let (x, d1) = (self.v, 1.0 + y.v);
+        let f = Real::atan1p_sqrt(x, y.v);
+        let q = d1 * d1 + x;
+        let u = x / (d1 * d1);
+        let fx = if u.abs() < 1e-3 {
+            (-1.0 / 3.0 + u * (2.0 / 5.0 - u * (3.0 / 7.0 - u * (4.0 / 9.0 - u * 5.0 / 11.0))))
+                / (d1 * d1 * d1)
+        } else {
+            (d1 / q - f) / (2.0 * x)
+        };
+        D {
+            v: f,
+            d: self.d * fx - y.d / q,
+        }
+    }
     fn atan2(self, x: D) -> D {
         let r2 = self.v * self.v + x.v * x.v;
         D {

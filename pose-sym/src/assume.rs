@@ -487,6 +487,10 @@ impl Assumptions {
             // Bounded for x ≥ 0 (cos and sinc of a real angle); cosh and sinh beyond.
             Func::CosSqrt if b(0).is_nonneg() => Interval::closed(-1.0, 1.0),
             Func::SincSqrt if b(0).is_nonneg() => Interval::closed(-0.22, 1.0),
+            // atan(t)/t ∈ (0, 1] for t ≥ 0, over 1 + y ≥ 1.
+            Func::Atan1pSqrt if b(0).is_nonneg() && b(1).is_nonneg() => {
+                Interval::new(0.0, true, 1.0, false)
+            }
             Func::Atan2 => {
                 let y = b(0);
                 if y.is_positive() {

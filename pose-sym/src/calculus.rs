@@ -99,6 +99,25 @@ fn call(f: Func, a: &[Expr], x: &Symbol, memo: &mut FxHashMap<Expr, Expr>) -> Ex
             let small = Expr::call(Func::Lt, vec![u.abs(), Expr::frac(1, 1000)]);
             du * Expr::call(Func::Select, vec![small, series, exact])
         }
+        // F = atan1p_sqrt(x, y) = r·g(u), r = 1/(1 + y), u = x·r², g(u) = atan √u/√u:
+        // ∂F/∂y = −1/((1 + y)² + x); ∂F/∂x = r³·g′(u) = ((1 + y)/((1 + y)² + x) − F)/(2x),
+        // which cancels towards u = 0, where r³ times the series of g′ is taken instead.
+        Func::Atan1pSqrt => {
+            let onep = Expr::one() + &a[1];
+            let q = onep.powi(2) + u;
+            let r = onep.recip();
+            let uu = u * r.powi(2);
+            let series = Expr::add(
+                [(-1, 3), (2, 5), (-3, 7), (4, 9), (-5, 11)]
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &(p, q))| Expr::frac(p, q) * uu.powi(k as i32))
+                    .collect(),
+            ) * r.powi(3);
+            let exact = (&onep * q.recip() - u.atan1p_sqrt(&a[1])) * (Expr::int(2) * u).recip();
+            let small = Expr::call(Func::Lt, vec![uu.abs(), Expr::frac(1, 1000)]);
+            du * Expr::call(Func::Select, vec![small, series, exact]) - &da[1] * q.recip()
+        }
         Func::Abs => du * Expr::call(Func::Sign, vec![u.clone()]),
         Func::Min | Func::Max => {
             let pick_first = if f == Func::Min { Func::Le } else { Func::Ge };

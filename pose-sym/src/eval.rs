@@ -98,6 +98,21 @@ pub fn sinc_sqrt(x: f64) -> f64 {
     }
 }
 
+/// atan(√x / (1 + y)) / √x, atanh(√−x / (1 + y)) / √−x for x < 0, 1/(1 + y) at x = 0, and
+/// NaN for a NaN x.
+pub fn atan1p_sqrt(x: f64, y: f64) -> f64 {
+    let d = 1.0 + y;
+    if x > 0.0 {
+        x.sqrt().atan2(d) / x.sqrt()
+    } else if x < 0.0 {
+        ((-x).sqrt() / d).atanh() / (-x).sqrt()
+    } else if x == 0.0 {
+        1.0 / d
+    } else {
+        x
+    }
+}
+
 /// Applies a function to numeric arguments (comparisons give 1.0 or 0.0).
 pub fn apply(f: Func, a: &[f64]) -> f64 {
     let b = |t: bool| if t { 1.0 } else { 0.0 };
@@ -111,6 +126,7 @@ pub fn apply(f: Func, a: &[f64]) -> f64 {
         Func::Atan2 => a[0].atan2(a[1]),
         Func::CosSqrt => cos_sqrt(a[0]),
         Func::SincSqrt => sinc_sqrt(a[0]),
+        Func::Atan1pSqrt => atan1p_sqrt(a[0], a[1]),
         Func::Abs => a[0].abs(),
         Func::Sign => {
             if a[0] > 0.0 {

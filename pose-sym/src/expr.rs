@@ -65,6 +65,11 @@ pub enum Func {
     /// `sinc_sqrt(x)` = sin √x / √x (sinh √−x / √−x for x < 0, 1 at 0): entire, so the
     /// exponentials' sin(θ/2)/θ is `sinc_sqrt(θ²/4)/2` (Stumpff's c₁).
     SincSqrt,
+    /// `atan1p_sqrt(x, y)` = atan(√x / (1 + y)) / √x (atanh(√−x / (1 + y)) / √−x for x < 0,
+    /// 1/(1 + y) at x = 0): analytic in x at 0, so a unit quaternion's logarithm is
+    /// ω = 4·`atan1p_sqrt(|v|², s)`·v for s ≥ 0 — the half-angle tan(θ/4) = |v|/(1 + s), with
+    /// no square root, no branch at θ = 0 and one division (eq. 2.22's θ from q).
+    Atan1pSqrt,
     /// Absolute value.
     Abs,
     /// Sign: −1, 0 or 1.
@@ -102,6 +107,7 @@ impl Func {
             Func::Atan2 => "atan2",
             Func::CosSqrt => "cos_sqrt",
             Func::SincSqrt => "sinc_sqrt",
+            Func::Atan1pSqrt => "atan1p_sqrt",
             Func::Abs => "abs",
             Func::Sign => "sign",
             Func::Min => "min",
@@ -140,7 +146,7 @@ impl Func {
     }
 
     /// Every function.
-    pub const ALL: [Func; 20] = [
+    pub const ALL: [Func; 21] = [
         Func::Sqrt,
         Func::Sin,
         Func::Cos,
@@ -150,6 +156,7 @@ impl Func {
         Func::Atan2,
         Func::CosSqrt,
         Func::SincSqrt,
+        Func::Atan1pSqrt,
         Func::Abs,
         Func::Sign,
         Func::Min,
@@ -596,6 +603,18 @@ impl Expr {
     pub fn sinc_sqrt(&self) -> Expr {
         Expr::call(Func::SincSqrt, vec![self.clone()])
     }
+    /// `atan1p_sqrt(self, y)` = atan(√self / (1 + y)) / √self.
+    ///
+    /// ```
+    /// use pose_sym::{eval::apply, Func};
+    /// // tan(θ/4) = |v|/(1 + s) for the unit quaternion of a quarter turn.
+    /// let (s, v) = (0.5f64.sqrt(), 0.5f64.sqrt());
+    /// let theta = 4.0 * v * apply(Func::Atan1pSqrt, &[v * v, s]);
+    /// assert!((theta - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// ```
+    pub fn atan1p_sqrt(&self, y: &Expr) -> Expr {
+        Expr::call(Func::Atan1pSqrt, vec![self.clone(), y.clone()])
+    }
 
     /// Whether it has a leading minus sign that can be pulled out (`-x`, `-2*x*y`, `-3`).
     pub fn is_negated(&self) -> bool {
@@ -764,6 +783,10 @@ fn fold_call(f: Func, a: &[Expr]) -> Option<Expr> {
             _ => None,
         },
         Func::CosSqrt | Func::SincSqrt => n(0).filter(|r| r.is_zero()).map(|_| Expr::one()),
+        Func::Atan1pSqrt => {
+            let one_plus = Expr::one() + Expr::num(n(1)?);
+            n(0).filter(|r| r.is_zero()).map(|_| one_plus.recip())
+        }
         Func::Sqrt => {
             let r = n(0)?;
             r.sqrt_exact().map(Expr::num)

@@ -251,6 +251,10 @@ pub fn latex(e: &Expr) -> String {
                 }
                 Func::CosSqrt => format!("\\cos\\sqrt{{{}}}", a[0]),
                 Func::SincSqrt => format!("\\frac{{\\sin\\sqrt{{{0}}}}}{{\\sqrt{{{0}}}}}", a[0]),
+                Func::Atan1pSqrt => format!(
+                    "\\frac{{\\arctan\\frac{{\\sqrt{{{0}}}}}{{1 + {1}}}}}{{\\sqrt{{{0}}}}}",
+                    a[0], a[1]
+                ),
                 Func::Lt => format!("{} < {}", a[0], a[1]),
                 Func::Le => format!("{} \\le {}", a[0], a[1]),
                 Func::Gt => format!("{} > {}", a[0], a[1]),
@@ -343,6 +347,11 @@ pub fn rust(e: &Expr) -> String {
                     "(if {0}.abs() < 1e-4 {{ 1.0 - {0} / 6.0 + {0} * {0} / 120.0 }} else if {0} > 0.0 \
                      {{ {0}.sqrt().sin() / {0}.sqrt() }} else {{ (-{0}).sqrt().sinh() / (-{0}).sqrt() }})",
                     a[0]
+                ),
+                Func::Atan1pSqrt => format!(
+                    "(if {0} > 0.0 {{ {0}.sqrt().atan2(1.0 + {1}) / {0}.sqrt() }} else if {0} < 0.0 \
+                     {{ ((-{0}).sqrt() / (1.0 + {1})).atanh() / (-{0}).sqrt() }} else {{ 1.0 / (1.0 + {1}) }})",
+                    a[0], a[1]
                 ),
                 _ => format!("{}.{}()", a[0], f.name()),
             }

@@ -763,7 +763,12 @@ impl Simplifier {
                 let pick = if c.is_zero() { nf(2)? } else { nf(1)? };
                 Some(poly_expr(&pick))
             }
-            Func::Sin | Func::Cos | Func::Tan | Func::CosSqrt | Func::SincSqrt => None,
+            Func::Sin
+            | Func::Cos
+            | Func::Tan
+            | Func::CosSqrt
+            | Func::SincSqrt
+            | Func::Atan1pSqrt => None,
         }
     }
 

@@ -660,7 +660,9 @@ impl Syntax for RustSyntax {
                 format!("({} {} {})", a[0], comparison(f), a[1])
             }
             Func::Select => format!("(if {} {{ {} }} else {{ {} }})", a[0], a[1], a[2]),
-            Func::Atan2 | Func::Min | Func::Max => format!("{}.{}({})", a[0], f.name(), a[1]),
+            Func::Atan2 | Func::Atan1pSqrt | Func::Min | Func::Max => {
+                format!("{}.{}({})", a[0], f.name(), a[1])
+            }
             _ => format!("{}.{}()", a[0], f.name()),
         }
     }

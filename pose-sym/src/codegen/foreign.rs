@@ -67,6 +67,12 @@ impl Syntax for CSyntax {
                 x = a[0],
                 small = self.lit("1e-4")
             ),
+            Func::Atan1pSqrt => format!(
+                "({x} > 0 ? atan2(sqrt({x}), 1 + {y}) / sqrt({x}) : \
+                 ({x} < 0 ? atanh(sqrt(-({x})) / (1 + {y})) / sqrt(-({x})) : 1 / (1 + {y})))",
+                x = a[0],
+                y = a[1]
+            ),
             _ => format!("{}({})", f.name(), a[0]),
         }
     }
@@ -122,6 +128,13 @@ impl Syntax for JsSyntax {
                  ({x} > 0 ? Math.sin(Math.sqrt({x})) / Math.sqrt({x}) \
                  : Math.sinh(Math.sqrt(-({x}))) / Math.sqrt(-({x}))))",
                 x = a[0]
+            ),
+            Func::Atan1pSqrt => format!(
+                "({x} > 0 ? Math.atan2(Math.sqrt({x}), 1 + {y}) / Math.sqrt({x}) : \
+                 ({x} < 0 ? Math.atanh(Math.sqrt(-({x})) / (1 + {y})) / Math.sqrt(-({x})) \
+                 : 1 / (1 + {y})))",
+                x = a[0],
+                y = a[1]
             ),
             _ => format!("Math.{}({})", f.name(), a[0]),
         }

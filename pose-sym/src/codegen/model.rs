@@ -1171,23 +1171,16 @@ fn signed(x: &Expr, k: i64) -> Expr {
     )
 }
 
-/// The principal logarithm of a unit quaternion as a rotation vector: θ = 2·atan2(|v|, |s|)
-/// is accurate at every angle; the sign of s picks the representative with s ≥ 0, so the
-/// angle is in [0, π] — by a select of ±2, not a branch, since random rotations have random
-/// signs; below |v|² = 1e-16 the first-order form 2v/|s| is exact to rounding.
+/// The principal logarithm of a unit quaternion as a rotation vector, from the quarter angle:
+/// for the representative with s ≥ 0 (θ ∈ [0, π]), tan(θ/4) = |v|/(1 + s), so
+/// ω = 4·atan(|v|/(1 + s))/|v|·v = ±4·atan1p_sqrt(|v|², |s|)·v — one division, no square
+/// root, and no branch (at θ = 0 the function is 1/(1 + s); the sign is a select of ±4, since
+/// random rotations have random signs). The inverse of eq. 2.22.
 fn quat_log(q: &[Expr]) -> Body {
     let v = &q[1..4];
     let n2 = Expr::add(v.iter().map(|x| x.powi(2)).collect());
-    let n = n2.sqrt();
-    let s = q[0].abs();
-    let two = signed(&q[0], 2);
-    let f = &two * n.atan2(&s) / &n;
-    let small = &two / &s;
-    Body::Branch {
-        cond: Expr::call(Func::Lt, vec![n2.clone(), Expr::frac(1, 10_i64.pow(16))]),
-        then: Box::new(Body::Leaf(v.iter().map(|x| &small * x).collect())),
-        otherwise: Box::new(Body::Leaf(v.iter().map(|x| &f * x).collect())),
-    }
+    let f = signed(&q[0], 4) * n2.atan1p_sqrt(&q[0].abs());
+    Body::Leaf(v.iter().map(|x| &f * x).collect())
 }
 
 /// Shepperd's method: the quaternion of a rotation matrix from its largest of (trace,
