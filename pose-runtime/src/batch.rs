@@ -183,6 +183,22 @@ fn stream_fill<T: Real, const P: usize>(out: &mut [[T; P]], g: impl Fn(usize) ->
     unsafe { _mm_sfence() };
 }
 
+/// How far ahead of the element being read the streamed batches ask for their inputs.
+const PREFETCH_BYTES: usize = 2048;
+
+/// Asks the cache for the input `PREFETCH_BYTES` past `x[i]`: a batch past the caches whose
+/// kernel is long (the logarithm's 100 instructions) covers too few elements in the
+/// processor's window for the hardware prefetcher's pace (1M logarithms: 18.4 ns an element
+/// without, 11.2 with, 10.4 from the cache). A hint: an address past the end does not fault.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn prefetch<A>(x: &[A], i: usize) {
+    use core::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+    let p = x.as_ptr().wrapping_add(i).cast::<i8>().wrapping_add(PREFETCH_BYTES);
+    // SAFETY: SSE is part of x86_64, and a prefetch is a hint that never faults.
+    unsafe { _mm_prefetch::<_MM_HINT_T0>(p) };
+}
+
 /// `kernel(a, p)` for each point by [`stream_fill`], on one core: split over two cores (the
 /// `rayon` feature) the streamed actions measured slower than the ordinary ones (1M points by
 /// one SE3: 1.56× the copy floor against 0.78×), so a parallel batch does not stream. Out of
@@ -196,7 +212,10 @@ fn stream_act<T: Real, const N: usize, const P: usize>(
     out: &mut [[T; P]],
     kernel: fn(&[T; N], &[T; P]) -> [T; P],
 ) {
-    stream_fill(out, |i| kernel(a, &points[i]));
+    stream_fill(out, |i| {
+        prefetch(points, i);
+        kernel(a, &points[i])
+    });
 }
 
 /// `kernel(a, b)` for each pair by [`stream_fill`], over the cores for a long batch (where
@@ -216,10 +235,53 @@ fn stream_pairwise<T: Real + Send + Sync, const N: usize>(
         a.par_chunks(CHUNK)
             .zip(b.par_chunks(CHUNK))
             .zip(out.par_chunks_mut(CHUNK))
-            .for_each(|((a, b), o)| stream_fill(o, |i| kernel(&a[i], &b[i])));
+            .for_each(|((a, b), o)| stream_fill(o, |i| pair(a, b, i, kernel)));
         return;
     }
-    stream_fill(out, |i| kernel(&a[i], &b[i]));
+    stream_fill(out, |i| pair(a, b, i, kernel));
+}
+
+/// `kernel(a[i], b[i])`, both inputs prefetched.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn pair<T: Real, const N: usize>(
+    a: &[[T; N]],
+    b: &[[T; N]],
+    i: usize,
+    kernel: fn(&[T; N], &[T; N]) -> [T; N],
+) -> [T; N] {
+    prefetch(a, i);
+    prefetch(b, i);
+    kernel(&a[i], &b[i])
+}
+
+/// `kernel(x)` for each input by [`stream_fill`], over the cores for a long batch. Out of line
+/// like [`stream_act`].
+#[cfg(target_arch = "x86_64")]
+#[inline(never)]
+fn stream_map<T: Real + Send + Sync, const A: usize, const O: usize>(
+    input: &[[T; A]],
+    out: &mut [[T; O]],
+    kernel: impl Fn(&[T; A]) -> [T; O] + Sync,
+) {
+    #[cfg(feature = "rayon")]
+    if parallel(input.len()) {
+        use rayon::prelude::*;
+        input
+            .par_chunks(CHUNK)
+            .zip(out.par_chunks_mut(CHUNK))
+            .for_each(|(a, o)| {
+                stream_fill(o, |i| {
+                    prefetch(a, i);
+                    kernel(&a[i])
+                })
+            });
+        return;
+    }
+    stream_fill(out, |i| {
+        prefetch(input, i);
+        kernel(&input[i])
+    });
 }
 
 macro_rules! act {
@@ -303,6 +365,11 @@ macro_rules! map {
             out: &mut [[T; $o]],
         ) -> Result<(), LengthMismatch> {
             check(input.len(), out.len())?;
+            #[cfg(target_arch = "x86_64")]
+            if streams(out) {
+                stream_map(input, out, k::$kernel::<T>);
+                return Ok(());
+            }
             each(input, out, |x, o| *o = k::$kernel(x));
             Ok(())
         }
