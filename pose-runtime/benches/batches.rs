@@ -1,7 +1,8 @@
 //! Batches against per-element nalgebra and glam loops over the same data, in turn, the
 //! fastest of several rounds kept; and the copy floor — a plain copy of as many bytes as the
-//! batch writes, from its input — the memory's own limit for a transform that reads and
-//! writes every element. Rows of 1M elements (memory-bound for the actions) and of 4,096
+//! batch writes, from its input, and for a batch of two inputs (the compositions) a plain
+//! read of the second: the batch's own memory traffic — the memory's own limit for a
+//! transform that reads and writes every element. Rows of 1M elements (memory-bound for the actions) and of 4,096
 //! (in cache). Prints `row  pose … ms   nalgebra ratio   glam ratio   copy floor …` with
 //! ratios as other ÷ pose (above 1: pose is faster) and pose ÷ floor.
 //!
@@ -30,6 +31,18 @@ fn race(rounds: usize, reps: usize, fs: &mut [&mut dyn FnMut()]) -> Vec<f64> {
         }
     }
     best
+}
+
+/// Every element read once, as a plain pass at the memory's pace: the sums of each entry
+/// (N independent sums, so the additions do not chain).
+fn read_all<const N: usize>(x: &[[f64; N]]) -> [f64; N] {
+    let mut acc = [0.0; N];
+    for a in x {
+        for (s, v) in acc.iter_mut().zip(a) {
+            *s += v;
+        }
+    }
+    acc
 }
 
 /// `t[0]` is pose, the last the copy floor (if `floor`), the rest the others.
@@ -247,7 +260,10 @@ fn rows(n: usize, rounds: usize, reps: usize) {
                     *o = *x * *y;
                 }
             },
-            &mut || floor12.copy_from_slice(&poses),
+            &mut || {
+                floor12.copy_from_slice(&poses);
+                black_box(read_all(&poses2));
+            },
         ],
     );
     black_box((&o12, &na_o, &gl_o));
