@@ -5,8 +5,8 @@
 //! unit quaternion), atan1p_sqrt(x, y) = r·g(u), g(u) = atan √u/√u = 1 + G(u − ½), G a
 //! degree-20 polynomial centred in the domain (in powers of u itself the alternating terms
 //! cost 2 ulp near u = 1; centred, Σ|cₖ||u − ½|ᵏ is 0.26 against |G| up to 0.21). 1/(1 + y) is compensated: the sum's error dl = (1 + y) − d and the
-//! division's residual 1 − r·d are both exact (the residual by Dekker's splitting, as the
-//! baseline x86-64 has no fused multiply-add), and the correction they make is added with the
+//! division's residual 1 − r·d are both exact (the residual from 26-bit halves of r and d,
+//! Dekker's product without a fused multiply-add, which the baseline x86-64 lacks), and the correction they make is added with the
 //! polynomial's part before the final rounding — uncompensated, the logarithm reached 3 ulp of
 //! |ω| in `tests/explog.rs`. Within 2 ulp of an mpmath reference (`tests/atan1p.rs`; u's own
 //! rounding, three products, moves the result by up to half an ulp near u = 1).
@@ -58,12 +58,12 @@ fn g(t: f64) -> f64 {
     (s0 + s1 * t8) + s2 * (t8 * t8)
 }
 
-/// Veltkamp's split: a = hi + lo exactly, each with at most 26 significant bits, so the
-/// products of parts are exact.
+/// a = hi + lo exactly, hi the leading 26 significant bits (the low 27 bits of the
+/// significand cleared) and lo the rest (at most 27 bits): the products of parts are exact
+/// but for lo·lo, whose rounding (2⁻¹⁰⁷ here) the residual does not feel.
 #[inline(always)]
 fn split(a: f64) -> (f64, f64) {
-    let c = 134_217_729.0 * a;
-    let hi = c - (c - a);
+    let hi = f64::from_bits(a.to_bits() & !((1 << 27) - 1));
     (hi, a - hi)
 }
 

@@ -194,7 +194,11 @@ const PREFETCH_BYTES: usize = 2048;
 #[inline(always)]
 fn prefetch<A>(x: &[A], i: usize) {
     use core::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
-    let p = x.as_ptr().wrapping_add(i).cast::<i8>().wrapping_add(PREFETCH_BYTES);
+    let p = x
+        .as_ptr()
+        .wrapping_add(i)
+        .cast::<i8>()
+        .wrapping_add(PREFETCH_BYTES);
     // SAFETY: SSE is part of x86_64, and a prefetch is a hint that never faults.
     unsafe { _mm_prefetch::<_MM_HINT_T0>(p) };
 }
