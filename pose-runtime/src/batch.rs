@@ -136,10 +136,11 @@ fn each2<A: Sync, B: Sync, O: Send>(
 }
 
 /// Outputs of at least this many bytes are written with non-temporal stores by the actions on
-/// point sets (on one core) and the pairwise compositions (f32 and f64 on x86_64): past the
-/// caches an ordinary store first reads its line, a third of the memory traffic of a transform;
-/// streaming skips the read (1M points by one SE3 on one core: 1.18× → 0.78–0.94× a plain
-/// copy's time over runs). Below it the output stays in the cache for what reads it next.
+/// point sets (on one core), the pairwise compositions and the conversions (f32 and f64 on
+/// x86_64), whose inputs are then prefetched in software too: past the caches an ordinary
+/// store first reads its line, a third of the memory traffic of a transform; streaming skips
+/// the read (1M points by one SE3 on one core: 1.18× → 0.74–0.94× a plain copy's time over
+/// runs). Below it the output stays in the cache for what reads it next.
 pub const STREAM_MIN_BYTES: usize = 8 << 20;
 
 /// Whether `out` is written with non-temporal stores: x86_64, plain bits ([`Real::PLAIN`]),
@@ -259,33 +260,54 @@ fn pair<T: Real, const N: usize>(
     kernel(&a[i], &b[i])
 }
 
-/// `kernel(x)` for each input by [`stream_fill`], over the cores for a long batch. Out of line
-/// like [`stream_act`].
-#[cfg(target_arch = "x86_64")]
-#[inline(never)]
-fn stream_map<T: Real + Send + Sync, const A: usize, const O: usize>(
+/// Elements a map batch computes at a time before writing them out.
+const PIECE: usize = 256;
+
+/// `kernel(x)` for each input, over the cores for a long batch, by [`map_run`].
+#[inline(always)]
+fn map_each<T: Real + Send + Sync, const A: usize, const O: usize>(
     input: &[[T; A]],
     out: &mut [[T; O]],
     kernel: impl Fn(&[T; A]) -> [T; O] + Sync,
 ) {
+    let stream = streams(out);
     #[cfg(feature = "rayon")]
     if parallel(input.len()) {
         use rayon::prelude::*;
         input
             .par_chunks(CHUNK)
             .zip(out.par_chunks_mut(CHUNK))
-            .for_each(|(a, o)| {
-                stream_fill(o, |i| {
-                    prefetch(a, i);
-                    kernel(&a[i])
-                })
-            });
+            .for_each(|(a, o)| map_run(a, o, stream, &kernel));
         return;
     }
-    stream_fill(out, |i| {
-        prefetch(input, i);
-        kernel(&input[i])
-    });
+    map_run(input, out, stream, &kernel);
+}
+
+/// `kernel(x)` for each input in pieces of [`PIECE`]; where `stream` ([`streams`]), each
+/// piece is computed into a buffer on the stack (in L1) and streamed out, its inputs
+/// prefetched. The kernel has this one call site, out of line: a second (a streamed loop
+/// beside the ordinary one) cost the ordinary path its inlining — 4,096 R → q fell from
+/// 1.28× nalgebra to 0.58×.
+#[inline(never)]
+fn map_run<T: Real, const A: usize, const O: usize>(
+    input: &[[T; A]],
+    out: &mut [[T; O]],
+    stream: bool,
+    kernel: &impl Fn(&[T; A]) -> [T; O],
+) {
+    let mut buf = [[T::lit(0.0); O]; PIECE];
+    for (a, o) in input.chunks(PIECE).zip(out.chunks_mut(PIECE)) {
+        let dst = if stream { &mut buf[..a.len()] } else { &mut *o };
+        for (i, (x, y)) in a.iter().zip(dst.iter_mut()).enumerate() {
+            #[cfg(target_arch = "x86_64")]
+            prefetch(a, i);
+            *y = kernel(x);
+        }
+        #[cfg(target_arch = "x86_64")]
+        if stream {
+            stream_fill(o, |i| buf[i]);
+        }
+    }
 }
 
 macro_rules! act {
@@ -369,12 +391,7 @@ macro_rules! map {
             out: &mut [[T; $o]],
         ) -> Result<(), LengthMismatch> {
             check(input.len(), out.len())?;
-            #[cfg(target_arch = "x86_64")]
-            if streams(out) {
-                stream_map(input, out, k::$kernel::<T>);
-                return Ok(());
-            }
-            each(input, out, |x, o| *o = k::$kernel(x));
+            map_each(input, out, k::$kernel::<T>);
             Ok(())
         }
     )*};

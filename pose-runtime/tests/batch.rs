@@ -153,8 +153,9 @@ fn nalgebra_points_are_batches() {
 }
 
 /// Outputs past `STREAM_MIN_BYTES` are written with non-temporal stores: still the scalar
-/// kernels' results bit for bit, for the actions and the compositions, odd lengths, and an
-/// output that is not 16-byte aligned (which takes the ordinary path).
+/// kernels' results bit for bit, for the actions, the compositions and the conversions, odd
+/// lengths, and an output that is not 16-byte aligned (which takes the
+/// ordinary path).
 #[test]
 fn streamed_outputs_equal_the_scalar_kernels() {
     let mut r = Rng(21);
@@ -186,6 +187,20 @@ fn streamed_outputs_equal_the_scalar_kernels() {
         .iter()
         .zip(ta.iter().zip(&tb))
         .all(|(c, (a, b))| *c == k::se3_compose(a, b)));
+    // Conversions: the logarithms and exponentials of an odd number of rotations, both ways
+    // past the threshold (24 and 32 bytes an element), aligned and not.
+    let nq = n | 1;
+    let qs: Vec<[f64; 4]> = (0..nq).map(|_| r.quat()).collect();
+    let mut w = vec![[0.0; 3]; nq + 1];
+    let mut q4 = vec![[0.0; 4]; nq + 1];
+    for shift in [0, 1] {
+        let o = &mut w[shift..shift + nq];
+        b::quat_log(&qs, o).unwrap();
+        assert!(o.iter().zip(&qs).all(|(o, q)| *o == k::quat_log(q)));
+        let o4 = &mut q4[shift..shift + nq];
+        b::quat_exp(o, o4).unwrap();
+        assert!(o4.iter().zip(&*o).all(|(e, w)| *e == k::quat_exp(w)));
+    }
     let pts32: Vec<[f32; 3]> = pts.iter().map(|p| p.map(|x| x as f32)).collect();
     let t32 = t.map(|x| x as f32);
     let mut o32 = vec![[0.0f32; 3]; n];
