@@ -4,7 +4,8 @@
 //! slice of nalgebra `Point3`s one through [`points`]) and, for the actions,
 //! structure-of-arrays (`x`, `y`, `z` slices), which
 //! run four points at a time through the kernels' lane forms (`kernels::*_lanes` over
-//! [`crate::lanes::F64x4`]: straight-line code, IEEE per lane, so equal bit for bit).
+//! [`crate::lanes::F64x4`]: straight-line code, IEEE per lane, so equal bit for bit), on
+//! 256-bit AVX vectors where the processor has them ([`set_avx`]).
 //!
 //! Every function checks that its output has the input's length (a [`LengthMismatch`]
 //! otherwise) and is the scalar kernel applied element by element, so results equal the
@@ -418,6 +419,73 @@ map! {
     quat_log, quat_log, 4, 3;
 }
 
+/// Whether the structure-of-arrays actions may use 256-bit AVX lanes where the processor has
+/// them (true unless [`set_avx`] said otherwise).
+static AVX: core::sync::atomic::AtomicBool = core::sync::atomic::AtomicBool::new(true);
+
+/// Allows (the default) or forbids the AVX path of the structure-of-arrays actions
+/// (`*_soa`), for comparing the two: both give the same bits. Returns whether the path is
+/// taken on this machine now (AVX present, allowed, and the `std` feature to detect it).
+///
+/// ```
+/// use pose_runtime::batch;
+/// let t = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+/// let x = vec![1.0; 9];
+/// let run = || {
+///     let (mut ox, mut oy, mut oz) = (vec![0.0; 9], vec![0.0; 9], vec![0.0; 9]);
+///     batch::se3_act_soa(&t, [&x, &x, &x], [&mut ox, &mut oy, &mut oz]).unwrap();
+///     (ox, oy, oz)
+/// };
+/// batch::set_avx(false);
+/// let portable = run();
+/// batch::set_avx(true);
+/// assert_eq!(run(), portable);
+/// ```
+pub fn set_avx(allow: bool) -> bool {
+    AVX.store(allow, core::sync::atomic::Ordering::Relaxed);
+    avx()
+}
+
+/// Whether this call of a structure-of-arrays action takes the AVX path.
+#[inline]
+fn avx() -> bool {
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    {
+        AVX.load(core::sync::atomic::Ordering::Relaxed) && std::is_x86_feature_detected!("avx")
+    }
+    #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+    {
+        false
+    }
+}
+
+/// A structure-of-arrays action's loop: four points at a time through the lane kernel, the
+/// last few through the scalar one. Each action's macro expansion compiles it twice, in
+/// ordinary code and in a function for AVX, with the kernels called directly (through a
+/// closure or a function pointer the compiler left the lane kernel out of line, compiled
+/// without AVX: VQPose 0.8× nalgebra).
+macro_rules! soa_loop {
+    ($a:ident, $p:ident, $out:ident, $lanes:ident, $kernel:ident, $n:literal) => {{
+        let n = $p[0].len();
+        let [ox, oy, oz] = $out;
+        let al: [T::X4; $n] = core::array::from_fn(|i| T::splat($a[i]));
+        let four = n - n % 4;
+        for i in (0..four).step_by(4) {
+            let ld = |s: &[T]| T::load4(&s[i..i + 4]);
+            let r = k::$lanes(&al, &[ld($p[0]), ld($p[1]), ld($p[2])]);
+            T::store4(r[0], &mut ox[i..i + 4]);
+            T::store4(r[1], &mut oy[i..i + 4]);
+            T::store4(r[2], &mut oz[i..i + 4]);
+        }
+        for i in four..n {
+            let r = k::$kernel($a, &[$p[0][i], $p[1][i], $p[2][i]]);
+            ox[i] = r[0];
+            oy[i] = r[1];
+            oz[i] = r[2];
+        }
+    }};
+}
+
 macro_rules! act_soa {
     ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal;)*) => {$(
         $(#[$m])*
@@ -433,22 +501,24 @@ macro_rules! act_soa {
             for s in &out {
                 check(n, s.len())?;
             }
-            let [ox, oy, oz] = out;
-            let al: [T::X4; $n] = core::array::from_fn(|i| T::splat(a[i]));
-            let four = n - n % 4;
-            for i in (0..four).step_by(4) {
-                let ld = |s: &[T]| T::load4(&s[i..i + 4]);
-                let r = k::$lanes(&al, &[ld(p[0]), ld(p[1]), ld(p[2])]);
-                T::store4(r[0], &mut ox[i..i + 4]);
-                T::store4(r[1], &mut oy[i..i + 4]);
-                T::store4(r[2], &mut oz[i..i + 4]);
+            /// The loop compiled for AVX: the lane kernel, inlined, runs on 256-bit vectors
+            /// (VQPose on 4,096 points: 2.1× nalgebra, against 1.3× in SSE2 halves; SE3 1.5×,
+            /// bound by the L2 cache's bandwidth).
+            ///
+            /// # Safety
+            /// The processor must have AVX.
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            #[target_feature(enable = "avx")]
+            unsafe fn with_avx<T: Wide>(a: &[T; $n], p: [&[T]; 3], out: [&mut [T]; 3]) {
+                soa_loop!(a, p, out, $lanes, $kernel, $n)
             }
-            for i in four..n {
-                let r = k::$kernel(a, &[p[0][i], p[1][i], p[2][i]]);
-                ox[i] = r[0];
-                oy[i] = r[1];
-                oz[i] = r[2];
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            if avx() {
+                // SAFETY: `avx()` detected AVX on this processor.
+                unsafe { with_avx(a, p, out) };
+                return Ok(());
             }
+            soa_loop!(a, p, out, $lanes, $kernel, $n);
             Ok(())
         }
     )*};

@@ -1,7 +1,13 @@
 //! Lane types: the arithmetic a SIMD vector shares with a scalar, so that the straight-line
-//! kernels (`kernels::*_lanes`) run on four elements at once — `wide`'s vectors, whose
-//! operations are IEEE per lane (no fused multiply-add), so every lane equals the scalar
-//! kernel's result bit for bit.
+//! kernels (`kernels::*_lanes`) run on four elements at once. [`F64x4`] and [`F32x4`] are
+//! plain arrays whose operations are written lane by lane: the compiler turns them into
+//! vector instructions for the target features of the function they are compiled in — two
+//! SSE2 halves in ordinary code, one 256-bit AVX instruction in the batches' AVX path
+//! (`batch::*_soa`). Each lane's operation is IEEE (no fused multiply-add), so every lane
+//! equals the scalar kernel's result bit for bit. (They replace `wide`'s vectors, which pick
+//! their instructions when the crate is compiled and so stayed SSE2 inside an AVX function:
+//! the same speed in ordinary code, and the AVX path 2.1× nalgebra for VQPose on points where
+//! `wide` gave 1.3×.)
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -44,66 +50,46 @@ impl Lanes for f32 {
 }
 
 macro_rules! lane_type {
-    ($(#[$m:meta])* $name:ident, $wide:ty, $t:ty, $n:literal) => {
+    ($(#[$m:meta])* $name:ident, $t:ty) => {
         $(#[$m])*
         #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct $name(pub $wide);
+        #[repr(C, align(16))]
+        pub struct $name(pub [$t; 4]);
 
         impl $name {
             /// The lanes.
-            #[inline]
-            pub fn new(v: [$t; $n]) -> $name {
-                $name(<$wide>::new(v))
+            #[inline(always)]
+            pub fn new(v: [$t; 4]) -> $name {
+                $name(v)
             }
             /// One value in every lane.
-            #[inline]
+            #[inline(always)]
             pub fn splat(v: $t) -> $name {
-                $name(<$wide>::splat(v))
+                $name([v; 4])
             }
             /// The lanes as an array.
-            #[inline]
-            pub fn to_array(self) -> [$t; $n] {
-                self.0.to_array()
+            #[inline(always)]
+            pub fn to_array(self) -> [$t; 4] {
+                self.0
             }
         }
 
-        impl Add for $name {
-            type Output = $name;
-            #[inline]
-            fn add(self, o: $name) -> $name {
-                $name(self.0 + o.0)
-            }
-        }
-        impl Sub for $name {
-            type Output = $name;
-            #[inline]
-            fn sub(self, o: $name) -> $name {
-                $name(self.0 - o.0)
-            }
-        }
-        impl Mul for $name {
-            type Output = $name;
-            #[inline]
-            fn mul(self, o: $name) -> $name {
-                $name(self.0 * o.0)
-            }
-        }
-        impl Div for $name {
-            type Output = $name;
-            #[inline]
-            fn div(self, o: $name) -> $name {
-                $name(self.0 / o.0)
-            }
-        }
+        lane_op!($name, Add, add, +);
+        lane_op!($name, Sub, sub, -);
+        lane_op!($name, Mul, mul, *);
+        lane_op!($name, Div, div, /);
+
         impl Neg for $name {
             type Output = $name;
-            #[inline]
+            #[inline(always)]
             fn neg(self) -> $name {
-                $name(-self.0)
+                let a = self.0;
+                $name([-a[0], -a[1], -a[2], -a[3]])
             }
         }
+
         impl Lanes for $name {
-            #[inline]
+            #[inline(always)]
             fn lit(v: f64) -> $name {
                 $name::splat(v as $t)
             }
@@ -111,13 +97,28 @@ macro_rules! lane_type {
     };
 }
 
+/// One binary operation lane by lane.
+macro_rules! lane_op {
+    ($name:ident, $tr:ident, $f:ident, $op:tt) => {
+        impl $tr for $name {
+            type Output = $name;
+            #[inline(always)]
+            fn $f(self, o: $name) -> $name {
+                let (a, b) = (self.0, o.0);
+                $name([a[0] $op b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]])
+            }
+        }
+    };
+}
+
 lane_type!(
-    /// Four f64 lanes (`wide::f64x4`: AVX where the target has it, else two SSE2 halves).
-    F64x4, wide::f64x4, f64, 4
+    /// Four f64 lanes: two SSE2 halves, or one AVX vector where the function is compiled for
+    /// AVX.
+    F64x4, f64
 );
 lane_type!(
-    /// Four f32 lanes (`wide::f32x4`).
-    F32x4, wide::f32x4, f32, 4
+    /// Four f32 lanes (one SSE vector).
+    F32x4, f32
 );
 
 /// A scalar with a four-lane vector type: how a structure-of-arrays batch loads four
@@ -137,15 +138,15 @@ macro_rules! wide_impl {
     ($t:ty, $x:ident) => {
         impl Wide for $t {
             type X4 = $x;
-            #[inline]
+            #[inline(always)]
             fn splat(v: $t) -> $x {
                 $x::splat(v)
             }
-            #[inline]
+            #[inline(always)]
             fn load4(s: &[$t]) -> $x {
                 $x::new([s[0], s[1], s[2], s[3]])
             }
-            #[inline]
+            #[inline(always)]
             fn store4(v: $x, s: &mut [$t]) {
                 s[..4].copy_from_slice(&v.to_array());
             }

@@ -79,22 +79,39 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
             pts.iter().map(|p| p[2]).collect(),
         );
         let (mut ox, mut oy, mut oz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        b::se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
-        assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::se3_act(&t, &pts[i])));
-        b::vq_act_soa(&v, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
-        assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::vq_act(&v, &pts[i])));
-        b::quat_act_soa(&q, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
-        assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::quat_act(&q, &pts[i])));
-        // An odd length: the last points through the scalar kernel.
-        let m = n - 3;
-        b::so3_act_soa(
-            &t[..9].try_into().unwrap(),
-            [&x[..m], &y[..m], &z[..m]],
-            [&mut ox[..m], &mut oy[..m], &mut oz[..m]],
-        )
-        .unwrap();
-        let r: [f64; 9] = t[..9].try_into().unwrap();
-        assert!((0..m).all(|i| [ox[i], oy[i], oz[i]] == k::so3_act(&r, &pts[i])));
+        // Both paths: in SSE2 halves, and on AVX vectors where this machine has them.
+        for avx in [false, true] {
+            let on = b::set_avx(avx);
+            assert!(avx || !on, "AVX forbidden but taken");
+            b::se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+            assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::se3_act(&t, &pts[i])));
+            b::vq_act_soa(&v, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+            assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::vq_act(&v, &pts[i])));
+            b::quat_act_soa(&q, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+            assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::quat_act(&q, &pts[i])));
+            // An odd length: the last points through the scalar kernel.
+            let m = n - 3;
+            b::so3_act_soa(
+                &t[..9].try_into().unwrap(),
+                [&x[..m], &y[..m], &z[..m]],
+                [&mut ox[..m], &mut oy[..m], &mut oz[..m]],
+            )
+            .unwrap();
+            let r: [f64; 9] = t[..9].try_into().unwrap();
+            assert!((0..m).all(|i| [ox[i], oy[i], oz[i]] == k::so3_act(&r, &pts[i])));
+            // f32 lanes too.
+            let (x32, y32, z32): (Vec<f32>, Vec<f32>, Vec<f32>) = (
+                x.iter().map(|&v| v as f32).collect(),
+                y.iter().map(|&v| v as f32).collect(),
+                z.iter().map(|&v| v as f32).collect(),
+            );
+            let t32 = t.map(|v| v as f32);
+            let mut o32 = [vec![0.0f32; n], vec![0.0f32; n], vec![0.0f32; n]];
+            let [a32, b32, c32] = &mut o32;
+            b::se3_act_soa(&t32, [&x32, &y32, &z32], [a32, b32, c32]).unwrap();
+            assert!((0..n).all(|i| [o32[0][i], o32[1][i], o32[2][i]]
+                == k::se3_act(&t32, &[x32[i], y32[i], z32[i]])));
+        }
         // A 3×N column-major buffer (the session's point sets) is a slice of points.
         let flat: Vec<f64> = pts.iter().flatten().copied().collect();
         let (cols, rest) = flat.as_chunks::<3>();

@@ -665,6 +665,12 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         .iter()
         .filter(|a| a.path().is_ident("doc"))
         .collect();
+    // `#[inline]` unless the item asks for another inlining (the lane forms: always).
+    let inline = item
+        .attrs
+        .iter()
+        .find(|a| a.path().is_ident("inline"))
+        .map_or_else(|| quote! { #[inline] }, |a| quote! { #a });
     let c = lowered.ops;
     let mut doc = vec![
         String::new(),
@@ -688,7 +694,7 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     let tokens = quote! {
         #(#user_docs)*
         #(#doc_attrs)*
-        #[inline]
+        #inline
         #[allow(unused_parens, clippy::all)]
         #vis fn #name<T: #real>(#(#args),*) -> #ret_ty {
             #(#loads)*
@@ -775,7 +781,9 @@ pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
 ///
 /// With `lanes`, every kernel that is straight-line arithmetic (no branch, no call) is also
 /// emitted as `NAME_lanes`, generic over that trait instead — the operations a SIMD lane type
-/// has (`+ − × ÷`, negation, literals), so a batch can run it on several elements at once.
+/// has (`+ − × ÷`, negation, literals), so a batch can run it on several elements at once —
+/// and `#[inline(always)]`, so that it is compiled with the target features of the batch loop
+/// it is called from (a kernel left out of line is compiled without them).
 pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Result<TokenStream> {
     let mut out = TokenStream::new();
     let mut table = Vec::new();
@@ -788,8 +796,11 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
                 let mut lane_item = item.clone();
                 lane_item.sig.ident = format_ident!("{}_lanes", k.name);
                 lane_item.attrs.push(syn::parse_quote!(
-                    #[doc = " The same kernel over a lane type (straight-line arithmetic)."]
+                    #[doc = " The same kernel over a lane type (straight-line arithmetic), always \
+                             inlined: a batch's loop compiled for wider vectors (AVX) must \
+                             compile it too."]
                 ));
+                lane_item.attrs.push(syn::parse_quote!(#[inline(always)]));
                 out.extend(generate(&lane_item, lanes)?.tokens);
             }
         }
