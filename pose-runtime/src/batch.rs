@@ -424,8 +424,9 @@ map! {
 static AVX: core::sync::atomic::AtomicBool = core::sync::atomic::AtomicBool::new(true);
 
 /// Allows (the default) or forbids the AVX path of the structure-of-arrays actions
-/// (`*_soa`), for comparing the two: both give the same bits. Returns whether the path is
-/// taken on this machine now (AVX present, allowed, and the `std` feature to detect it).
+/// (`*_soa`, for outputs below [`STREAM_MIN_BYTES`]), for comparing the two: both give the
+/// same bits. Returns whether the path is taken on this machine now (AVX present, allowed,
+/// and the `std` feature to detect it).
 ///
 /// ```
 /// use pose_runtime::batch;
@@ -512,8 +513,11 @@ macro_rules! act_soa {
             unsafe fn with_avx<T: Wide>(a: &[T; $n], p: [&[T]; 3], out: [&mut [T]; 3]) {
                 soa_loop!(a, p, out, $lanes, $kernel, $n)
             }
+            // Past the caches (outputs of STREAM_MIN_BYTES) the SSE2 loop: there 32-byte stores
+            // that split cache lines measured slower (1M points by one SE3: 0.81× nalgebra's
+            // time against 0.93×).
             #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            if avx() {
+            if avx() && 3 * n * core::mem::size_of::<T>() < STREAM_MIN_BYTES {
                 // SAFETY: `avx()` detected AVX on this processor.
                 unsafe { with_avx(a, p, out) };
                 return Ok(());
