@@ -177,15 +177,14 @@ fn tangent_arg(op: &str, kind: Kind) -> Result<Tangent, OpError> {
 }
 
 /// ω = Log q and Jr⁻¹(ω) = I + ½[ω]× + D[ω]×² from the quaternion itself: with s ≥ 0 (q's
-/// sign flipped if not), θ/2 = atan2(|v|, s) and cot(θ/2) = s/|v|, so
-/// D = (1 − (θ/2)·cot(θ/2))/θ² costs no further trigonometry; near 0, D = 1/12.
+/// sign flipped if not), D = (1 − (θ/2)·cot(θ/2))/θ² from the quarter angle
+/// (`model::quat_log_factors`) costs no further trigonometry; near 0, D = 1/12.
 fn quat_log_jr_inverse(fresh: &mut Fresh, q: &[Expr]) -> Body {
     let v = &q[1..4];
     let n2n = fresh.names(1);
     let n2 = Expr::symbol(&n2n[0]);
-    let n = n2.sqrt();
     let mut arm = |sign: i64, small: bool| {
-        let (f, d) = super::model::quat_log_factors(&q[0], &n, sign, small);
+        let (f, d) = super::model::quat_log_factors(&q[0], &n2, sign, small);
         let wn = fresh.names(3);
         let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
         let j = lie::so3_form(&w, &Expr::frac(1, 2), &d);

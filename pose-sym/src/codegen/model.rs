@@ -1342,32 +1342,33 @@ fn vq_exp(fresh: &mut Fresh, a: &[Expr]) -> Body {
 }
 
 /// What a quaternion's logarithm is made of, for the arm with s's sign `sign` (q flipped to
-/// s ≥ 0) and |u| tiny or not: the factor f with ω = f·u (2·atan2(|u|, s)/|u|, or 2/s when
-/// tiny) and D = (1 − (θ/2)·cot(θ/2))/θ² from θ/2 = atan2(|u|, s), cot(θ/2) = s/|u| (1/12 when
-/// tiny) — the ω×² coefficient of V⁻¹ and of Jr⁻¹, with no further trigonometry.
-pub(super) fn quat_log_factors(s0: &Expr, n: &Expr, sign: i64, small: bool) -> (Expr, Expr) {
+/// s ≥ 0) and |u| tiny or not, from |u|² = `n2`: the factor f with ω = f·u (4F with
+/// F = atan1p_sqrt(|u|², s), tan(θ/4) = |u|/(1 + s) as in [`quat_log`]; 2/s when tiny) and
+/// D = (1 − (θ/2)·cot(θ/2))/θ² — the ω×² coefficient of V⁻¹ and of Jr⁻¹ — with θ/2 = 2|u|F
+/// and cot(θ/2) = s/|u|: with g = 4F, D = (1 − g·s/2)/(|u|²·g²), no square root and no
+/// further trigonometry (1/12 when tiny).
+pub(super) fn quat_log_factors(s0: &Expr, n2: &Expr, sign: i64, small: bool) -> (Expr, Expr) {
     let s = s0 * Expr::int(sign);
     if small {
         (Expr::int(2 * sign) / &s, Expr::frac(1, 12))
     } else {
-        let at = n.atan2(&s);
-        let d = (Expr::one() - &at * &s / n) / (Expr::int(4) * at.powi(2));
-        (Expr::int(2 * sign) * &at / n, d)
+        let g = Expr::int(4) * n2.atan1p_sqrt(&s);
+        let d = (Expr::one() - &g * &s * Expr::frac(1, 2)) / (n2 * g.powi(2));
+        (Expr::int(sign) * g, d)
     }
 }
 
-/// The logarithm of a vector–quaternion pose as a twist: ω from the atan2 quaternion log, and
-/// v = t − ½ ω×t + D ω×(ω×t) with D = (1 − (θ/2)·cot(θ/2))/θ², where θ/2 = atan2(|u|, s) and
-/// cot(θ/2) = s/|u| come from the quaternion itself.
+/// The logarithm of a vector–quaternion pose as a twist: ω from the quaternion log, and
+/// v = t − ½ ω×t + D ω×(ω×t) with D = (1 − (θ/2)·cot(θ/2))/θ², from the quaternion itself
+/// ([`quat_log_factors`]).
 fn vq_log(fresh: &mut Fresh, a: &[Expr]) -> Body {
     let t = &a[..3];
     let (s0, u) = (&a[3], &a[4..7]);
     let n2n = fresh.names(1);
     let n2 = Expr::symbol(&n2n[0]);
     let n2v = Expr::add(u.iter().map(|x| x.powi(2)).collect());
-    let n = n2.sqrt();
     let mut arm = |sign: i64, small: bool| {
-        let (f, d) = quat_log_factors(s0, &n, sign, small);
+        let (f, d) = quat_log_factors(s0, &n2, sign, small);
         let wn = fresh.names(3);
         let w: Vec<Expr> = wn.iter().map(Expr::symbol).collect();
         let cn = fresh.names(3);
