@@ -30,7 +30,7 @@ pub trait Real: Lanes + PartialOrd {
     /// Inverse cosine.
     fn acos(self) -> Self;
     /// cos √x (cosh √−x for x < 0): an entire function of x, so the exponentials need no
-    /// branch at θ = 0. For f64, pose's own: a polynomial below x = 2.2.
+    /// branch at θ = 0. For f64, pose's own: polynomials below x = 5.6.
     fn cos_sqrt(self) -> Self;
     /// sin √x / √x (sinh √−x / √−x for x < 0, 1 at 0), entire like [`Real::cos_sqrt`].
     fn sinc_sqrt(self) -> Self;

@@ -1,7 +1,7 @@
 //! The kernels' f64 `cos_sqrt` and `sinc_sqrt` (cos √x and sin √x/√x: pose-runtime's own
-//! polynomials on [0, 2.2), the library's functions outside) against the library's cos and
-//! sin through √x, corrected for its rounding of √x: within 2 ulp at a million points of the
-//! polynomials' range; outside it, the library's own values.
+//! polynomials on [0, 2.2) and [2.2, 5.6), the library's functions outside) against the
+//! library's cos and sin through √x, corrected for its rounding of √x: within 2 ulp at a
+//! million points of each range; outside them, the library's own values.
 
 use pose_runtime::Real;
 
@@ -10,7 +10,8 @@ fn ulp(x: f64) -> f64 {
     f64::from_bits(a.to_bits() + 1) - a
 }
 
-/// The polynomials, at a million points of [0, 2.2) from 1e-12 up, against the library through
+/// The polynomials, at a million points of [0, 2.2) from 1e-12 up and a million of [2.2, 5.6)
+/// (θ from 170° to 3π/2 in the quaternion exponential), against the library through
 /// √x corrected for the rounding of r = √x (its error e = (x − r²)/2r from an exact fused
 /// x − r², then cos(r + e) = cos r − e·sin r and sin(r + e)/(r + e) = sin r/r + e·(cos r −
 /// sin r/r)/r: without it the library itself is off by up to |sin r|·ulp(r)/2, large against
@@ -24,8 +25,12 @@ fn the_polynomials_agree_with_the_library() {
             .wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
-    for i in 0..1_000_000u32 {
-        let x = 2.2 * rnd() * 10f64.powi(-((i % 13) as i32));
+    for i in 0..2_000_000u32 {
+        let x = if i % 2 == 0 {
+            2.2 * rnd() * 10f64.powi(-((i / 2 % 13) as i32))
+        } else {
+            2.2 + 3.4 * rnd()
+        };
         let r = x.sqrt();
         let e = (-r).mul_add(r, x) / (2.0 * r);
         let (sr, cr) = r.sin_cos();
@@ -45,12 +50,12 @@ fn the_polynomials_agree_with_the_library() {
     }
 }
 
-/// Outside the polynomials' range the functions are the library's: through √x from 2.2 up,
+/// Outside the polynomials' range the functions are the library's: through √x from 5.6 up,
 /// cosh and sinh of √−x below 0; exactly 1 at 0, NaN for NaN; f32 through the library with
 /// the series near 0.
 #[test]
 fn outside_the_polynomials_the_library_answers() {
-    for x in [2.2, 2.5, 9.0, 1e3, 1e12] {
+    for x in [5.6, 6.0, 9.0, 1e3, 1e12] {
         let r = f64::sqrt(x);
         assert_eq!(Real::cos_sqrt(x), r.cos(), "cos_sqrt({x})");
         assert_eq!(Real::sinc_sqrt(x), r.sin() / r, "sinc_sqrt({x})");
