@@ -8,20 +8,8 @@
 
 use pose_runtime::Real;
 
-struct Rng(u64);
-
-impl Rng {
-    fn u(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn k(&mut self, n: usize) -> usize {
-        (self.u() * n as f64) as usize
-    }
-}
+mod reference_rng;
+use reference_rng::Rng;
 
 /// The script's inputs, and whether each is in the polynomial's domain.
 fn inputs(n: usize) -> Vec<(f64, f64, bool)> {

@@ -8,19 +8,16 @@ use pose_runtime::kernels as k;
 
 const PI: f64 = std::f64::consts::PI;
 
-struct Rng(u64);
+mod reference_rng;
+use reference_rng::Rng;
 
-impl Rng {
-    fn u(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn k(&mut self, n: usize) -> usize {
-        (self.u() * n as f64) as usize
-    }
+/// The scripts' `axis` and the scale 2⁻ᵏ of the ends.
+trait Draws {
+    fn axis(&mut self) -> [f64; 3];
+    fn scale(&mut self) -> f64;
+}
+
+impl Draws for Rng {
     fn axis(&mut self) -> [f64; 3] {
         loop {
             let a = [0; 3].map(|_| 2.0 * self.u() - 1.0);

@@ -11,21 +11,9 @@ Each output line is the result's f64 bits in hex.
 """
 import mpmath as mp
 
+from explog_reference import Rng  # the same generator, so the test's copy is one
+
 mp.mp.dps = 60
-MASK = (1 << 64) - 1
-
-
-class Rng:
-    def __init__(self, seed):
-        self.s = seed
-
-    def u(self):
-        """Uniform in [0, 1): 53 bits, exactly."""
-        self.s = (self.s * 6364136223846793005 + 1442695040888963407) & MASK
-        return (self.s >> 11) / float(1 << 53)
-
-    def k(self, n):
-        return int(self.u() * n)
 
 
 def inputs(n):
