@@ -4,7 +4,7 @@
 //! `valgrind --tool=callgrind target/release/examples/per_element se3_act_batch 100000`
 //!
 //! Paths: `setup` (the inputs only, to subtract), `se3_act_scalar` (a loop over the kernel), `se3_act_batch`, `se3_act_soa`,
-//! `se3_act_nalgebra`, `quat_exp`, `quat_exp_small` (|ω| < 0.6), `quat_exp_nalgebra`,
+//! `se3_act_nalgebra`, `vq_act_soa`, `vq_act_nalgebra`, `quat_exp`, `quat_exp_small` (|ω| < 0.6), `quat_exp_nalgebra`,
 //! `quat_exp_small_nalgebra`, `quat_log`, `quat_log_nalgebra`, `to_rpy_batch`,
 //! `to_rpy_nalgebra`.
 
@@ -63,6 +63,21 @@ fn main() {
             let iso = na::IsometryMatrix3::from_parts(
                 na::Translation3::new(t[9], t[10], t[11]),
                 na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(&t[..9])),
+            );
+            for (o, p) in out.iter_mut().zip(&pts) {
+                *o = (iso * na::Point3::from(*p)).coords.into();
+            }
+        }
+        "vq_act_soa" => {
+            let [x, y, z] = &mut ocols;
+            let vq = k::vq_from_se3(&t);
+            b::vq_act_soa(&vq, [&cols[0], &cols[1], &cols[2]], [x, y, z]).unwrap();
+        }
+        "vq_act_nalgebra" => {
+            let vq = k::vq_from_se3(&t);
+            let iso = na::Isometry3::from_parts(
+                na::Translation3::new(vq[0], vq[1], vq[2]),
+                na::UnitQuaternion::new_unchecked(na::Quaternion::new(vq[3], vq[4], vq[5], vq[6])),
             );
             for (o, p) in out.iter_mut().zip(&pts) {
                 *o = (iso * na::Point3::from(*p)).coords.into();

@@ -1,16 +1,19 @@
-//! atan(√x/(1 + y))/√x for f64 (`Real::atan1p_sqrt`), which the logarithm of a unit quaternion
-//! is made of: with s ≥ 0 and v its vector part, tan(θ/4) = |v|/(1 + s), so
+//! atan(√x/(1 + y))/√x for f64 (`Real::atan1p_sqrt`), which the logarithm of a unit
+//! quaternion is made of: with s ≥ 0 and v its vector part, tan(θ/4) = |v|/(1 + s), so
 //! ω = 4·atan1p_sqrt(|v|², s)·v — one division, no square root, no branch at θ = 0 and no
-//! octant (the quarter angle is in [0, π/4]). With r = 1/(1 + y) and u = x·r² (in [0, 1] for a
-//! unit quaternion), atan1p_sqrt(x, y) = r·g(u), g(u) = atan √u/√u = 1 + G(u − ½), G a
-//! degree-20 polynomial centred in the domain (in powers of u itself the alternating terms
-//! cost 2 ulp near u = 1; centred, Σ|cₖ||u − ½|ᵏ is 0.26 against |G| up to 0.21). 1/(1 + y) is compensated: the sum's error dl = (1 + y) − d and the
-//! division's residual 1 − r·d are both exact (the residual from 26-bit halves of r and d,
-//! Dekker's product without a fused multiply-add, which the baseline x86-64 lacks), and the correction they make is added with the
-//! polynomial's part before the final rounding — uncompensated, the logarithm reached 3 ulp of
-//! |ω| in `tests/explog.rs`. Within 2 ulp of an mpmath reference (`tests/atan1p.rs`; u's own
-//! rounding, three products, moves the result by up to half an ulp near u = 1).
-//! Outside 0 ≤ y ≤ 1, 0 ≤ u < 65/64, and for NaN, the library's atan2 (atanh for x < 0).
+//! octant (the quarter angle is in [0, π/4]).
+//!
+//! With r = 1/(1 + y) and u = x·r² (in [0, 1] for a unit quaternion),
+//! atan1p_sqrt(x, y) = r·g(u), g(u) = atan √u/√u = 1 + G(u − ½), G a degree-20 polynomial
+//! centred in the domain, where its terms are well conditioned (Σ|cₖ||u − ½|ᵏ is 0.26 against
+//! |G| up to 0.21; in powers of u itself, 1.36). 1/(1 + y) is compensated: the sum's error
+//! dl = (1 + y) − d and the division's residual 1 − r·d are both exact (the residual from
+//! 26-bit halves of r and d, Dekker's product without a fused multiply-add, which the
+//! baseline x86-64 lacks), and the correction they make is added with the polynomial's part
+//! before the final rounding — uncompensated, the logarithm reached 3 ulp of |ω| in
+//! `tests/explog.rs`. Within 2 ulp of an mpmath reference (`tests/atan1p.rs`; u's own
+//! rounding, three products, moves the result by up to half an ulp near u = 1). Outside
+//! 0 ≤ y ≤ 1, 0 ≤ u < 65/64, and for NaN, the library's atan2 (atanh for x < 0).
 //!
 //! The coefficients were fitted in 60-digit arithmetic (mpmath's `chebyfit`, 21 terms, of
 //! atan √(w + ½)/√(w + ½) − 1 on [−½, 65/64 − ½]; fit error 6.8e-18).

@@ -301,7 +301,9 @@ fn map_run<T: Real, const A: usize, const O: usize>(
         let dst = if stream { &mut buf[..a.len()] } else { &mut *o };
         for (i, (x, y)) in a.iter().zip(dst.iter_mut()).enumerate() {
             #[cfg(target_arch = "x86_64")]
-            prefetch(a, i);
+            if stream {
+                prefetch(a, i);
+            }
             *y = kernel(x);
         }
         #[cfg(target_arch = "x86_64")]
