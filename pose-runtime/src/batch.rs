@@ -300,10 +300,10 @@ fn map_run<T: Real, const A: usize, const O: usize>(
     for (a, o) in input.chunks(PIECE).zip(out.chunks_mut(PIECE)) {
         let dst = if stream { &mut buf[..a.len()] } else { &mut *o };
         for (i, (x, y)) in a.iter().zip(dst.iter_mut()).enumerate() {
+            // Always (a hint; in the cache it costs an instruction): behind `if stream` the
+            // loop was split in two, a second copy of the kernel (4,096 R → q 1.2 → 0.75×).
             #[cfg(target_arch = "x86_64")]
-            if stream {
-                prefetch(a, i);
-            }
+            prefetch(a, i);
             *y = kernel(x);
         }
         #[cfg(target_arch = "x86_64")]
