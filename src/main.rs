@@ -59,12 +59,17 @@ fn main() -> ExitCode {
     }
     // A session makes and drops matrices of millions of elements statement after statement:
     // keep them in the heap rather than mapping fresh pages for each (a million points is
-    // 24 MB; mapping it costs more than the arithmetic on it).
+    // 24 MB; mapping it costs more than the arithmetic on it). glibc's largest threshold is
+    // 32 MB on 64-bit (4 M·sizeof(long)); a larger one is refused and the default kept — the
+    // 256 MB asked for before was. With it, and the heap grown 64 MB at a time, the second
+    // `tic; P = rand(3, 1e6); Q = homtrans(T, P); toc` of a session takes 38–39 ms (was
+    // 50–57) and later ones 27–29; the first, on fresh pages, 41–46.
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only tunes the allocator's thresholds.
     unsafe {
-        libc::mallopt(libc::M_MMAP_THRESHOLD, 256 << 20);
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
         libc::mallopt(libc::M_TRIM_THRESHOLD, 512 << 20);
+        libc::mallopt(libc::M_TOP_PAD, 64 << 20);
     }
     match std::thread::Builder::new()
         .name("pose".into())
