@@ -62,8 +62,9 @@ fn main() -> ExitCode {
     // 24 MB; mapping it costs more than the arithmetic on it). glibc's largest threshold is
     // 32 MB on 64-bit (4 M·sizeof(long)); a larger one is refused and the default kept — the
     // 256 MB asked for before was. With it, and the heap grown 64 MB at a time, the second
-    // `tic; P = rand(3, 1e6); Q = homtrans(T, P); toc` of a session takes 38–39 ms (was
-    // 50–57) and later ones 27–29; the first, on fresh pages, 41–46.
+    // `tic; P = rand(3, 1e6); Q = homtrans(T, P); toc` of a session took 38–39 ms (was
+    // 50–57) and later ones 27–29; the first, on fresh pages, 41–46 (before matrices were
+    // shared: now 30–35 the first time, 19–30 after).
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only tunes the allocator's thresholds.
     unsafe {

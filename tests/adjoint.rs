@@ -6,7 +6,7 @@ use pose::session::{Session, Value};
 
 fn num(s: &Session, name: &str) -> na::DMatrix<f64> {
     match s.var(name) {
-        Some(Value::Num(m)) => m.clone(),
+        Some(Value::Num(m)) => (**m).clone(),
         other => panic!("{name} is {other:?}"),
     }
 }

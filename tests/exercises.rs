@@ -33,7 +33,7 @@ fn run(file: &str) -> Run {
 impl Run {
     fn m(&self, name: &str) -> DMatrix<f64> {
         match self.s.var(name) {
-            Some(Value::Num(m)) => m.clone(),
+            Some(Value::Num(m)) => (**m).clone(),
             Some(Value::Pose(p)) => p.m(),
             other => panic!("{name}: {other:?}"),
         }

@@ -67,6 +67,29 @@ fn indexing_and_assignment() {
     );
 }
 
+/// Matrices are shared between the values that hold them and copied when one changes
+/// (`session::Mat`): a change to a copy, or to a function's argument, leaves the original as it
+/// was — MATLAB's value semantics.
+#[test]
+fn a_changed_copy_leaves_the_original() {
+    assert_eq!(
+        out(
+            "A = [1 2; 3 4];\nB = A;\nB(1, 1) = 9;\nA\nB\nC = bump(A);\nA\nC\nA(2, 2) = -1;\nB\n\
+             function y = bump(x)\n  x(1) = 100;\n  y = x;\nend\n"
+        ),
+        "A =\n    1    2\n    3    4\nB =\n    9    2\n    3    4\nA =\n    1    2\n    3    4\n\
+         C =\n    100      2\n      3      4\nB =\n    9    2\n    3    4\n"
+    );
+    // A million points passed to a function and assigned are not copied: the same buffer.
+    let mut s = Session::new();
+    s.run("P = rand(3, 1e6); Q = P; n = size(P);").unwrap();
+    let addr = |n: &str| match s.var(n) {
+        Some(pose::session::Value::Num(m)) => m.as_ptr(),
+        other => panic!("{n}: {other:?}"),
+    };
+    assert_eq!(addr("P"), addr("Q"));
+}
+
 #[test]
 fn control_flow_and_comparisons() {
     assert_eq!(
@@ -300,7 +323,7 @@ fn objects_compose_and_act_as_nalgebra_multiplies() {
     let mut s = Session::new();
     s.run("A = SE3.rpy(0.1, 0.2, 0.3) * SE3(1, 2, 3);\nB = SE3.Rx(-0.7) * SE3(0.5, 0, -1);\nC = A * B / A;\nM = C.T;\nMa = A.T; Mb = B.T;\np = C * [1; 2; 3];\nh = C * [1; 2; 3; 2];\nabout C").unwrap();
     let get = |n: &str| match s.var(n) {
-        Some(pose::session::Value::Num(m)) => m.clone(),
+        Some(pose::session::Value::Num(m)) => (**m).clone(),
         other => panic!("{n}: {other:?}"),
     };
     let m4 = |n: &str| {

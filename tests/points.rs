@@ -8,7 +8,7 @@ use pose::session::Session;
 
 fn num(s: &Session, name: &str) -> nalgebra::DMatrix<f64> {
     match s.var(name) {
-        Some(Value::Num(m)) => m.clone(),
+        Some(Value::Num(m)) => (**m).clone(),
         other => panic!("{name} = {other:?}"),
     }
 }

@@ -22,7 +22,7 @@ fn sym(s: &Session, name: &str) -> SymValue {
 
 fn num(s: &Session, name: &str) -> DMatrix<f64> {
     match s.var(name) {
-        Some(Value::Num(m)) => m.clone(),
+        Some(Value::Num(m)) => (**m).clone(),
         other => panic!("{name} is {other:?}"),
     }
 }

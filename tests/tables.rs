@@ -22,7 +22,7 @@ fn val(s: &mut Session, expr: &str) -> DMatrix<f64> {
     s.run(&format!("X__ = {expr};"))
         .unwrap_or_else(|e| panic!("{expr}: {e}"));
     match s.var("X__") {
-        Some(Value::Num(m)) => m.clone(),
+        Some(Value::Num(m)) => (**m).clone(),
         Some(Value::Pose(p)) => p.m(),
         Some(Value::Quat(q)) => DMatrix::from_row_slice(1, 4, q),
         Some(Value::Twist2(t)) => DMatrix::from_row_slice(3, 1, &t.s),

@@ -43,6 +43,7 @@ fuzz_target!(|data: &[u8]| {
             let (Some(Value::Num(x)), Some(Value::Num(y))) = (n.var("M"), s.var("M")) else {
                 panic!("{e}: not numbers");
             };
+            let (x, y) = (&**x, &**y);
             let scale = x.iter().fold(1.0f64, |m, v| m.max(v.abs()));
             assert!((x - y).abs().max() <= 1e-9 * scale, "{e} at a={a}, b={b}:\n{x}\n{y}");
         }

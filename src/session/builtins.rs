@@ -351,18 +351,18 @@ impl Session {
                 } else {
                     let mut t = m.clone();
                     t.view_mut((0, 0), (3, 3)).copy_from(&dm(&n));
-                    Value::Num(t)
+                    Value::Num(t.into())
                 }
             }
             "r2t" => {
                 a.count(&[1])?;
-                Value::Num(homogeneous(&a.square(0, &[2, 3])?))
+                Value::Num((homogeneous(&a.square(0, &[2, 3])?)).into())
             }
             "t2r" => {
                 a.count(&[1])?;
                 let m = a.square(0, &[3, 4])?;
                 let n = m.nrows() - 1;
-                Value::Num(m.view((0, 0), (n, n)).into_owned())
+                Value::Num((m.view((0, 0), (n, n)).into_owned()).into())
             }
             "transl" => {
                 if a.len() == 1 && a.mat(0)?.shape() == (4, 4) {
@@ -384,7 +384,7 @@ impl Session {
                     let r = m.view((0, 0), (2, 2)).transpose();
                     a.check_rotation(0, r.as_slice(), 2)?;
                     let p = super::value::Pose::from_checked(PoseKind::SE2, &m);
-                    Value::Num(p.inverse().m())
+                    Value::Num((p.inverse().m()).into())
                 }
             }
             "e2h" => {
@@ -393,7 +393,7 @@ impl Session {
                 let m = if m.nrows() == 1 { m.transpose() } else { m };
                 let mut h = m.clone().resize_vertically(m.nrows() + 1, 1.0);
                 h.row_mut(m.nrows()).fill(1.0);
-                Value::Num(h)
+                Value::Num(h.into())
             }
             "h2e" => {
                 a.count(&[1])?;
@@ -413,7 +413,7 @@ impl Session {
                         e[(i, j)] /= w;
                     }
                 }
-                Value::Num(e)
+                Value::Num(e.into())
             }
             "homtrans" => {
                 a.count(&[2])?;
@@ -444,13 +444,13 @@ impl Session {
                         pose_runtime::batch::se3_act(&a, p, o)
                     })
                     .expect("sized as the input");
-                    Value::Num(out)
+                    Value::Num(out.into())
                 } else {
                     let mut out = t.view((0, 0), (n, n)) * &*p;
                     for mut col in out.column_iter_mut() {
                         col += t.view((0, n), (n, 1));
                     }
-                    Value::Num(out)
+                    Value::Num(out.into())
                 }
             }
             "r2q" => {
@@ -563,7 +563,7 @@ impl Session {
                 let Value::Str(path) = a.val(0).clone() else {
                     return a.fail(0, "readmatrix takes a file name, e.g. readmatrix('points.csv')");
                 };
-                Value::Num(super::files::read(&path, a.span_of(0))?)
+                Value::Num((super::files::read(&path, a.span_of(0))?).into())
             }
             "writematrix" => {
                 let (Some(Value::Str(path)), 2) = (a.items_get(1), a.len()) else {
@@ -629,12 +629,12 @@ impl Session {
                 let (r, k) = (d[0] as usize, d[1] as usize);
                 super::limits::check(r, k, s)?;
                 Value::Num(match name {
-                    "eye" => DMatrix::identity(r, k),
-                    "zeros" => DMatrix::zeros(r, k),
+                    "eye" => (DMatrix::identity(r, k)).into(),
+                    "zeros" => (DMatrix::zeros(r, k)).into(),
                     // Column-major, as MATLAB fills them.
-                    "rand" => DMatrix::from_fn(r, k, |_, _| self.random.uniform()),
-                    "randn" => DMatrix::from_fn(r, k, |_, _| self.random.normal()),
-                    _ => DMatrix::from_element(r, k, 1.0),
+                    "rand" => (DMatrix::from_fn(r, k, |_, _| self.random.uniform())).into(),
+                    "randn" => (DMatrix::from_fn(r, k, |_, _| self.random.normal())).into(),
+                    _ => (DMatrix::from_element(r, k, 1.0)).into(),
                 })
             }
             "det" => {
@@ -662,7 +662,7 @@ impl Session {
                             return a.fail(0, format!("inv needs a square matrix, got {}x{}", m.nrows(), m.ncols()));
                         }
                         match m.try_inverse() {
-                            Some(i) => Value::Num(i),
+                            Some(i) => Value::Num(i.into()),
                             None => return a.fail(0, "inv: the matrix is singular"),
                         }
                     }
@@ -680,7 +680,7 @@ impl Session {
                 if m.iter().any(|x| !x.is_finite()) {
                     return a.fail(0, "expm: the matrix has a NaN or infinite entry");
                 }
-                Value::Num(m.exp())
+                Value::Num((m.exp()).into())
             }
             "logm" => {
                 if let Some(m) = (!a.is_empty()).then(|| a.mat(0).ok()).flatten() {
@@ -692,18 +692,18 @@ impl Session {
             }
             "transpose" => {
                 a.count(&[1])?;
-                Value::Num(a.mat(0)?.transpose())
+                Value::Num((a.mat(0)?.transpose()).into())
             }
             "conj" => {
                 a.arity(&[1])?;
                 match a.val(0) {
                     Value::Quat(q) => Value::Quat([q[0], -q[1], -q[2], -q[3]]),
-                    _ => Value::Num(a.mat(0)?),
+                    _ => Value::Num((a.mat(0)?).into()),
                 }
             }
             "imag" => {
                 a.count(&[1])?;
-                Value::Num(a.mat(0)?.map(|_| 0.0))
+                Value::Num((a.mat(0)?.map(|_| 0.0)).into())
             }
             "seq2r" => {
                 let Some(seq) = a.take_str() else {
@@ -742,11 +742,11 @@ impl Session {
                     "rad2deg" => f64::to_degrees,
                     _ => |x| x,
                 };
-                Value::Num(a.mat(0)?.map(f))
+                Value::Num((a.mat(0)?.map(f)).into())
             }
             "angle" => {
                 a.count(&[1])?;
-                Value::Num(a.mat(0)?.map(|x| if x < 0.0 { std::f64::consts::PI } else { 0.0 }))
+                Value::Num((a.mat(0)?.map(|x| if x < 0.0 { std::f64::consts::PI } else { 0.0 })).into())
             }
             "atan2" | "mod" | "rem" | "power" | "hypot" => {
                 a.count(&[2])?;
@@ -759,9 +759,9 @@ impl Session {
                     _ => f64::powf,
                 };
                 match (x.len(), y.len()) {
-                    (1, _) => Value::Num(y.map(|q| f(x[0], q))),
-                    (_, 1) => Value::Num(x.map(|p| f(p, y[0]))),
-                    _ if x.shape() == y.shape() => Value::Num(x.zip_map(&y, f)),
+                    (1, _) => Value::Num((y.map(|q| f(x[0], q))).into()),
+                    (_, 1) => Value::Num((x.map(|p| f(p, y[0]))).into()),
+                    _ if x.shape() == y.shape() => Value::Num((x.zip_map(&y, f)).into()),
                     _ => return err(s, format!("{name}: the shapes {}x{} and {}x{} do not match", x.nrows(), x.ncols(), y.nrows(), y.ncols())),
                 }
             }
@@ -879,10 +879,10 @@ impl Session {
                 let m = a.mat(0)?;
                 if m.nrows() == 1 || m.ncols() == 1 {
                     super::limits::check(m.len(), m.len(), s)?;
-                    Value::Num(DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(m.len(), m.iter().copied())))
+                    Value::Num((DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(m.len(), m.iter().copied()))).into())
                 } else {
                     let n = m.nrows().min(m.ncols());
-                    Value::Num(DMatrix::from_fn(n, 1, |i, _| m[(i, i)]))
+                    Value::Num((DMatrix::from_fn(n, 1, |i, _| m[(i, i)])).into())
                 }
             }
             "linspace" => {

@@ -63,7 +63,7 @@ impl Session {
                 let v = self.eval(x)?;
                 match (*op, v) {
                     (UnOp::Plus, v) => Ok(v),
-                    (UnOp::Neg, Value::Num(m)) => Ok(Value::Num(-m)),
+                    (UnOp::Neg, Value::Num(m)) => Ok(Value::Num((-m.into_matrix()).into())),
                     (UnOp::Neg, Value::Sym(v)) => sy::scale(&v, &Expr::int(-1), e.span)
                         .map(Value::Sym)
                         .map_err(sym_err),
@@ -73,9 +73,9 @@ impl Session {
                             .map(Value::Sym)
                             .map_err(sym_err)
                     }
-                    (UnOp::Not, Value::Num(m)) => {
-                        Ok(Value::Num(m.map(|a| if a == 0.0 { 1.0 } else { 0.0 })))
-                    }
+                    (UnOp::Not, Value::Num(m)) => Ok(Value::Num(
+                        (m.map(|a| if a == 0.0 { 1.0 } else { 0.0 })).into(),
+                    )),
                     (op, v) => err(
                         e.span,
                         format!("'{op}' is not defined for a {}", v.type_name()),
@@ -83,7 +83,7 @@ impl Session {
                 }
             }
             ExKind::Transpose(x) => match self.eval(x)? {
-                Value::Num(m) => Ok(Value::Num(m.transpose())),
+                Value::Num(m) => Ok(Value::Num((m.transpose()).into())),
                 // MATLAB's ' on complex values is the conjugate transpose.
                 Value::Complex(m) => Ok(Value::Complex(m.adjoint())),
                 Value::Sym(SymValue::Matrix(m)) => Ok(Value::Sym(SymValue::Matrix(m.transpose()))),
@@ -367,7 +367,7 @@ impl Session {
                     continue;
                 }
                 r = Some(match r {
-                    None => m,
+                    None => m.into_matrix(),
                     Some(p) if p.nrows() == m.nrows() => {
                         let mut q = p.clone().resize_horizontally(p.ncols() + m.ncols(), 0.0);
                         q.view_mut((0, p.ncols()), (m.nrows(), m.ncols()))
@@ -408,7 +408,9 @@ impl Session {
                 });
             }
         }
-        Ok(Value::Num(out.unwrap_or_else(|| DMatrix::zeros(0, 0))))
+        Ok(Value::Num(
+            (out.unwrap_or_else(|| DMatrix::zeros(0, 0))).into(),
+        ))
     }
 
     /// The positions an index expression picks in a dimension of size `dim`.
@@ -423,10 +425,11 @@ impl Session {
         }
         let m = match self.with_end(dim, a)? {
             Value::Num(m) => m,
-            Value::Sym(v) => match constant(&v) {
+            Value::Sym(v) => (match constant(&v) {
                 Some(m) => m,
                 None => return sym::needs_numbers(a.span, "an index", &v),
-            },
+            })
+            .into(),
             v => {
                 return err(
                     a.span,
@@ -498,12 +501,15 @@ impl Session {
 
     pub(super) fn index(&mut self, m: &DMatrix<f64>, args: &[Ex], s: Span) -> R<Value> {
         let ix = self.index_lists(m.shape(), args, s)?;
-        Ok(Value::Num(pick(
-            m.shape(),
-            &ix,
-            |i, j| m[(i, j)],
-            |r, c, d| DMatrix::from_row_slice(r, c, &d),
-        )))
+        Ok(Value::Num(
+            (pick(
+                m.shape(),
+                &ix,
+                |i, j| m[(i, j)],
+                |r, c, d| DMatrix::from_row_slice(r, c, &d),
+            ))
+            .into(),
+        ))
     }
 
     /// Indexing a symbolic matrix: the same positions as a numeric one.
@@ -548,13 +554,13 @@ impl Session {
             };
             let m = match cur {
                 Some(Value::Num(m)) => m,
-                _ => DMatrix::zeros(0, 0),
+                _ => (DMatrix::zeros(0, 0)).into(),
             };
             let grid = Grid::of_num(&m);
             let want = self.assign_positions(grid.shape(), idx)?;
             let out = assign(grid, &want, Grid::of_num(&src), 0.0, s)?;
             let m = DMatrix::from_vec(out.rows, out.cols, out.data);
-            self.vars.insert(name.to_string(), Value::Num(m));
+            self.vars.insert(name.to_string(), Value::Num(m.into()));
             return Ok(());
         }
         let src = lift(&v, s)?.to_matrix().ok_or_else(|| super::Error {
@@ -599,7 +605,7 @@ impl Session {
                 ExKind::Colon => None,
                 _ => {
                     let k = match self.with_end(dim, a)? {
-                        Value::Num(k) => Some(k),
+                        Value::Num(k) => Some(k.into_matrix()),
                         Value::Sym(v) => constant(&v),
                         _ => None,
                     };
@@ -643,11 +649,11 @@ impl Session {
         };
         let ew = |f: &dyn Fn(f64, f64) -> f64| -> R<Value> {
             if x.shape() == y.shape() {
-                Ok(Value::Num(x.zip_map(&y, f)))
+                Ok(Value::Num((x.zip_map(&y, f)).into()))
             } else if y.len() == 1 {
-                Ok(Value::Num(x.map(|a| f(a, y[(0, 0)]))))
+                Ok(Value::Num((x.map(|a| f(a, y[(0, 0)]))).into()))
             } else if x.len() == 1 {
-                Ok(Value::Num(y.map(|b| f(x[(0, 0)], b))))
+                Ok(Value::Num((y.map(|b| f(x[(0, 0)], b))).into()))
             } else {
                 shape_err(&format!("'{op}'"))
             }
@@ -672,7 +678,7 @@ impl Session {
                 super::limits::check(x.nrows(), y.ncols(), s)?;
                 let work = x.nrows() as f64 * x.ncols() as f64 * y.ncols() as f64;
                 super::limits::check_work(work, "'*'", s)?;
-                Ok(Value::Num(&x * &y))
+                Ok(Value::Num((&x * &y).into()))
             }
             BinOp::Mul => {
                 shape_err("'*' (matrix product: columns of the left must equal rows of the right)")
@@ -685,7 +691,7 @@ impl Session {
                 let work = (y.nrows() as f64).powi(3) + x.len() as f64 * y.nrows() as f64;
                 super::limits::check_work(work, "'/'", s)?;
                 match y.clone().try_inverse() {
-                    Some(i) => Ok(Value::Num(&x * i)),
+                    Some(i) => Ok(Value::Num((&x * i).into())),
                     None => err(s, "'/': the right operand is singular"),
                 }
             }
@@ -696,7 +702,7 @@ impl Session {
                 let work = (x.nrows() as f64).powi(3) + y.len() as f64 * x.nrows() as f64;
                 super::limits::check_work(work, "'\\'", s)?;
                 match x.clone().try_inverse() {
-                    Some(i) => Ok(Value::Num(i * &y)),
+                    Some(i) => Ok(Value::Num((i * &y).into())),
                     None => err(s, "'\\': the left operand is singular"),
                 }
             }
@@ -728,7 +734,7 @@ impl Session {
                         base = &base * &base;
                     }
                 }
-                Ok(Value::Num(r))
+                Ok(Value::Num(r.into()))
             }
             BinOp::Pow => err(
                 s,
@@ -758,7 +764,7 @@ fn range(start: f64, step: f64, stop: f64, s: Span) -> R<Value> {
         return err(s, "a range needs finite numbers");
     }
     if step == 0.0 || (stop - start) / step < 0.0 {
-        return Ok(Value::Num(DMatrix::zeros(1, 0)));
+        return Ok(Value::Num((DMatrix::zeros(1, 0)).into()));
     }
     let count = ((stop - start) / step * (1.0 + 1e-12) + 1e-10).floor() + 1.0;
     if count.is_nan() || count > super::limits::MAX_ELEMENTS as f64 {
@@ -771,9 +777,9 @@ fn range(start: f64, step: f64, stop: f64, s: Span) -> R<Value> {
         );
     }
     let n = count as usize;
-    Ok(Value::Num(DMatrix::from_fn(1, n, |_, k| {
-        start + k as f64 * step
-    })))
+    Ok(Value::Num(
+        (DMatrix::from_fn(1, n, |_, k| start + k as f64 * step)).into(),
+    ))
 }
 
 /// A matrix as column-major entries, numeric or symbolic alike (what indexed assignment

@@ -47,7 +47,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::path::PathBuf;
 use std::rc::Rc;
-pub use value::Value;
+pub use value::{Mat, Value};
 
 /// An error at a place in the script.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -401,7 +401,7 @@ impl Session {
                 let r = self.eval(range)?;
                 let cols: Vec<Value> = match &r {
                     Value::Num(m) => (0..m.ncols())
-                        .map(|j| Value::Num(m.columns(j, 1).into_owned()))
+                        .map(|j| Value::Num((m.columns(j, 1).into_owned()).into()))
                         .collect(),
                     Value::List(v) => v.clone(),
                     Value::Sym(v) if v.to_matrix().is_some() => {

@@ -73,7 +73,7 @@ fn act(p: &Pose, v: &DMatrix<f64>, s: Span) -> R<Value> {
     if v.nrows() == n {
         let mut out = DMatrix::zeros(n, v.ncols());
         p.act_many(v.as_slice(), out.as_mut_slice());
-        return Ok(Value::Num(out));
+        return Ok(Value::Num(out.into()));
     }
     if kind.rigid() && v.nrows() == n + 1 {
         // (x, w) ↦ (R x + t w, w): the rotation acts on x, the translation scales with w.
@@ -91,7 +91,7 @@ fn act(p: &Pose, v: &DMatrix<f64>, s: Span) -> R<Value> {
             }
             out[(n, j)] = w;
         }
-        return Ok(Value::Num(out));
+        return Ok(Value::Num(out.into()));
     }
     err(
         s,
@@ -130,7 +130,9 @@ impl Session {
     /// Any binary operator: numbers, then the objects' `*`, `/` and `.*`.
     pub(super) fn binary(&mut self, op: BinOp, x: Value, y: Value, s: Span) -> R<Value> {
         match (op, x, y) {
-            (_, Value::Num(a), Value::Num(b)) => self.num_binary(op, a, b, s),
+            (_, Value::Num(a), Value::Num(b)) => {
+                self.num_binary(op, a.into_matrix(), b.into_matrix(), s)
+            }
             (_, x, y) if x.is_symbolic() || y.is_symbolic() => self.sym_binary(op, &x, &y, s),
             (BinOp::Mul, Value::Pose(a), Value::Pose(b)) if a.kind() == b.kind() => {
                 Ok(Value::Pose(a.compose(&b).expect("one class")))
@@ -160,7 +162,7 @@ impl Session {
                     pose_runtime::batch::quat_act(&q, p, o)
                 })
                 .expect("sized as the input");
-                Ok(Value::Num(out))
+                Ok(Value::Num(out.into()))
             }
             (BinOp::Mul, Value::Twist3(a), Value::Twist3(b)) => Ok(Value::Twist3(a.compose(&b))),
             (BinOp::Mul, Value::Twist2(a), Value::Twist2(b)) => Ok(Value::Twist2(a.compose(&b))),
@@ -265,7 +267,7 @@ impl Session {
                 let m = fixed(&t.t(motion(&a)?));
                 Ok(if name.starts_with("SE") {
                     match m {
-                        Value::Num(m) => pose(PoseKind::SE2, m),
+                        Value::Num(m) => pose(PoseKind::SE2, m.into_matrix()),
                         v => v,
                     }
                 } else {
@@ -288,7 +290,7 @@ impl Session {
                 Ok(if name.starts_with("SE") {
                     pose(PoseKind::SE3, m)
                 } else {
-                    Value::Num(m)
+                    Value::Num(m.into())
                 })
             }
             (Value::Line(l), "v") => no_args(&a).map(|_| rows(3, 1, &l.moment())),
@@ -311,7 +313,7 @@ impl Session {
                         out[(i, j)] = p0[i] + lam * w[i] / n;
                     }
                 }
-                Ok(Value::Num(out))
+                Ok(Value::Num(out.into()))
             }
             (Value::Line(l), "closest") => {
                 a.count(&[1])?;
@@ -332,19 +334,19 @@ impl Session {
             (Value::Line(l), "plot") => self.plot_line(*l, a),
             (Value::Pose(p), "T") => no_args(&a).map(|_| {
                 Value::Num(if p.kind().rigid() {
-                    p.m().clone()
+                    (p.m().clone()).into()
                 } else {
-                    homogeneous(&p.m())
+                    (homogeneous(&p.m())).into()
                 })
             }),
-            (Value::Pose(p), "R") => no_args(&a).map(|_| Value::Num(rotation(p))),
+            (Value::Pose(p), "R") => no_args(&a).map(|_| Value::Num((rotation(p)).into())),
             (Value::Pose(p), "t" | "transl") => match translation(p) {
-                Some(t) => no_args(&a).map(|_| Value::Num(t)),
+                Some(t) => no_args(&a).map(|_| Value::Num(t.into())),
                 None => err(s, format!("an {} has no translation", p.kind().name())),
             },
-            (Value::Pose(p), "double") => no_args(&a).map(|_| Value::Num(p.m().clone())),
+            (Value::Pose(p), "double") => no_args(&a).map(|_| Value::Num((p.m().clone()).into())),
             (Value::Pose(p), "inv") => no_args(&a).map(|_| Value::Pose(p.inverse())),
-            (Value::Pose(p), "Ad") => no_args(&a).map(|_| Value::Num(p.adjoint())),
+            (Value::Pose(p), "Ad") => no_args(&a).map(|_| Value::Num((p.adjoint()).into())),
             (Value::Pose(p), "theta" | "angle")
                 if p.kind().dim() == 2 || p.kind() == PoseKind::SE2 =>
             {
@@ -355,10 +357,12 @@ impl Session {
             (Value::Pose(p), "log") => {
                 no_args(&a)?;
                 Ok(Value::Num(match p.kind() {
-                    PoseKind::SO2 => dm(&c::trlog2(&Matrix2::from_fn(|i, j| p.m()[(i, j)]))),
-                    PoseKind::SE2 => dm(&c::trlog2_se2(&m3(&p.m()))),
-                    PoseKind::SO3 => dm(&c::trlog(&m3(&p.m()))),
-                    PoseKind::SE3 => dm(&c::trlog_se3(&m4(&p.m()))),
+                    PoseKind::SO2 => {
+                        (dm(&c::trlog2(&Matrix2::from_fn(|i, j| p.m()[(i, j)])))).into()
+                    }
+                    PoseKind::SE2 => (dm(&c::trlog2_se2(&m3(&p.m())))).into(),
+                    PoseKind::SO3 => (dm(&c::trlog(&m3(&p.m())))).into(),
+                    PoseKind::SE3 => (dm(&c::trlog_se3(&m4(&p.m())))).into(),
                 }))
             }
             (Value::Pose(p), "Twist") => {

@@ -115,7 +115,7 @@ pub(super) fn lift(v: &Value, s: Span) -> R<SymValue> {
                 e[3].clone(),
             )))
         }
-        Value::Pose(p) => lift(&Value::Num(p.m()), s),
+        Value::Pose(p) => lift(&Value::Num((p.m()).into()), s),
         other => err(
             s,
             format!(
@@ -251,7 +251,7 @@ impl Session {
         for ((v, sp), (x, _)) in vals.into_iter().zip(&args) {
             nums.push(match v {
                 Value::Sym(_) => match constant(x) {
-                    Some(m) => (Value::Num(m), sp),
+                    Some(m) => (Value::Num(m.into()), sp),
                     None => return needs_numbers(sp, &format!("'{name}'"), x),
                 },
                 v => (v, sp),
@@ -310,7 +310,7 @@ impl Session {
                 arity(&[1])?;
                 match &vals[0].0 {
                     Value::Sym(v) => match constant(v) {
-                        Some(m) => Ok(Value::Num(m)),
+                        Some(m) => Ok(Value::Num(m.into())),
                         None => needs_numbers(vals[0].1, "double", v),
                     },
                     Value::Num(m) => Ok(Value::Num(m.clone())),
@@ -516,7 +516,7 @@ impl Session {
     pub(super) fn fold(&self, v: SymValue) -> Value {
         if !self.exact && v.free_symbols().is_empty() {
             if let Some(m) = constant(&v) {
-                return Value::Num(m);
+                return Value::Num(m.into());
             }
         }
         Value::Sym(v)
@@ -541,7 +541,7 @@ impl Session {
             } else {
                 (d.len(), 1)
             };
-            return Ok(Value::Num(DMatrix::from_vec(r, c, d)));
+            return Ok(Value::Num((DMatrix::from_vec(r, c, d)).into()));
         }
         let f = lift(first, *fs)?;
         let mut order = 1usize;

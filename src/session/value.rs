@@ -221,11 +221,52 @@ pub struct Lambda {
     pub captured: BTreeMap<String, Value>,
 }
 
+/// A real matrix shared by the values that hold it and copied only when one of them changes
+/// it (copy on write): a variable passed to a function, or assigned to another, is not
+/// copied — `n = size(P)` of a 3×10⁶ point set took 2–13 ms copying it. Reads through
+/// `Deref` (`&DMatrix`); a write through `DerefMut` first makes the matrix its own.
+///
+/// ```
+/// use pose::session::Mat;
+/// let a = Mat::from(nalgebra::DMatrix::from_element(2, 2, 1.0));
+/// let mut b = a.clone();
+/// b[(0, 0)] = 5.0;
+/// assert_eq!((a[(0, 0)], b[(0, 0)]), (1.0, 5.0));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mat(Rc<DMatrix<f64>>);
+
+impl Mat {
+    /// The matrix itself, copied only if it is shared.
+    pub fn into_matrix(self) -> DMatrix<f64> {
+        Rc::try_unwrap(self.0).unwrap_or_else(|m| (*m).clone())
+    }
+}
+
+impl From<DMatrix<f64>> for Mat {
+    fn from(m: DMatrix<f64>) -> Mat {
+        Mat(Rc::new(m))
+    }
+}
+
+impl std::ops::Deref for Mat {
+    type Target = DMatrix<f64>;
+    fn deref(&self) -> &DMatrix<f64> {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for Mat {
+    fn deref_mut(&mut self) -> &mut DMatrix<f64> {
+        Rc::make_mut(&mut self.0)
+    }
+}
+
 /// A value of the `pose` language.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     /// A real matrix; a scalar is 1×1.
-    Num(DMatrix<f64>),
+    Num(Mat),
     /// A string (an option such as `'deg'`, or text).
     Str(String),
     /// A complex matrix (what `eig` returns).
@@ -266,17 +307,17 @@ pub fn num_json(x: f64) -> Json {
 
 /// A 1×1 numeric value.
 pub fn scalar(v: f64) -> Value {
-    Value::Num(DMatrix::from_element(1, 1, v))
+    Value::Num((DMatrix::from_element(1, 1, v)).into())
 }
 
 /// A numeric matrix from row-major data.
 pub fn rows(r: usize, c: usize, data: &[f64]) -> Value {
-    Value::Num(DMatrix::from_row_slice(r, c, data))
+    Value::Num((DMatrix::from_row_slice(r, c, data)).into())
 }
 
 /// A numeric value from a fixed-size nalgebra matrix.
 pub fn fixed<const N: usize, const M: usize>(m: &nalgebra::SMatrix<f64, N, M>) -> Value {
-    Value::Num(DMatrix::from_iterator(N, M, m.iter().copied()))
+    Value::Num((DMatrix::from_iterator(N, M, m.iter().copied())).into())
 }
 
 fn mat_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {

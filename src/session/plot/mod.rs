@@ -417,10 +417,10 @@ impl Session {
         let (v, span) = a.shift().expect("checked non-empty");
         let m = match &v {
             Value::Num(m) => m.clone(),
-            Value::Pose(p) => p.m(),
+            Value::Pose(p) => (p.m()).into(),
             Value::Quat(q) => {
                 let r = pose_runtime::classic::q2r(&nalgebra::Vector4::from(*q));
-                homogeneous(&super::objects::dm(&r))
+                (homogeneous(&super::objects::dm(&r))).into()
             }
             other => {
                 return err(
@@ -457,7 +457,7 @@ impl Session {
             (true, (2, 2)) => (lift2(&homogeneous(&m)), true),
             (true, (3, 3)) => (lift2(&m), true),
             (false, (3, 3)) => (homogeneous(&m), false),
-            (false, (4, 4)) => (m, false),
+            (false, (4, 4)) => (m.into_matrix(), false),
             _ => return bad(),
         };
         check_pose(&t).or_else(|e| err(span, format!("{}: {e}", a.name)))?;
@@ -540,7 +540,7 @@ impl Session {
         let p = if p.nrows() == 1 && (p.ncols() == 2 || p.ncols() == 3) {
             p.transpose()
         } else {
-            p
+            p.into_matrix()
         };
         if p.nrows() != 2 && p.nrows() != 3 {
             return err(
@@ -644,17 +644,18 @@ impl Session {
         let as_pose = |v: &Value, s| -> R<Matrix4<f64>> {
             let m = match v {
                 Value::Num(m) => m.clone(),
-                Value::Pose(p) => p.m(),
-                Value::Quat(q) => homogeneous(&super::objects::dm(&pose_runtime::classic::q2r(
+                Value::Pose(p) => (p.m()).into(),
+                Value::Quat(q) => (homogeneous(&super::objects::dm(&pose_runtime::classic::q2r(
                     &nalgebra::Vector4::from(*q),
-                ))),
+                ))))
+                .into(),
                 o => return err(s, format!("tranimate: a {} is not a pose", o.type_name())),
             };
             let t = match m.shape() {
                 (4, 4) if !two_d => m,
-                (3, 3) if two_d => lift2(&m),
-                (3, 3) => homogeneous(&m),
-                (2, 2) => lift2(&homogeneous(&m)),
+                (3, 3) if two_d => (lift2(&m)).into(),
+                (3, 3) => (homogeneous(&m)).into(),
+                (2, 2) => (lift2(&homogeneous(&m))).into(),
                 (r, c) => return err(s, format!("tranimate: a {r}x{c} matrix is not a pose")),
             };
             check_pose(&t).or_else(|e| err(s, format!("tranimate: {e}")))?;
