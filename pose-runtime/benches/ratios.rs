@@ -1,6 +1,8 @@
 //! Interleaved ratios: each kernel and its nalgebra (and glam) counterpart run in turn, 31
 //! rounds of 1024 inputs × 200, and the fastest round of each is kept — the minimum is what
-//! survives a noisy machine. Prints `op  other/pose` (above 1: pose is faster). Run with
+//! survives a noisy machine. Prints `op  other/pose` (above 1: pose is faster), then the
+//! batches' rows (`common/batch_rows.rs`: 4,096 and 1M elements against nalgebra and glam
+//! loops and a plain copy of the same bytes). Run with
 //! `cargo bench -p pose-runtime --bench ratios`.
 
 use nalgebra as na;
@@ -288,4 +290,10 @@ fn main() {
         },
     ]);
     report("tr2rpy", &["pose", "nalgebra euler_angles"], &t);
+    // The batches (the `batches` bench's rows): against per-element nalgebra and glam loops,
+    // and against the copy floor, the memory's own limit.
+    println!();
+    println!("batches (one core; `--features rayon` for every core):");
+    common::batch_rows::rows(4096, 31, 50);
+    common::batch_rows::rows(1_000_000, 11, 1);
 }

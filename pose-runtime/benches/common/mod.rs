@@ -5,6 +5,8 @@
 use nalgebra as na;
 use pose_runtime::kernels as k;
 
+pub mod batch_rows;
+
 /// Inputs per iteration (as the anchors were measured).
 pub const N: usize = 1024;
 
