@@ -284,11 +284,11 @@ fn map_each<T: Real + Send + Sync, const A: usize, const O: usize>(
     map_run(input, out, stream, &kernel);
 }
 
-/// `kernel(x)` for each input in pieces of [`PIECE`]; where `stream` ([`streams`]), each
-/// piece is computed into a buffer on the stack (in L1) and streamed out, its inputs
-/// prefetched. The kernel has this one call site, out of line: a second (a streamed loop
-/// beside the ordinary one) cost the ordinary path its inlining — 4,096 R → q fell from
-/// 1.28× nalgebra to 0.58×.
+/// `kernel(x)` for each input; where `stream` ([`streams`]), in pieces of [`PIECE`], each
+/// computed into a buffer on the stack (in L1) and streamed out, its inputs prefetched, and
+/// otherwise in one piece straight into `out` (no buffer to fill). The kernel has this one
+/// call site, out of line: a second (a streamed loop beside the ordinary one) cost the
+/// ordinary path its inlining — 4,096 R → q fell from 1.28× nalgebra to 0.58×.
 #[inline(never)]
 fn map_run<T: Real, const A: usize, const O: usize>(
     input: &[[T; A]],
@@ -296,9 +296,13 @@ fn map_run<T: Real, const A: usize, const O: usize>(
     stream: bool,
     kernel: &impl Fn(&[T; A]) -> [T; O],
 ) {
-    let mut buf = [[T::lit(0.0); O]; PIECE];
-    for (a, o) in input.chunks(PIECE).zip(out.chunks_mut(PIECE)) {
-        let dst = if stream { &mut buf[..a.len()] } else { &mut *o };
+    let mut buf = stream.then(|| [[T::lit(0.0); O]; PIECE]);
+    let piece = if stream { PIECE } else { input.len().max(1) };
+    for (a, o) in input.chunks(piece).zip(out.chunks_mut(piece)) {
+        let dst = match &mut buf {
+            Some(b) => &mut b[..a.len()],
+            None => &mut *o,
+        };
         for (i, (x, y)) in a.iter().zip(dst.iter_mut()).enumerate() {
             // Always (a hint; in the cache it costs an instruction): behind `if stream` the
             // loop was split in two, a second copy of the kernel (4,096 R → q 1.2 → 0.75×).
@@ -307,8 +311,8 @@ fn map_run<T: Real, const A: usize, const O: usize>(
             *y = kernel(x);
         }
         #[cfg(target_arch = "x86_64")]
-        if stream {
-            stream_fill(o, |i| buf[i]);
+        if let Some(b) = &buf {
+            stream_fill(o, |i| b[i]);
         }
     }
 }

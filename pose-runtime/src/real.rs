@@ -276,8 +276,8 @@ mod imp {
         pub fn cos_sinc_sqrt(x: f32) -> (f32, f32) {
             super::super::cos_sinc_sqrt_f32(x, f32::sqrt, f32::sin_cos, |r| (r.cosh(), r.sinh()))
         }
-        /// In f64 (pose's, within 1 ulp) and rounded once: more accurate than f32's library
-        /// composition (4 ulp), and as fast.
+        /// In f64 (pose's, within 2 ulp of f64) and rounded once: within 1 ulp
+        /// (`tests/atan1p.rs`), where f32's library composition reached 4.
         #[inline]
         pub fn atan1p_sqrt(x: f32, y: f32) -> f32 {
             super::f64m::atan1p_sqrt(x as f64, y as f64) as f32
@@ -332,8 +332,8 @@ mod imp {
         pub fn abs(x: f32) -> f32 {
             libm::fabsf(x)
         }
-        /// In f64 (pose's, within 1 ulp) and rounded once: more accurate than f32's library
-        /// composition (4 ulp), and as fast.
+        /// In f64 (pose's, within 2 ulp of f64) and rounded once: within 1 ulp
+        /// (`tests/atan1p.rs`), where f32's library composition reached 4.
         #[inline]
         pub fn atan1p_sqrt(x: f32, y: f32) -> f32 {
             super::f64m::atan1p_sqrt(x as f64, y as f64) as f32

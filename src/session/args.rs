@@ -190,7 +190,7 @@ impl Args {
 
     pub fn mat(&self, i: usize) -> R<DMatrix<f64>> {
         match self.items.get(i).map(|x| &x.0) {
-            Some(Value::Num(m)) => Ok((m.clone()).into_matrix()),
+            Some(Value::Num(m)) => Ok((**m).clone()),
             Some(Value::Pose(p)) => Ok(p.m()),
             Some(v) => self.fail(
                 i,

@@ -356,13 +356,13 @@ impl Session {
             }
             "r2t" => {
                 a.count(&[1])?;
-                Value::Num((homogeneous(&a.square(0, &[2, 3])?)).into())
+                Value::Num(homogeneous(&a.square(0, &[2, 3])?).into())
             }
             "t2r" => {
                 a.count(&[1])?;
                 let m = a.square(0, &[3, 4])?;
                 let n = m.nrows() - 1;
-                Value::Num((m.view((0, 0), (n, n)).into_owned()).into())
+                Value::Num(m.view((0, 0), (n, n)).into_owned().into())
             }
             "transl" => {
                 if a.len() == 1 && a.mat(0)?.shape() == (4, 4) {
@@ -384,7 +384,7 @@ impl Session {
                     let r = m.view((0, 0), (2, 2)).transpose();
                     a.check_rotation(0, r.as_slice(), 2)?;
                     let p = super::value::Pose::from_checked(PoseKind::SE2, &m);
-                    Value::Num((p.inverse().m()).into())
+                    Value::Num(p.inverse().m().into())
                 }
             }
             "e2h" => {
@@ -629,12 +629,12 @@ impl Session {
                 let (r, k) = (d[0] as usize, d[1] as usize);
                 super::limits::check(r, k, s)?;
                 Value::Num(match name {
-                    "eye" => (DMatrix::identity(r, k)).into(),
-                    "zeros" => (DMatrix::zeros(r, k)).into(),
+                    "eye" => DMatrix::identity(r, k).into(),
+                    "zeros" => DMatrix::zeros(r, k).into(),
                     // Column-major, as MATLAB fills them.
-                    "rand" => (DMatrix::from_fn(r, k, |_, _| self.random.uniform())).into(),
-                    "randn" => (DMatrix::from_fn(r, k, |_, _| self.random.normal())).into(),
-                    _ => (DMatrix::from_element(r, k, 1.0)).into(),
+                    "rand" => DMatrix::from_fn(r, k, |_, _| self.random.uniform()).into(),
+                    "randn" => DMatrix::from_fn(r, k, |_, _| self.random.normal()).into(),
+                    _ => DMatrix::from_element(r, k, 1.0).into(),
                 })
             }
             "det" => {
@@ -680,7 +680,7 @@ impl Session {
                 if m.iter().any(|x| !x.is_finite()) {
                     return a.fail(0, "expm: the matrix has a NaN or infinite entry");
                 }
-                Value::Num((m.exp()).into())
+                Value::Num(m.exp().into())
             }
             "logm" => {
                 if let Some(m) = (!a.is_empty()).then(|| a.mat(0).ok()).flatten() {
@@ -759,9 +759,9 @@ impl Session {
                     _ => f64::powf,
                 };
                 match (x.len(), y.len()) {
-                    (1, _) => Value::Num((y.map(|q| f(x[0], q))).into()),
-                    (_, 1) => Value::Num((x.map(|p| f(p, y[0]))).into()),
-                    _ if x.shape() == y.shape() => Value::Num((x.zip_map(&y, f)).into()),
+                    (1, _) => Value::Num(y.map(|q| f(x[0], q)).into()),
+                    (_, 1) => Value::Num(x.map(|p| f(p, y[0])).into()),
+                    _ if x.shape() == y.shape() => Value::Num(x.zip_map(&y, f).into()),
                     _ => return err(s, format!("{name}: the shapes {}x{} and {}x{} do not match", x.nrows(), x.ncols(), y.nrows(), y.ncols())),
                 }
             }
@@ -879,10 +879,10 @@ impl Session {
                 let m = a.mat(0)?;
                 if m.nrows() == 1 || m.ncols() == 1 {
                     super::limits::check(m.len(), m.len(), s)?;
-                    Value::Num((DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(m.len(), m.iter().copied()))).into())
+                    Value::Num(DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(m.len(), m.iter().copied())).into())
                 } else {
                     let n = m.nrows().min(m.ncols());
-                    Value::Num((DMatrix::from_fn(n, 1, |i, _| m[(i, i)])).into())
+                    Value::Num(DMatrix::from_fn(n, 1, |i, _| m[(i, i)]).into())
                 }
             }
             "linspace" => {

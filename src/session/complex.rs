@@ -98,10 +98,10 @@ pub(super) fn display(m: &DMatrix<Complex<f64>>) -> String {
 /// `angle`, `real`, `imag`, `abs`, `conj` of a complex value.
 pub(super) fn function(name: &str, m: &DMatrix<Complex<f64>>) -> Option<Value> {
     Some(match name {
-        "angle" => Value::Num((m.map(|z| z.im.atan2(z.re))).into()),
-        "real" => Value::Num((m.map(|z| z.re)).into()),
-        "imag" => Value::Num((m.map(|z| z.im)).into()),
-        "abs" => Value::Num((m.map(|z| z.norm())).into()),
+        "angle" => Value::Num(m.map(|z| z.im.atan2(z.re)).into()),
+        "real" => Value::Num(m.map(|z| z.re).into()),
+        "imag" => Value::Num(m.map(|z| z.im).into()),
+        "abs" => Value::Num(m.map(|z| z.norm()).into()),
         "conj" => Value::Complex(m.map(|z| z.conj())),
         _ => return None,
     })

@@ -74,7 +74,7 @@ impl Session {
                             .map_err(sym_err)
                     }
                     (UnOp::Not, Value::Num(m)) => Ok(Value::Num(
-                        (m.map(|a| if a == 0.0 { 1.0 } else { 0.0 })).into(),
+                        m.map(|a| if a == 0.0 { 1.0 } else { 0.0 }).into(),
                     )),
                     (op, v) => err(
                         e.span,
@@ -83,7 +83,7 @@ impl Session {
                 }
             }
             ExKind::Transpose(x) => match self.eval(x)? {
-                Value::Num(m) => Ok(Value::Num((m.transpose()).into())),
+                Value::Num(m) => Ok(Value::Num(m.transpose().into())),
                 // MATLAB's ' on complex values is the conjugate transpose.
                 Value::Complex(m) => Ok(Value::Complex(m.adjoint())),
                 Value::Sym(SymValue::Matrix(m)) => Ok(Value::Sym(SymValue::Matrix(m.transpose()))),
@@ -409,7 +409,7 @@ impl Session {
             }
         }
         Ok(Value::Num(
-            (out.unwrap_or_else(|| DMatrix::zeros(0, 0))).into(),
+            out.unwrap_or_else(|| DMatrix::zeros(0, 0)).into(),
         ))
     }
 
@@ -554,7 +554,7 @@ impl Session {
             };
             let m = match cur {
                 Some(Value::Num(m)) => m,
-                _ => (DMatrix::zeros(0, 0)).into(),
+                _ => DMatrix::zeros(0, 0).into(),
             };
             let grid = Grid::of_num(&m);
             let want = self.assign_positions(grid.shape(), idx)?;
@@ -649,11 +649,11 @@ impl Session {
         };
         let ew = |f: &dyn Fn(f64, f64) -> f64| -> R<Value> {
             if x.shape() == y.shape() {
-                Ok(Value::Num((x.zip_map(&y, f)).into()))
+                Ok(Value::Num(x.zip_map(&y, f).into()))
             } else if y.len() == 1 {
-                Ok(Value::Num((x.map(|a| f(a, y[(0, 0)]))).into()))
+                Ok(Value::Num(x.map(|a| f(a, y[(0, 0)])).into()))
             } else if x.len() == 1 {
-                Ok(Value::Num((y.map(|b| f(x[(0, 0)], b))).into()))
+                Ok(Value::Num(y.map(|b| f(x[(0, 0)], b)).into()))
             } else {
                 shape_err(&format!("'{op}'"))
             }
@@ -764,7 +764,7 @@ fn range(start: f64, step: f64, stop: f64, s: Span) -> R<Value> {
         return err(s, "a range needs finite numbers");
     }
     if step == 0.0 || (stop - start) / step < 0.0 {
-        return Ok(Value::Num((DMatrix::zeros(1, 0)).into()));
+        return Ok(Value::Num(DMatrix::zeros(1, 0).into()));
     }
     let count = ((stop - start) / step * (1.0 + 1e-12) + 1e-10).floor() + 1.0;
     if count.is_nan() || count > super::limits::MAX_ELEMENTS as f64 {
@@ -778,7 +778,7 @@ fn range(start: f64, step: f64, stop: f64, s: Span) -> R<Value> {
     }
     let n = count as usize;
     Ok(Value::Num(
-        (DMatrix::from_fn(1, n, |_, k| start + k as f64 * step)).into(),
+        DMatrix::from_fn(1, n, |_, k| start + k as f64 * step).into(),
     ))
 }
 

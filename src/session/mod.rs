@@ -401,7 +401,7 @@ impl Session {
                 let r = self.eval(range)?;
                 let cols: Vec<Value> = match &r {
                     Value::Num(m) => (0..m.ncols())
-                        .map(|j| Value::Num((m.columns(j, 1).into_owned()).into()))
+                        .map(|j| Value::Num(m.columns(j, 1).into_owned().into()))
                         .collect(),
                     Value::List(v) => v.clone(),
                     Value::Sym(v) if v.to_matrix().is_some() => {

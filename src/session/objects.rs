@@ -334,19 +334,19 @@ impl Session {
             (Value::Line(l), "plot") => self.plot_line(*l, a),
             (Value::Pose(p), "T") => no_args(&a).map(|_| {
                 Value::Num(if p.kind().rigid() {
-                    (p.m().clone()).into()
+                    p.m().clone().into()
                 } else {
-                    (homogeneous(&p.m())).into()
+                    homogeneous(&p.m()).into()
                 })
             }),
-            (Value::Pose(p), "R") => no_args(&a).map(|_| Value::Num((rotation(p)).into())),
+            (Value::Pose(p), "R") => no_args(&a).map(|_| Value::Num(rotation(p).into())),
             (Value::Pose(p), "t" | "transl") => match translation(p) {
                 Some(t) => no_args(&a).map(|_| Value::Num(t.into())),
                 None => err(s, format!("an {} has no translation", p.kind().name())),
             },
-            (Value::Pose(p), "double") => no_args(&a).map(|_| Value::Num((p.m().clone()).into())),
+            (Value::Pose(p), "double") => no_args(&a).map(|_| Value::Num(p.m().into())),
             (Value::Pose(p), "inv") => no_args(&a).map(|_| Value::Pose(p.inverse())),
-            (Value::Pose(p), "Ad") => no_args(&a).map(|_| Value::Num((p.adjoint()).into())),
+            (Value::Pose(p), "Ad") => no_args(&a).map(|_| Value::Num(p.adjoint().into())),
             (Value::Pose(p), "theta" | "angle")
                 if p.kind().dim() == 2 || p.kind() == PoseKind::SE2 =>
             {
@@ -357,12 +357,10 @@ impl Session {
             (Value::Pose(p), "log") => {
                 no_args(&a)?;
                 Ok(Value::Num(match p.kind() {
-                    PoseKind::SO2 => {
-                        (dm(&c::trlog2(&Matrix2::from_fn(|i, j| p.m()[(i, j)])))).into()
-                    }
-                    PoseKind::SE2 => (dm(&c::trlog2_se2(&m3(&p.m())))).into(),
-                    PoseKind::SO3 => (dm(&c::trlog(&m3(&p.m())))).into(),
-                    PoseKind::SE3 => (dm(&c::trlog_se3(&m4(&p.m())))).into(),
+                    PoseKind::SO2 => dm(&c::trlog2(&Matrix2::from_fn(|i, j| p.m()[(i, j)]))).into(),
+                    PoseKind::SE2 => dm(&c::trlog2_se2(&m3(&p.m()))).into(),
+                    PoseKind::SO3 => dm(&c::trlog(&m3(&p.m()))).into(),
+                    PoseKind::SE3 => dm(&c::trlog_se3(&m4(&p.m()))).into(),
                 }))
             }
             (Value::Pose(p), "Twist") => {

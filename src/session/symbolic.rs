@@ -115,7 +115,7 @@ pub(super) fn lift(v: &Value, s: Span) -> R<SymValue> {
                 e[3].clone(),
             )))
         }
-        Value::Pose(p) => lift(&Value::Num((p.m()).into()), s),
+        Value::Pose(p) => lift(&Value::Num(p.m().into()), s),
         other => err(
             s,
             format!(
@@ -541,7 +541,7 @@ impl Session {
             } else {
                 (d.len(), 1)
             };
-            return Ok(Value::Num((DMatrix::from_vec(r, c, d)).into()));
+            return Ok(Value::Num(DMatrix::from_vec(r, c, d).into()));
         }
         let f = lift(first, *fs)?;
         let mut order = 1usize;

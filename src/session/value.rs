@@ -307,17 +307,17 @@ pub fn num_json(x: f64) -> Json {
 
 /// A 1×1 numeric value.
 pub fn scalar(v: f64) -> Value {
-    Value::Num((DMatrix::from_element(1, 1, v)).into())
+    Value::Num(DMatrix::from_element(1, 1, v).into())
 }
 
 /// A numeric matrix from row-major data.
 pub fn rows(r: usize, c: usize, data: &[f64]) -> Value {
-    Value::Num((DMatrix::from_row_slice(r, c, data)).into())
+    Value::Num(DMatrix::from_row_slice(r, c, data).into())
 }
 
 /// A numeric value from a fixed-size nalgebra matrix.
 pub fn fixed<const N: usize, const M: usize>(m: &nalgebra::SMatrix<f64, N, M>) -> Value {
-    Value::Num((DMatrix::from_iterator(N, M, m.iter().copied())).into())
+    Value::Num(DMatrix::from_iterator(N, M, m.iter().copied()).into())
 }
 
 fn mat_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {

@@ -502,7 +502,7 @@ impl Value {
                 let w = self.single()?;
                 // q = cos(θ/2) < sin(θ/2)/θ · w > (Eq. 2.22), as the entire functions
                 // cos √x and sin √x/√x of x = θ²/4: no square root, no branch at θ = 0, and
-                // (in pose-runtime's f64) a polynomial below 90° with no trigonometry at all.
+                // (in pose-runtime's f64) polynomials up to 3π/2 with no trigonometry at all.
                 let t2n = fresh.names(1);
                 let t2v = Expr::add(w.iter().map(|x| x.powi(2)).collect());
                 let x = Expr::symbol(&t2n[0]) * Expr::frac(1, 4);

@@ -417,10 +417,10 @@ impl Session {
         let (v, span) = a.shift().expect("checked non-empty");
         let m = match &v {
             Value::Num(m) => m.clone(),
-            Value::Pose(p) => (p.m()).into(),
+            Value::Pose(p) => p.m().into(),
             Value::Quat(q) => {
                 let r = pose_runtime::classic::q2r(&nalgebra::Vector4::from(*q));
-                (homogeneous(&super::objects::dm(&r))).into()
+                homogeneous(&super::objects::dm(&r)).into()
             }
             other => {
                 return err(
@@ -644,7 +644,7 @@ impl Session {
         let as_pose = |v: &Value, s| -> R<Matrix4<f64>> {
             let m = match v {
                 Value::Num(m) => m.clone(),
-                Value::Pose(p) => (p.m()).into(),
+                Value::Pose(p) => p.m().into(),
                 Value::Quat(q) => (homogeneous(&super::objects::dm(&pose_runtime::classic::q2r(
                     &nalgebra::Vector4::from(*q),
                 ))))
@@ -653,9 +653,9 @@ impl Session {
             };
             let t = match m.shape() {
                 (4, 4) if !two_d => m,
-                (3, 3) if two_d => (lift2(&m)).into(),
-                (3, 3) => (homogeneous(&m)).into(),
-                (2, 2) => (lift2(&homogeneous(&m))).into(),
+                (3, 3) if two_d => lift2(&m).into(),
+                (3, 3) => homogeneous(&m).into(),
+                (2, 2) => lift2(&homogeneous(&m)).into(),
                 (r, c) => return err(s, format!("tranimate: a {r}x{c} matrix is not a pose")),
             };
             check_pose(&t).or_else(|e| err(s, format!("tranimate: {e}")))?;
