@@ -6,7 +6,7 @@
 //! Paths: `setup` (the inputs only, to subtract), `se3_act_scalar` (a loop over the kernel), `se3_act_batch`, `se3_act_soa`,
 //! `se3_act_nalgebra`, `vq_act_soa`, `vq_act_nalgebra`, `quat_exp`, `quat_exp_small` (|ω| < 0.6), `quat_exp_nalgebra`,
 //! `quat_exp_small_nalgebra`, `quat_log`, `quat_log_nalgebra`, `to_rpy_batch`,
-//! `to_rpy_nalgebra`.
+//! `to_rpy_nalgebra`, `from_rpy_batch`, `from_rpy_nalgebra`.
 
 use nalgebra as na;
 use pose_runtime::batch as b;
@@ -107,6 +107,18 @@ fn main() {
                 let (a, b, c) = r.euler_angles();
                 *o = [a, b, c];
             }
+        }
+        "from_rpy_batch" => {
+            let mut o9 = vec![[0.0; 9]; n];
+            b::so3_from_rpy_zyx(&pts, &mut o9).unwrap();
+            black_box(&o9);
+        }
+        "from_rpy_nalgebra" => {
+            let mut o9 = vec![na::Rotation3::identity(); n];
+            for (o, v) in o9.iter_mut().zip(&pts) {
+                *o = na::Rotation3::from_euler_angles(v[0], v[1], v[2]);
+            }
+            black_box(&o9);
         }
         other => {
             eprintln!("unknown path {other}");

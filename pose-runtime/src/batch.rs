@@ -9,7 +9,11 @@
 //!
 //! Every function checks that its output has the input's length (a [`LengthMismatch`]
 //! otherwise) and is the scalar kernel applied element by element, so results equal the
-//! scalar kernels bit for bit. With the `rayon` feature, batches of at least
+//! scalar kernels bit for bit — except the conversions from angles ([`so3_from_rpy_zyx`]),
+//! which run four elements at a time through the lane kernel on pose's own sine and cosine
+//! (`Lanes::sin`, within 1 ulp of the library's; the rotation within 2 ulp of 1 of the
+//! scalar kernel's, both within 1 of the exact one): 2× nalgebra's per-element loop, which
+//! calls the library's `sincos` three times. With the `rayon` feature, batches of at least
 //! [`PARALLEL_MIN`] elements are split over the cores in chunks of [`CHUNK`].
 //!
 //! ```
@@ -413,8 +417,6 @@ map! {
     quat_inverse, quat_inverse, 4, 4;
     /// The rotation matrix of each unit quaternion.
     quat_to_matrix, quat_to_matrix, 4, 9;
-    /// The rotation matrix of each (roll, pitch, yaw), zyx (Eq. 2.15).
-    so3_from_rpy_zyx, so3_from_rpy_zyx, 3, 9;
     /// The (roll, pitch, yaw), zyx, of each rotation matrix.
     so3_to_rpy_zyx, so3_to_rpy_zyx, 9, 3;
     /// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0).
@@ -423,6 +425,95 @@ map! {
     quat_exp, quat_exp, 3, 4;
     /// The rotation vector of each unit quaternion.
     quat_log, quat_log, 4, 3;
+}
+
+/// A lane map's loop over arrays of structures: four elements at a time gathered into lanes,
+/// through the lane kernel, and scattered back; the last few padded to four (with copies of
+/// the first), so that every element takes the same lane code wherever it lies.
+macro_rules! lanes_loop {
+    ($input:ident, $out:ident, $lanes:ident, $a:literal, $o:literal) => {{
+        let (ins, in_rest) = $input.as_chunks::<4>();
+        let (outs, out_rest) = $out.as_chunks_mut::<4>();
+        let four = |x: &[[T; $a]; 4], o: &mut [[T; $o]]| {
+            let l: [T::X4; $a] =
+                core::array::from_fn(|j| T::pack([x[0][j], x[1][j], x[2][j], x[3][j]]));
+            let r = k::$lanes(&l);
+            let mut t = [[T::lit(0.0); 4]; $o];
+            for (t, v) in t.iter_mut().zip(r) {
+                T::store4(v, t);
+            }
+            for (i, e) in o.iter_mut().enumerate() {
+                for (j, v) in e.iter_mut().enumerate() {
+                    *v = t[j][i];
+                }
+            }
+        };
+        for (x, o) in ins.iter().zip(outs) {
+            four(x, o);
+        }
+        if let Some(first) = in_rest.first() {
+            let x: [[T; $a]; 4] = core::array::from_fn(|i| *in_rest.get(i).unwrap_or(first));
+            four(&x, out_rest);
+        }
+    }};
+}
+
+macro_rules! map_lanes {
+    ($($(#[$m:meta])* $name:ident, $lanes:ident, $a:literal, $o:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Wide>(
+            input: &[[T; $a]],
+            out: &mut [[T; $o]],
+        ) -> Result<(), LengthMismatch> {
+            check(input.len(), out.len())?;
+            /// The loop compiled for AVX (the lane kernel inlined into it).
+            ///
+            /// # Safety
+            /// The processor must have AVX.
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            #[target_feature(enable = "avx")]
+            unsafe fn with_avx<T: Wide>(input: &[[T; $a]], out: &mut [[T; $o]]) {
+                lanes_loop!(input, out, $lanes, $a, $o)
+            }
+            fn run<T: Wide>(input: &[[T; $a]], out: &mut [[T; $o]]) {
+                #[cfg(all(feature = "std", target_arch = "x86_64"))]
+                if avx() {
+                    // SAFETY: `avx()` detected AVX on this processor.
+                    unsafe { with_avx(input, out) };
+                    return;
+                }
+                lanes_loop!(input, out, $lanes, $a, $o)
+            }
+            #[cfg(feature = "rayon")]
+            if parallel(input.len()) {
+                use rayon::prelude::*;
+                input
+                    .par_chunks(CHUNK)
+                    .zip(out.par_chunks_mut(CHUNK))
+                    .for_each(|(a, o)| run(a, o));
+                return Ok(());
+            }
+            run(input, out);
+            Ok(())
+        }
+    )*};
+}
+
+map_lanes! {
+    /// The rotation matrix of each (roll, pitch, yaw), zyx (Eq. 2.15), four at a time through
+    /// `so3_from_rpy_zyx_lanes`: pose's own sine and cosine over lanes (`Lanes::sin`), where
+    /// the scalar kernel calls the library's — within 2 ulp of 1 of its entries, not bit for
+    /// bit (`tests/sincos.rs`).
+    ///
+    /// ```
+    /// use pose_runtime::{batch, kernels};
+    /// let rpy = vec![[0.1, 0.2, 0.3]; 5];
+    /// let mut r = vec![[0.0; 9]; 5];
+    /// batch::so3_from_rpy_zyx(&rpy, &mut r).unwrap();
+    /// let one = kernels::so3_from_rpy_zyx(&[0.1, 0.2, 0.3]);
+    /// assert!(r[4].iter().zip(one).all(|(a, b)| (a - b).abs() <= 2.0 * f64::EPSILON));
+    /// ```
+    so3_from_rpy_zyx, so3_from_rpy_zyx_lanes, 3, 9;
 }
 
 /// Whether the structure-of-arrays actions may use 256-bit AVX lanes where the processor has

@@ -11,8 +11,8 @@
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-/// What a straight-line kernel needs of its scalar: `+ − × ÷`, negation and literals (every
-/// [`crate::Real`] is one; a SIMD vector is one too).
+/// What a straight-line kernel needs of its scalar: `+ − × ÷`, negation, literals, sine and
+/// cosine (every [`crate::Real`] is one; a SIMD vector is one too).
 ///
 /// ```
 /// use pose_runtime::lanes::{F64x4, Lanes};
@@ -33,24 +33,15 @@ pub trait Lanes:
 {
     /// A literal (rounded to this type), in every lane.
     fn lit(v: f64) -> Self;
-}
-
-impl Lanes for f64 {
-    #[inline]
-    fn lit(v: f64) -> f64 {
-        v
-    }
-}
-
-impl Lanes for f32 {
-    #[inline]
-    fn lit(v: f64) -> f32 {
-        v as f32
-    }
+    /// Sine, in every lane: the library's for `f32` and `f64`, pose's own four at a time for
+    /// [`F64x4`] and [`F32x4`] (`sincos.rs`: within 1 ulp of the library's).
+    fn sin(self) -> Self;
+    /// Cosine, in every lane, as [`Lanes::sin`].
+    fn cos(self) -> Self;
 }
 
 macro_rules! lane_type {
-    ($(#[$m:meta])* $name:ident, $t:ty) => {
+    ($(#[$m:meta])* $name:ident, $t:ty, $sin_cos:ident) => {
         $(#[$m])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         #[repr(C, align(16))]
@@ -93,8 +84,35 @@ macro_rules! lane_type {
             fn lit(v: f64) -> $name {
                 $name::splat(v as $t)
             }
+            #[inline(always)]
+            fn sin(self) -> $name {
+                $name($sin_cos(self.0).0)
+            }
+            #[inline(always)]
+            fn cos(self) -> $name {
+                $name($sin_cos(self.0).1)
+            }
         }
     };
+}
+
+/// The library's (sin, cos) of one f64: where the lanes are beyond pose's reduction.
+fn library(x: f64) -> (f64, f64) {
+    (<f64 as Lanes>::sin(x), <f64 as Lanes>::cos(x))
+}
+
+/// (sin, cos) of four f64 lanes (`sincos.rs`).
+#[inline(always)]
+fn sin_cos(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    crate::sincos::sin_cos4(x, library)
+}
+
+/// (sin, cos) of four f32 lanes: in f64 and rounded once.
+#[inline(always)]
+fn sin_cos_f32(x: [f32; 4]) -> ([f32; 4], [f32; 4]) {
+    let (s, c) = sin_cos([x[0] as f64, x[1] as f64, x[2] as f64, x[3] as f64]);
+    let f = |v: [f64; 4]| [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32];
+    (f(s), f(c))
 }
 
 /// One binary operation lane by lane.
@@ -114,11 +132,11 @@ macro_rules! lane_op {
 lane_type!(
     /// Four f64 lanes: two SSE2 halves, or one AVX vector where the function is compiled for
     /// AVX.
-    F64x4, f64
+    F64x4, f64, sin_cos
 );
 lane_type!(
     /// Four f32 lanes (one SSE vector).
-    F32x4, f32
+    F32x4, f32, sin_cos_f32
 );
 
 /// A scalar with a four-lane vector type: how a structure-of-arrays batch loads four
@@ -132,6 +150,10 @@ pub trait Wide: crate::Real + Send + Sync {
     fn load4(s: &[Self]) -> Self::X4;
     /// Stores the lanes to four consecutive values.
     fn store4(v: Self::X4, s: &mut [Self]);
+    /// Four values into lanes (from four elements of an array of structures).
+    fn pack(v: [Self; 4]) -> Self::X4;
+    /// The lanes as four values.
+    fn unpack(v: Self::X4) -> [Self; 4];
 }
 
 macro_rules! wide_impl {
@@ -149,6 +171,14 @@ macro_rules! wide_impl {
             #[inline(always)]
             fn store4(v: $x, s: &mut [$t]) {
                 s[..4].copy_from_slice(&v.to_array());
+            }
+            #[inline(always)]
+            fn pack(v: [$t; 4]) -> $x {
+                $x::new(v)
+            }
+            #[inline(always)]
+            fn unpack(v: $x) -> [$t; 4] {
+                v.to_array()
             }
         }
     };

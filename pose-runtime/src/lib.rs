@@ -27,6 +27,7 @@ pub mod group;
 pub mod lanes;
 pub mod plucker;
 mod real;
+mod sincos;
 mod stumpff;
 pub mod types;
 pub use real::Real;

@@ -19,10 +19,6 @@ pub trait Real: Lanes + PartialOrd {
     fn to_f64(self) -> f64;
     /// Square root.
     fn sqrt(self) -> Self;
-    /// Sine.
-    fn sin(self) -> Self;
-    /// Cosine.
-    fn cos(self) -> Self;
     /// Tangent.
     fn tan(self) -> Self;
     /// Inverse sine.
@@ -54,6 +50,21 @@ pub trait Real: Lanes + PartialOrd {
 
 macro_rules! real_impl {
     ($t:ty, $m:ident) => {
+        impl Lanes for $t {
+            #[inline]
+            fn lit(v: f64) -> $t {
+                v as $t
+            }
+            #[inline]
+            fn sin(self) -> Self {
+                $m::sin(self)
+            }
+            #[inline]
+            fn cos(self) -> Self {
+                $m::cos(self)
+            }
+        }
+
         impl Real for $t {
             const PLAIN: bool = true;
             #[inline]
@@ -63,14 +74,6 @@ macro_rules! real_impl {
             #[inline]
             fn sqrt(self) -> Self {
                 $m::sqrt(self)
-            }
-            #[inline]
-            fn sin(self) -> Self {
-                $m::sin(self)
-            }
-            #[inline]
-            fn cos(self) -> Self {
-                $m::cos(self)
             }
             #[inline]
             fn tan(self) -> Self {
@@ -190,7 +193,7 @@ fn atan1p_sqrt_library(
 
 #[cfg(feature = "std")]
 mod imp {
-    use super::Real;
+    use super::{Lanes, Real};
     mod f64m {
         #[inline]
         pub fn sqrt(x: f64) -> f64 {
@@ -293,7 +296,7 @@ mod imp {
 
 #[cfg(all(not(feature = "std"), feature = "libm"))]
 mod imp {
-    use super::Real;
+    use super::{Lanes, Real};
     mod f64m {
         pub use libm::{acos, asin, cos, sin, sqrt, tan};
         fn trig(x: f64) -> (f64, f64) {

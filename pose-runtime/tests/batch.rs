@@ -1,9 +1,11 @@
-//! The batch functions equal the scalar kernels bit for bit, element by element — below and
-//! above the size at which (with the `rayon` feature) a batch is split over the cores — and
-//! refuse an output of the wrong length.
+//! The batch functions equal the scalar kernels bit for bit, element by element (those that
+//! run on lanes with pose's own sine and cosine, their lane kernels bit for bit and the
+//! scalar kernels within 1 ulp) — below and above the size at which (with the `rayon`
+//! feature) a batch is split over the cores — and refuse an output of the wrong length.
 
 use pose_runtime::batch as b;
 use pose_runtime::kernels as k;
+use pose_runtime::lanes::F64x4;
 
 struct Rng(u64);
 impl Rng {
@@ -66,8 +68,18 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
         b::quat_from_matrix(&mats, &mut o4).unwrap();
         assert!((0..n).all(|i| o4[i] == k::quat_from_matrix(&mats[i])));
         let mut o9 = vec![[0.0; 9]; n];
+        // rpy → R runs on lanes (pose's own sine and cosine): each element equals the lane
+        // kernel's, and the scalar kernel's (the library's sine) within 2 ulp of 1, each of
+        // them within 1 of the exact rotation (tests/sincos.rs).
         b::so3_from_rpy_zyx(&rpys, &mut o9).unwrap();
-        assert!((0..n).all(|i| o9[i] == k::so3_from_rpy_zyx(&rpys[i])));
+        assert!((0..n).all(|i| {
+            let l = k::so3_from_rpy_zyx_lanes(&rpys[i].map(F64x4::splat));
+            o9[i] == l.map(|v| v.to_array()[0])
+        }));
+        assert!((0..n).all(|i| o9[i]
+            .iter()
+            .zip(k::so3_from_rpy_zyx(&rpys[i]))
+            .all(|(a, b)| (a - b).abs() <= 2.0 * f64::EPSILON)));
         b::so3_to_rpy_zyx(&mats, &mut o3).unwrap();
         assert!((0..n).all(|i| o3[i] == k::so3_to_rpy_zyx(&mats[i])));
         b::quat_log(&quats, &mut o3).unwrap();

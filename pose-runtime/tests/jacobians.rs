@@ -77,6 +77,18 @@ impl pose_runtime::lanes::Lanes for D {
     fn lit(v: f64) -> D {
         D::c(v)
     }
+    fn sin(self) -> D {
+        D {
+            v: self.v.sin(),
+            d: self.d * self.v.cos(),
+        }
+    }
+    fn cos(self) -> D {
+        D {
+            v: self.v.cos(),
+            d: -self.d * self.v.sin(),
+        }
+    }
 }
 
 impl Real for D {
@@ -88,18 +100,6 @@ impl Real for D {
         D {
             v: s,
             d: self.d / (2.0 * s),
-        }
-    }
-    fn sin(self) -> D {
-        D {
-            v: self.v.sin(),
-            d: self.d * self.v.cos(),
-        }
-    }
-    fn cos(self) -> D {
-        D {
-            v: self.v.cos(),
-            d: -self.d * self.v.sin(),
         }
     }
     fn tan(self) -> D {

@@ -944,6 +944,45 @@ pub fn lower_to(body: &Body, syntax: &dyn Syntax) -> (String, OpCount) {
     e.block(body, &[], &Names::new(), &std::collections::HashMap::new())
 }
 
+/// The functions a lowered body calls (comparisons and `select` included), each once, in
+/// the order first called: what decides whether a kernel has a lane form (only `sin` and
+/// `cos`, which a lane type has).
+///
+/// ```
+/// use pose_sym::codegen::emit::{calls, Body};
+/// use pose_sym::{Expr, Func};
+/// let th = Expr::sym("theta");
+/// let body = Body::Leaf(vec![th.cos(), th.sin() * th.cos()]);
+/// assert_eq!(calls(&body), [Func::Cos, Func::Sin]);
+/// ```
+pub fn calls(body: &Body) -> Vec<Func> {
+    struct Probe(std::cell::RefCell<Vec<Func>>);
+    impl Syntax for Probe {
+        fn lit(&self, text: &str) -> String {
+            RUST.lit(text)
+        }
+        fn call(&self, f: Func, args: &[String]) -> String {
+            let mut seen = self.0.borrow_mut();
+            if !seen.contains(&f) {
+                seen.push(f);
+            }
+            RUST.call(f, args)
+        }
+        fn bind(&self, name: &str, value: &str) -> String {
+            RUST.bind(name, value)
+        }
+        fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String {
+            RUST.branch(cond, then, otherwise)
+        }
+        fn outputs(&self, values: &[String]) -> String {
+            RUST.outputs(values)
+        }
+    }
+    let probe = Probe(Default::default());
+    lower_to(body, &probe);
+    probe.0.into_inner()
+}
+
 /// Lowers a body to the tokens of a Rust function body (an expression block ending in the
 /// output array), generic over the scalar `T`.
 pub fn lower(body: &Body) -> Lowered {

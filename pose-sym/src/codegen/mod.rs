@@ -779,9 +779,10 @@ pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
 /// its result's elements), so any kernel can be run generically — what the C and JavaScript
 /// back ends are tested against.
 ///
-/// With `lanes`, every kernel that is straight-line arithmetic (no branch, no call) is also
-/// emitted as `NAME_lanes`, generic over that trait instead — the operations a SIMD lane type
-/// has (`+ − × ÷`, negation, literals), so a batch can run it on several elements at once —
+/// With `lanes`, every kernel that is straight-line (no branch, no call but `sin` and `cos`)
+/// is also emitted as `NAME_lanes`, generic over that trait instead — the operations a SIMD
+/// lane type has (`+ − × ÷`, negation, literals, sine and cosine), so a batch can run it on
+/// several elements at once —
 /// and `#[inline(always)]`, so that it is compiled with the target features of the batch loop
 /// it is called from (a kernel left out of line is compiled without them).
 pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Result<TokenStream> {
@@ -792,7 +793,10 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
         let k = generate(&item, real)?;
         out.extend(k.tokens.clone());
         if let Some(lanes) = lanes {
-            if k.ops.call == 0 && k.body.leaves().len() == 1 {
+            let lane_calls = emit::calls(&k.body)
+                .iter()
+                .all(|f| matches!(f, crate::Func::Sin | crate::Func::Cos));
+            if lane_calls && k.body.leaves().len() == 1 {
                 let mut lane_item = item.clone();
                 lane_item.sig.ident = format_ident!("{}_lanes", k.name);
                 lane_item.attrs.push(syn::parse_quote!(
