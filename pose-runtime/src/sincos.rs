@@ -63,10 +63,11 @@ fn lane(x: f64) -> (f64, f64) {
     let r0 = x - n * P1;
     let (r1, e1) = fast_diff(r0, n * P2);
     let (r2, e2) = fast_diff(r1, n * P3);
-    // Negated twice, so that the tail of x = −0 is −0 and y₀ = −0 + −0 keeps sin(−0) = −0.
-    let tail = -(n * P3T - (e1 + e2));
-    let y0 = r2 + tail;
-    let y1 = (r2 - y0) + tail;
+    // The kernels take the head and a tail of the reduced argument unnormalised (the tail
+    // is within an ulp of the head, and enters them to first order): y₀ = r2 right after
+    // the last difference, so that the polynomials start nine cycles sooner — a lane's
+    // chain of dependent operations, not the count, bounds a batch's pace.
+    let (y0, y1) = (r2, (e1 + e2) - n * P3T);
     // __kernel_sin(y0, y1, 1) and __kernel_cos(y0, y1), their polynomials in Estrin's
     // order rather than Horner's: a shorter chain of dependent operations, which bounds
     // a batch's pace (a reduction and both polynomials are over 100 operations a lane).
