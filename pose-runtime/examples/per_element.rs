@@ -6,7 +6,8 @@
 //! Paths: `setup` (the inputs only, to subtract), `se3_act_scalar` (a loop over the kernel), `se3_act_batch`, `se3_act_soa`,
 //! `se3_act_nalgebra`, `vq_act_soa`, `vq_act_nalgebra`, `quat_exp`, `quat_exp_small` (|ω| < 0.6), `quat_exp_nalgebra`,
 //! `quat_exp_small_nalgebra`, `quat_log`, `quat_log_nalgebra`, `to_rpy_batch`,
-//! `to_rpy_nalgebra`, `from_rpy_batch`, `from_rpy_nalgebra`.
+//! `to_rpy_nalgebra`, `from_rpy_batch`, `from_rpy_nalgebra`, `to_quat_batch`,
+//! `to_quat_nalgebra`.
 
 use nalgebra as na;
 use pose_runtime::batch as b;
@@ -107,6 +108,18 @@ fn main() {
                 let (a, b, c) = r.euler_angles();
                 *o = [a, b, c];
             }
+        }
+        "to_quat_batch" => {
+            b::quat_from_matrix(&mats, &mut q4).unwrap();
+            black_box(&q4);
+        }
+        "to_quat_nalgebra" => {
+            let mut o = vec![na::UnitQuaternion::identity(); n];
+            for (o, m) in o.iter_mut().zip(&mats) {
+                let r = na::Rotation3::from_matrix_unchecked(na::Matrix3::from_row_slice(m));
+                *o = na::UnitQuaternion::from_rotation_matrix(&r);
+            }
+            black_box(&o);
         }
         "from_rpy_batch" => {
             let mut o9 = vec![[0.0; 9]; n];

@@ -9,7 +9,8 @@
 //!
 //! Every function checks that its output has the input's length (a [`LengthMismatch`]
 //! otherwise) and is the scalar kernel applied element by element, so results equal the
-//! scalar kernels bit for bit — except the conversions from angles ([`so3_from_rpy_zyx`]),
+//! scalar kernels bit for bit — except the conversions from angles ([`so3_from_rpy_zyx`],
+//! [`so3_from_rpy_xyz`], [`so3_from_rpy_yxz`], [`so3_from_eul`]),
 //! which run four elements at a time through the lane kernel on pose's own sine and cosine
 //! (`Lanes::sin`, within 1 ulp of the library's; the rotation within 2 ulp of 1 of the
 //! scalar kernel's, both within 1 of the exact one): 2× nalgebra's per-element loop, which
@@ -514,6 +515,14 @@ map_lanes! {
     /// assert!(r[4].iter().zip(one).all(|(a, b)| (a - b).abs() <= 2.0 * f64::EPSILON));
     /// ```
     so3_from_rpy_zyx, so3_from_rpy_zyx_lanes, 3, 9;
+    /// The rotation matrix of each (roll, pitch, yaw), xyz (Eq. 2.16), as
+    /// [`so3_from_rpy_zyx`].
+    so3_from_rpy_xyz, so3_from_rpy_xyz_lanes, 3, 9;
+    /// The rotation matrix of each (roll, pitch, yaw), yxz, as [`so3_from_rpy_zyx`].
+    so3_from_rpy_yxz, so3_from_rpy_yxz_lanes, 3, 9;
+    /// The rotation matrix of each ZYZ Euler triple (φ, θ, ψ) (Eq. 2.14), as
+    /// [`so3_from_rpy_zyx`].
+    so3_from_eul, so3_from_eul_lanes, 3, 9;
 }
 
 /// Whether the structure-of-arrays actions may use 256-bit AVX lanes where the processor has

@@ -80,6 +80,35 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
             .iter()
             .zip(k::so3_from_rpy_zyx(&rpys[i]))
             .all(|(a, b)| (a - b).abs() <= 2.0 * f64::EPSILON)));
+        type Angles = (
+            fn(&[[f64; 3]], &mut [[f64; 9]]) -> Result<(), b::LengthMismatch>,
+            fn(&[F64x4; 3]) -> [F64x4; 9],
+            fn(&[f64; 3]) -> [f64; 9],
+        );
+        let others: [Angles; 3] = [
+            (
+                b::so3_from_rpy_xyz,
+                k::so3_from_rpy_xyz_lanes,
+                k::so3_from_rpy_xyz,
+            ),
+            (
+                b::so3_from_rpy_yxz,
+                k::so3_from_rpy_yxz_lanes,
+                k::so3_from_rpy_yxz,
+            ),
+            (b::so3_from_eul, k::so3_from_eul_lanes, k::so3_from_eul),
+        ];
+        for (batch, lanes, scalar) in others {
+            batch(&rpys, &mut o9).unwrap();
+            for (o, v) in o9.iter().zip(&rpys) {
+                assert_eq!(*o, lanes(&v.map(F64x4::splat)).map(|x| x.to_array()[0]));
+                let s = scalar(v);
+                assert!(o
+                    .iter()
+                    .zip(s)
+                    .all(|(a, b)| (a - b).abs() <= 2.0 * f64::EPSILON));
+            }
+        }
         b::so3_to_rpy_zyx(&mats, &mut o3).unwrap();
         assert!((0..n).all(|i| o3[i] == k::so3_to_rpy_zyx(&mats[i])));
         b::quat_log(&quats, &mut o3).unwrap();
