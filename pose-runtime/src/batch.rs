@@ -511,7 +511,7 @@ map_lanes! {
     /// let rpy = vec![[0.1, 0.2, 0.3]; 5];
     /// let mut r = vec![[0.0; 9]; 5];
     /// batch::so3_from_rpy_zyx(&rpy, &mut r).unwrap();
-    /// let one = kernels::so3_from_rpy_zyx(&[0.1, 0.2, 0.3]);
+    /// let one = kernels::so3_from_rpy_zyx(&[0.1f64, 0.2, 0.3]);
     /// assert!(r[4].iter().zip(one).all(|(a, b)| (a - b).abs() <= 2.0 * f64::EPSILON));
     /// ```
     so3_from_rpy_zyx, so3_from_rpy_zyx_lanes, 3, 9;

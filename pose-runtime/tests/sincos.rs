@@ -50,10 +50,12 @@ fn arguments() -> Vec<f64> {
         x.push((m * 2.0).clamp(-limit, limit));
     }
     for i in 0..10_000 {
+        // The multiples of π/2 from 1 up (near 0 the tiny arguments above cover it: stepping
+        // down from 0.0's bits would leave the floats).
         let k = if i < 5000 {
-            i as f64
+            (i + 1) as f64
         } else {
-            (r.f() * 524288.0).floor()
+            (r.f() * 524287.0).floor() + 1.0
         };
         let c = k * core::f64::consts::FRAC_PI_2;
         let mut v = c;
@@ -65,7 +67,6 @@ fn arguments() -> Vec<f64> {
             x.push(-v);
             v = f64::from_bits(v.to_bits() + 1);
         }
-        let _ = c;
     }
     x.extend([
         0.0,
