@@ -1,4 +1,4 @@
-//! atan(√x/(1 + y))/√x for f64 (`Real::atan1p_sqrt`), which the logarithm of a unit
+//! atan(√x/(1 + y))/√x for f64 (`Lanes::atan1p_sqrt`), which the logarithm of a unit
 //! quaternion is made of: with s ≥ 0 and v its vector part, tan(θ/4) = |v|/(1 + s), so
 //! ω = 4·atan1p_sqrt(|v|², s)·v — one division, no square root, no branch at θ = 0 and no
 //! octant (the quarter angle is in [0, π/4]).
@@ -70,24 +70,65 @@ fn split(a: f64) -> (f64, f64) {
     (hi, a - hi)
 }
 
-/// atan(√x/(1 + y))/√x: the polynomial where 0 ≤ y ≤ 1 and 0 ≤ u = x/(1 + y)² < 65/64 (one
-/// unsigned comparison each: the bits of non-negative floats are ordered, and a negative
-/// number or NaN compares above), else `library`.
+/// 1 + y, r = 1/(1 + y) and u = x·r²: what decides the domain.
 #[inline(always)]
-pub(crate) fn atan1p_sqrt(x: f64, y: f64, library: fn(f64, f64) -> f64) -> f64 {
+fn reduce(x: f64, y: f64) -> (f64, f64, f64) {
     let d = 1.0 + y;
     let r = 1.0 / d;
-    let u = x * (r * r);
-    if (y.to_bits() <= 1f64.to_bits()) & (u.to_bits() < U_MAX.to_bits()) {
-        let dl = (1.0 - d) + y;
-        let (rh, rl) = split(r);
-        let (dh, dd) = split(d);
-        let e = (((1.0 - rh * dh) - rh * dd) - rl * dh) - rl * dd;
-        // r·(1 + G) = r + (r·(e − r·dl) + r·G): the correction of r and the polynomial's
-        // part, both small, summed before the one rounding that matters. u − ½ is exact for
-        // u ≥ ¼ (Sterbenz), and its rounding below moves G by under 2e-17.
-        r + (r * (e - r * dl) + r * g(u - 0.5))
+    (d, r, x * (r * r))
+}
+
+/// Whether (y, u) is in the polynomial's domain: one unsigned comparison each (the bits of
+/// non-negative floats are ordered, and a negative number or NaN compares above).
+#[inline(always)]
+fn within(y: f64, u: f64) -> bool {
+    (y.to_bits() <= 1f64.to_bits()) & (u.to_bits() < U_MAX.to_bits())
+}
+
+/// The polynomial's value from [`reduce`]'s (d, r, u), in the domain.
+#[inline(always)]
+fn polynomial(y: f64, d: f64, r: f64, u: f64) -> f64 {
+    let dl = (1.0 - d) + y;
+    let (rh, rl) = split(r);
+    let (dh, dd) = split(d);
+    let e = (((1.0 - rh * dh) - rh * dd) - rl * dh) - rl * dd;
+    // r·(1 + G) = r + (r·(e − r·dl) + r·G): the correction of r and the polynomial's
+    // part, both small, summed before the one rounding that matters. u − ½ is exact for
+    // u ≥ ¼ (Sterbenz), and its rounding below moves G by under 2e-17.
+    r + (r * (e - r * dl) + r * g(u - 0.5))
+}
+
+/// atan(√x/(1 + y))/√x: the polynomial where 0 ≤ y ≤ 1 and 0 ≤ u = x/(1 + y)² < 65/64, else
+/// `library`.
+#[inline(always)]
+pub(crate) fn atan1p_sqrt(x: f64, y: f64, library: fn(f64, f64) -> f64) -> f64 {
+    let (d, r, u) = reduce(x, y);
+    if within(y, u) {
+        polynomial(y, d, r, u)
     } else {
         library(x, y)
+    }
+}
+
+/// [`atan1p_sqrt`] of four lanes, the polynomial in every lane without a branch, and
+/// `scalar` (the f64 function itself) for all four where one is outside the domain: each
+/// lane's bits are the scalar function's.
+#[inline(always)]
+pub(crate) fn atan1p_sqrt4(x: [f64; 4], y: [f64; 4], scalar: fn(f64, f64) -> f64) -> [f64; 4] {
+    let lane = |i: usize| {
+        let (d, r, u) = reduce(x[i], y[i]);
+        (polynomial(y[i], d, r, u), within(y[i], u))
+    };
+    // Spelled out, and computed before the branch (as `sincos::sin_cos4`).
+    let v = [lane(0), lane(1), lane(2), lane(3)];
+    if v[0].1 & v[1].1 & v[2].1 & v[3].1 {
+        [v[0].0, v[1].0, v[2].0, v[3].0]
+    } else {
+        [
+            scalar(x[0], y[0]),
+            scalar(x[1], y[1]),
+            scalar(x[2], y[2]),
+            scalar(x[3], y[3]),
+        ]
     }
 }

@@ -422,10 +422,6 @@ map! {
     so3_to_rpy_zyx, so3_to_rpy_zyx, 9, 3;
     /// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0).
     quat_from_matrix, quat_from_matrix, 9, 4;
-    /// The unit quaternion of each rotation vector.
-    quat_exp, quat_exp, 3, 4;
-    /// The rotation vector of each unit quaternion.
-    quat_log, quat_log, 4, 3;
 }
 
 /// A lane map's loop over arrays of structures: four elements at a time gathered into lanes,
@@ -523,6 +519,21 @@ map_lanes! {
     /// The rotation matrix of each ZYZ Euler triple (φ, θ, ψ) (Eq. 2.14), as
     /// [`so3_from_rpy_zyx`].
     so3_from_eul, so3_from_eul_lanes, 3, 9;
+    /// The unit quaternion of each rotation vector (eq. 2.22), four at a time through
+    /// `quat_exp_lanes`: the scalar kernel's polynomials in every lane, so its bits
+    /// (`tests/batch.rs`).
+    ///
+    /// ```
+    /// use pose_runtime::{batch, kernels};
+    /// let w = vec![[0.1, -0.2, 0.3]; 5];
+    /// let mut q = vec![[0.0; 4]; 5];
+    /// batch::quat_exp(&w, &mut q).unwrap();
+    /// assert_eq!(q[4], kernels::quat_exp(&[0.1f64, -0.2, 0.3]));
+    /// ```
+    quat_exp, quat_exp_lanes, 3, 4;
+    /// The rotation vector of each unit quaternion, four at a time through `quat_log_lanes`
+    /// (the sign of s a select of bits), each the scalar kernel's bits, as [`quat_exp`].
+    quat_log, quat_log_lanes, 4, 3;
 }
 
 /// Whether the structure-of-arrays actions may use 256-bit AVX lanes where the processor has

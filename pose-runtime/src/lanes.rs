@@ -13,8 +13,11 @@
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-/// What a straight-line kernel needs of its scalar: `+ − × ÷`, negation, literals, sine and
-/// cosine (every [`crate::Real`] is one; a SIMD vector is one too).
+/// What a straight-line kernel needs of its scalar: `+ − × ÷`, negation, literals, the
+/// functions below, and comparisons giving a per-lane [`Lanes::Mask`] that
+/// [`Lanes::select`] takes — a kernel's `select(c, a, b)` without a branch (every
+/// [`crate::Real`] is one, with `bool` masks; a SIMD vector is one too, with a mask of bits a
+/// lane).
 ///
 /// ```
 /// use pose_runtime::lanes::{F64x4, Lanes};
@@ -33,6 +36,8 @@ pub trait Lanes:
     + Div<Output = Self>
     + Neg<Output = Self>
 {
+    /// Each lane's truth value, as a comparison gives it (`bool` for a scalar).
+    type Mask: Copy;
     /// A literal (rounded to this type), in every lane.
     fn lit(v: f64) -> Self;
     /// Sine, in every lane: the library's for `f32` and `f64`, pose's own four at a time for
@@ -40,10 +45,94 @@ pub trait Lanes:
     fn sin(self) -> Self;
     /// Cosine, in every lane, as [`Lanes::sin`].
     fn cos(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// cos √x (cosh √−x for x < 0): an entire function of x, so the exponentials need no
+    /// branch at θ = 0. For f64, pose's own: polynomials below x = 5.6 (`stumpff.rs`; the
+    /// same operations in each lane of [`F64x4`], so the same bits).
+    fn cos_sqrt(self) -> Self;
+    /// sin √x / √x (sinh √−x / √−x for x < 0, 1 at 0), entire like [`Lanes::cos_sqrt`].
+    fn sinc_sqrt(self) -> Self;
+    /// atan(√x/(1 + y))/√x of x = `self` (atanh(√−x/(1 + y))/√−x for x < 0, 1/(1 + y) at 0):
+    /// a unit quaternion's logarithm is 4·atan1p_sqrt(|v|², s)·v for s ≥ 0. For f64, pose's
+    /// own: a polynomial and one compensated division for 0 ≤ y ≤ 1 (`atan1p.rs`; in each
+    /// lane of [`F64x4`] too).
+    fn atan1p_sqrt(self, y: Self) -> Self;
+    /// `self < o`, lane by lane.
+    fn lt_mask(self, o: Self) -> Self::Mask;
+    /// `self <= o`, lane by lane.
+    fn le_mask(self, o: Self) -> Self::Mask;
+    /// `self > o`, lane by lane.
+    fn gt_mask(self, o: Self) -> Self::Mask;
+    /// `self >= o`, lane by lane.
+    fn ge_mask(self, o: Self) -> Self::Mask;
+    /// `self == o`, lane by lane.
+    fn eq_mask(self, o: Self) -> Self::Mask;
+    /// `self != o`, lane by lane.
+    fn ne_mask(self, o: Self) -> Self::Mask;
+    /// `a` in the lanes where `m` holds, `b` elsewhere.
+    ///
+    /// ```
+    /// use pose_runtime::lanes::{F64x4, Lanes};
+    /// let x = F64x4::new([-1.0, 0.0, -0.0, 2.0]);
+    /// let s = F64x4::select(x.lt_mask(F64x4::lit(0.0)), F64x4::lit(-4.0), F64x4::lit(4.0));
+    /// assert_eq!(s.to_array(), [-4.0, 4.0, 4.0, 4.0]);
+    /// ```
+    fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+}
+
+/// The comparisons and select of a scalar (`Mask = bool`), for `impl Lanes`.
+macro_rules! scalar_masks {
+    () => {
+        #[inline]
+        fn lt_mask(self, o: Self) -> bool {
+            self < o
+        }
+        #[inline]
+        fn le_mask(self, o: Self) -> bool {
+            self <= o
+        }
+        #[inline]
+        fn gt_mask(self, o: Self) -> bool {
+            self > o
+        }
+        #[inline]
+        fn ge_mask(self, o: Self) -> bool {
+            self >= o
+        }
+        #[inline]
+        fn eq_mask(self, o: Self) -> bool {
+            self == o
+        }
+        #[inline]
+        fn ne_mask(self, o: Self) -> bool {
+            self != o
+        }
+        #[inline]
+        fn select(m: bool, a: Self, b: Self) -> Self {
+            if m {
+                a
+            } else {
+                b
+            }
+        }
+    };
+}
+pub(crate) use scalar_masks;
+
+/// One comparison lane by lane, to a mask of all ones or all zeros a lane.
+macro_rules! lane_cmp {
+    ($f:ident, $op:tt, $u:ty) => {
+        #[inline(always)]
+        fn $f(self, o: Self) -> [$u; 4] {
+            let (a, b) = (self.0, o.0);
+            core::array::from_fn(|i| if a[i] $op b[i] { <$u>::MAX } else { 0 })
+        }
+    };
 }
 
 macro_rules! lane_type {
-    ($(#[$m:meta])* $name:ident, $t:ty, $sin_cos:ident) => {
+    ($(#[$m:meta])* $name:ident, $t:ty, $u:ty, $sin_cos:ident, $cos_sinc_sqrt:ident, $atan1p:ident) => {
         $(#[$m])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         #[repr(C, align(16))]
@@ -82,6 +171,7 @@ macro_rules! lane_type {
         }
 
         impl Lanes for $name {
+            type Mask = [$u; 4];
             #[inline(always)]
             fn lit(v: f64) -> $name {
                 $name::splat(v as $t)
@@ -93,6 +183,38 @@ macro_rules! lane_type {
             #[inline(always)]
             fn cos(self) -> $name {
                 $name($sin_cos(self.0).1)
+            }
+            #[inline(always)]
+            fn abs(self) -> $name {
+                let a = self.0;
+                // The sign bit cleared (the library's abs, without its call where it has one).
+                let m = <$u>::MAX >> 1;
+                $name(core::array::from_fn(|i| <$t>::from_bits(a[i].to_bits() & m)))
+            }
+            #[inline(always)]
+            fn cos_sqrt(self) -> $name {
+                $name($cos_sinc_sqrt(self.0).0)
+            }
+            #[inline(always)]
+            fn sinc_sqrt(self) -> $name {
+                $name($cos_sinc_sqrt(self.0).1)
+            }
+            #[inline(always)]
+            fn atan1p_sqrt(self, y: $name) -> $name {
+                $name($atan1p(self.0, y.0))
+            }
+            lane_cmp!(lt_mask, <, $u);
+            lane_cmp!(le_mask, <=, $u);
+            lane_cmp!(gt_mask, >, $u);
+            lane_cmp!(ge_mask, >=, $u);
+            lane_cmp!(eq_mask, ==, $u);
+            lane_cmp!(ne_mask, !=, $u);
+            #[inline(always)]
+            fn select(m: [$u; 4], a: $name, b: $name) -> $name {
+                let (a, b) = (a.0, b.0);
+                $name(core::array::from_fn(|i| {
+                    <$t>::from_bits((a[i].to_bits() & m[i]) | (b[i].to_bits() & !m[i]))
+                }))
             }
         }
     };
@@ -107,6 +229,43 @@ fn library(x: f64) -> (f64, f64) {
 #[inline(always)]
 fn sin_cos(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     crate::sincos::sin_cos4(x, library)
+}
+
+/// The scalar f64 (cos √x, sin √x/√x): where a lane is beyond the polynomials.
+fn cos_sinc_sqrt_f64(x: f64) -> (f64, f64) {
+    (<f64 as Lanes>::cos_sqrt(x), <f64 as Lanes>::sinc_sqrt(x))
+}
+
+/// (cos √x, sin √x/√x) of four f64 lanes (`stumpff.rs`), each lane's bits the scalar's.
+#[inline(always)]
+fn cos_sinc_sqrt(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    crate::stumpff::cos_sinc_sqrt4(x, cos_sinc_sqrt_f64)
+}
+
+/// The scalar f64 atan1p_sqrt: where a lane is outside the polynomial's domain.
+fn atan1p_sqrt_f64(x: f64, y: f64) -> f64 {
+    <f64 as Lanes>::atan1p_sqrt(x, y)
+}
+
+/// atan1p_sqrt of four f64 lanes (`atan1p.rs`), each lane's bits the scalar's.
+#[inline(always)]
+fn atan1p_sqrt(x: [f64; 4], y: [f64; 4]) -> [f64; 4] {
+    crate::atan1p::atan1p_sqrt4(x, y, atan1p_sqrt_f64)
+}
+
+/// (cos √x, sin √x/√x) of four f32 lanes, each the scalar f32's.
+#[inline(always)]
+fn cos_sinc_sqrt_f32(x: [f32; 4]) -> ([f32; 4], [f32; 4]) {
+    (
+        x.map(<f32 as Lanes>::cos_sqrt),
+        x.map(<f32 as Lanes>::sinc_sqrt),
+    )
+}
+
+/// atan1p_sqrt of four f32 lanes, each the scalar f32's.
+#[inline(always)]
+fn atan1p_sqrt_f32(x: [f32; 4], y: [f32; 4]) -> [f32; 4] {
+    core::array::from_fn(|i| <f32 as Lanes>::atan1p_sqrt(x[i], y[i]))
 }
 
 /// (sin, cos) of four f32 lanes: in f64 and rounded once.
@@ -134,11 +293,11 @@ macro_rules! lane_op {
 lane_type!(
     /// Four f64 lanes: two SSE2 halves, or one AVX vector where the function is compiled for
     /// AVX.
-    F64x4, f64, sin_cos
+    F64x4, f64, u64, sin_cos, cos_sinc_sqrt, atan1p_sqrt
 );
 lane_type!(
     /// Four f32 lanes (one SSE vector).
-    F32x4, f32, sin_cos_f32
+    F32x4, f32, u32, sin_cos_f32, cos_sinc_sqrt_f32, atan1p_sqrt_f32
 );
 
 /// A scalar with a four-lane vector type: how a structure-of-arrays batch loads four

@@ -3,7 +3,7 @@
 use crate::lanes::Lanes;
 
 /// A real scalar: `f32` or `f64`. The kernels use only these operations — a lane type's
-/// arithmetic and literals ([`Lanes`]), comparisons and the functions below — so they need no
+/// arithmetic, literals and functions ([`Lanes`]), comparisons and the functions below — so they need no
 /// allocation and nothing beyond `core` (with the `libm` feature, no `std` either).
 ///
 /// ```
@@ -25,21 +25,10 @@ pub trait Real: Lanes + PartialOrd {
     fn asin(self) -> Self;
     /// Inverse cosine.
     fn acos(self) -> Self;
-    /// cos √x (cosh √−x for x < 0): an entire function of x, so the exponentials need no
-    /// branch at θ = 0. For f64, pose's own: polynomials below x = 5.6.
-    fn cos_sqrt(self) -> Self;
-    /// sin √x / √x (sinh √−x / √−x for x < 0, 1 at 0), entire like [`Real::cos_sqrt`].
-    fn sinc_sqrt(self) -> Self;
-    /// atan(√x/(1 + y))/√x of x = `self` (atanh(√−x/(1 + y))/√−x for x < 0, 1/(1 + y) at 0):
-    /// a unit quaternion's logarithm is 4·atan1p_sqrt(|v|², s)·v for s ≥ 0. For f64, pose's own:
-    /// a polynomial and one compensated division for 0 ≤ y ≤ 1.
-    fn atan1p_sqrt(self, y: Self) -> Self;
     /// Four-quadrant inverse tangent of `self / x`. For f64 this is pose's own, inlined and
     /// branch-free (within 3 ulp of the library's; the library's at zeros, infinities and
     /// NaN) — the kernels that extract angles spend most of their time here.
     fn atan2(self, x: Self) -> Self;
-    /// Absolute value.
-    fn abs(self) -> Self;
     /// −1, 0 or 1.
     fn sign(self) -> Self;
     /// The smaller.
@@ -51,6 +40,7 @@ pub trait Real: Lanes + PartialOrd {
 macro_rules! real_impl {
     ($t:ty, $m:ident) => {
         impl Lanes for $t {
+            type Mask = bool;
             #[inline]
             fn lit(v: f64) -> $t {
                 v as $t
@@ -63,6 +53,23 @@ macro_rules! real_impl {
             fn cos(self) -> Self {
                 $m::cos(self)
             }
+            #[inline]
+            fn abs(self) -> Self {
+                $m::abs(self)
+            }
+            #[inline]
+            fn cos_sqrt(self) -> Self {
+                $m::cos_sinc_sqrt(self).0
+            }
+            #[inline]
+            fn sinc_sqrt(self) -> Self {
+                $m::cos_sinc_sqrt(self).1
+            }
+            #[inline]
+            fn atan1p_sqrt(self, y: Self) -> Self {
+                $m::atan1p_sqrt(self, y)
+            }
+            crate::lanes::scalar_masks!();
         }
 
         impl Real for $t {
@@ -90,22 +97,6 @@ macro_rules! real_impl {
             #[inline]
             fn atan2(self, x: Self) -> Self {
                 $m::atan2(self, x)
-            }
-            #[inline]
-            fn cos_sqrt(self) -> Self {
-                $m::cos_sinc_sqrt(self).0
-            }
-            #[inline]
-            fn sinc_sqrt(self) -> Self {
-                $m::cos_sinc_sqrt(self).1
-            }
-            #[inline]
-            fn atan1p_sqrt(self, y: Self) -> Self {
-                $m::atan1p_sqrt(self, y)
-            }
-            #[inline]
-            fn abs(self) -> Self {
-                $m::abs(self)
             }
             #[inline]
             fn sign(self) -> Self {

@@ -1,4 +1,4 @@
-//! The entire functions cos √x and sin √x/√x for f64 (Real::cos_sqrt, Real::sinc_sqrt),
+//! The entire functions cos √x and sin √x/√x for f64 (Lanes::cos_sqrt, Lanes::sinc_sqrt),
 //! which the exponentials of rotations are made of: for 0 ≤ x < 5.6 — every rotation up to
 //! 3π/2 in the quaternion exponential, where x = θ²/4 — they are polynomials in x itself,
 //! with no square root, no range reduction, no division and no library call; above, √x and
@@ -134,4 +134,28 @@ pub(crate) fn cos_sinc_sqrt(
     } else {
         library(x)
     }
+}
+
+/// [`cos_sinc_sqrt`] of four lanes: both ranges' polynomials in every lane, one kept by a
+/// select of bits (no branch a lane), and `scalar` (the f64 function itself) for all four
+/// where one is outside [0, 5.6) — so each lane's bits are the scalar function's.
+#[inline(always)]
+pub(crate) fn cos_sinc_sqrt4(x: [f64; 4], scalar: fn(f64) -> (f64, f64)) -> ([f64; 4], [f64; 4]) {
+    let lane = |i: usize| {
+        let (c0, s0) = range(0, x[i]);
+        let (c1, s1) = range(1, x[i]);
+        let m = 0u64.wrapping_sub((x[i] < X_SPLIT) as u64);
+        let pick = |a: f64, b: f64| f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m));
+        (pick(c0, c1), pick(s0, s1))
+    };
+    let within = |i: usize| (x[i] >= 0.0) & (x[i] < X_MAX);
+    // Spelled out, and computed before the branch (as `sincos::sin_cos4`).
+    let mut r = [lane(0), lane(1), lane(2), lane(3)];
+    if !(within(0) & within(1) & within(2) & within(3)) {
+        r = [scalar(x[0]), scalar(x[1]), scalar(x[2]), scalar(x[3])];
+    }
+    (
+        [r[0].0, r[1].0, r[2].0, r[3].0],
+        [r[0].1, r[1].1, r[2].1, r[3].1],
+    )
 }

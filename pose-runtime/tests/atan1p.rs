@@ -1,4 +1,4 @@
-//! `Real::atan1p_sqrt` (atan(√x/(1 + y))/√x, the quaternion logarithm's quarter-angle
+//! `Lanes::atan1p_sqrt` (atan(√x/(1 + y))/√x, the quaternion logarithm's quarter-angle
 //! function) against a high-precision reference: mpmath at 60 digits, rounded once
 //! (`data/atan1p_reference.py`, which makes the same 20,000 inputs from the same integer
 //! generator with IEEE basic operations only). In the polynomial's domain (0 ≤ y ≤ 1,
@@ -6,7 +6,7 @@
 //! within 4 (there atanh near 1 amplifies the rounding of its argument). f32 within 1 ulp of
 //! the library's f64 composition at f32's own inputs.
 
-use pose_runtime::Real;
+use pose_runtime::lanes::Lanes;
 
 mod reference_rng;
 use reference_rng::Rng;

@@ -268,3 +268,101 @@ fn streamed_outputs_equal_the_scalar_kernels() {
         .zip(&pts32)
         .all(|(o, p)| *o == k::se3_act(&t32, p)));
 }
+
+/// The exponential and logarithm batches run on lanes (`quat_exp_lanes`, `quat_log_lanes`):
+/// each element is the scalar kernel's bits, at the polynomials' seams and ends, beyond them
+/// (where a lane falls back to the scalar function), and on input that is not a unit
+/// quaternion — in every position of a group of four, on SSE2 halves and on AVX.
+#[test]
+fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
+    let mut r = Rng(99);
+    // |ω| = 2√x: the seam x = 2.2 (θ ≈ 2.966), the end x = 5.6 (θ ≈ 4.733), and beyond.
+    let seam = 2.0 * 2.2f64.sqrt();
+    let end = 2.0 * 5.6f64.sqrt();
+    let mut angles = vec![
+        0.0,
+        1e-300,
+        1e-12,
+        1e-8,
+        1.0,
+        core::f64::consts::PI - 1e-10,
+        core::f64::consts::PI,
+        7.0,
+        1e6,
+        f64::INFINITY,
+        f64::NAN,
+    ];
+    for c in [seam, end] {
+        let mut v = c;
+        for _ in 0..3 {
+            v = f64::from_bits(v.to_bits() - 1);
+        }
+        for _ in 0..6 {
+            angles.push(v);
+            v = f64::from_bits(v.to_bits() + 1);
+        }
+    }
+    for _ in 0..200 {
+        angles.push(r.f() * 6.0);
+    }
+    let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+    let mut w = Vec::new();
+    for (i, th) in angles.iter().enumerate() {
+        let a = [r.f() - 0.5, r.f() - 0.5, r.f() - 0.5];
+        let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        // Each angle in every position of a group: three neighbours of ordinary angles.
+        for k in 0..4 {
+            for j in 0..4 {
+                let t = if j == k {
+                    *th
+                } else {
+                    0.5 + (i + j) as f64 * 1e-3
+                };
+                w.push(a.map(|x| x / n * t));
+            }
+        }
+    }
+    let mut q: Vec<[f64; 4]> = Vec::new();
+    for s in [-0.0, 0.0, -0.3, 0.3, 1.0, -1.0, 2.0, f64::NAN] {
+        // Scalar parts that are signed zeros, negative, beyond 1 (not a unit quaternion).
+        for k in 0..4 {
+            for j in 0..4 {
+                q.push(if j == k {
+                    [s, 0.6, 0.0, 0.8]
+                } else {
+                    [0.5, 0.5, 0.5, 0.5]
+                });
+            }
+        }
+    }
+    // Beyond the polynomial's domain (|v|²/(1 + |s|)² ≥ 65/64), and the zero quaternion.
+    for v in [
+        [0.0, 2.0, 0.0, 0.0],
+        [0.1, 3.0, 1.0, 0.0],
+        [-1e-3, 0.0, 0.0, 1.1],
+    ] {
+        q.extend([v, [0.5; 4], [0.5; 4], [0.5; 4]]);
+    }
+    q.push([0.0; 4]);
+    q.push([2.0, 0.0, 0.0, 0.0]);
+    for avx in [false, true] {
+        b::set_avx(avx);
+        let mut e = vec![[0.0; 4]; w.len()];
+        b::quat_exp(&w, &mut e).unwrap();
+        for (e, w) in e.iter().zip(&w) {
+            assert!(same(e, &k::quat_exp(w)), "exp {w:?} (AVX {avx})");
+        }
+        let mut l = vec![[0.0; 3]; q.len()];
+        b::quat_log(&q, &mut l).unwrap();
+        for (l, q) in l.iter().zip(&q) {
+            assert!(same(l, &k::quat_log(q)), "log {q:?} (AVX {avx})");
+        }
+        // And the logarithms of the exponentials (unit quaternions of every angle).
+        let mut l = vec![[0.0; 3]; e.len()];
+        b::quat_log(&e, &mut l).unwrap();
+        for (l, q) in l.iter().zip(&e) {
+            assert!(same(l, &k::quat_log(q)), "log {q:?} (AVX {avx})");
+        }
+    }
+    b::set_avx(true);
+}

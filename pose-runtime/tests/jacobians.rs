@@ -7,7 +7,7 @@
 //! Jr(ξ) = Jl(−ξ), Jr⁻¹·Jr = I numerically.
 
 use pose_runtime::kernels as k;
-use pose_runtime::Real;
+use pose_runtime::{lanes::Lanes, Real};
 use std::f64::consts::PI;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -73,7 +73,8 @@ impl Neg for D {
     }
 }
 
-impl pose_runtime::lanes::Lanes for D {
+impl Lanes for D {
+    type Mask = bool;
     fn lit(v: f64) -> D {
         D::c(v)
     }
@@ -87,6 +88,76 @@ impl pose_runtime::lanes::Lanes for D {
         D {
             v: self.v.cos(),
             d: -self.d * self.v.sin(),
+        }
+    }
+    fn abs(self) -> D {
+        if self.v < 0.0 {
+            -self
+        } else {
+            self
+        }
+    }
+    fn cos_sqrt(self) -> D {
+        // d cos √x/dx = −(sin √x/√x)/2.
+        D {
+            v: Lanes::cos_sqrt(self.v),
+            d: -self.d * Lanes::sinc_sqrt(self.v) / 2.0,
+        }
+    }
+    fn sinc_sqrt(self) -> D {
+        // d (sin √x/√x)/dx = (cos √x − sin √x/√x)/(2x), or its series near 0.
+        let x = self.v;
+        let g = if x.abs() < 1e-3 {
+            -1.0 / 6.0 + x / 60.0 - x * x / 2520.0
+        } else {
+            (Lanes::cos_sqrt(x) - Lanes::sinc_sqrt(x)) / (2.0 * x)
+        };
+        D {
+            v: Lanes::sinc_sqrt(x),
+            d: self.d * g,
+        }
+    }
+    fn atan1p_sqrt(self, y: D) -> D {
+        // F = atan(√x/(1 + y))/√x: ∂F/∂y = −1/((1 + y)² + x), and ∂F/∂x =
+        // ((1 + y)/((1 + y)² + x) − F)/(2x), or r³ times g′'s series at u = x/(1 + y)² near 0.
+        let (x, d1) = (self.v, 1.0 + y.v);
+        let f = Lanes::atan1p_sqrt(x, y.v);
+        let q = d1 * d1 + x;
+        let u = x / (d1 * d1);
+        let fx = if u.abs() < 1e-3 {
+            (-1.0 / 3.0 + u * (2.0 / 5.0 - u * (3.0 / 7.0 - u * (4.0 / 9.0 - u * 5.0 / 11.0))))
+                / (d1 * d1 * d1)
+        } else {
+            (d1 / q - f) / (2.0 * x)
+        };
+        D {
+            v: f,
+            d: self.d * fx - y.d / q,
+        }
+    }
+    fn lt_mask(self, o: D) -> bool {
+        self.v < o.v
+    }
+    fn le_mask(self, o: D) -> bool {
+        self.v <= o.v
+    }
+    fn gt_mask(self, o: D) -> bool {
+        self.v > o.v
+    }
+    fn ge_mask(self, o: D) -> bool {
+        self.v >= o.v
+    }
+    fn eq_mask(self, o: D) -> bool {
+        self.v == o.v
+    }
+    fn ne_mask(self, o: D) -> bool {
+        self.v != o.v
+    }
+    fn select(m: bool, a: D, b: D) -> D {
+        if m {
+            a
+        } else {
+            b
         }
     }
 }
@@ -121,56 +192,11 @@ impl Real for D {
             d: -self.d / (1.0 - self.v * self.v).sqrt(),
         }
     }
-    fn cos_sqrt(self) -> D {
-        // d cos √x/dx = −(sin √x/√x)/2.
-        D {
-            v: Real::cos_sqrt(self.v),
-            d: -self.d * Real::sinc_sqrt(self.v) / 2.0,
-        }
-    }
-    fn sinc_sqrt(self) -> D {
-        // d (sin √x/√x)/dx = (cos √x − sin √x/√x)/(2x), or its series near 0.
-        let x = self.v;
-        let g = if x.abs() < 1e-3 {
-            -1.0 / 6.0 + x / 60.0 - x * x / 2520.0
-        } else {
-            (Real::cos_sqrt(x) - Real::sinc_sqrt(x)) / (2.0 * x)
-        };
-        D {
-            v: Real::sinc_sqrt(x),
-            d: self.d * g,
-        }
-    }
-    fn atan1p_sqrt(self, y: D) -> D {
-        // F = atan(√x/(1 + y))/√x: ∂F/∂y = −1/((1 + y)² + x), and ∂F/∂x =
-        // ((1 + y)/((1 + y)² + x) − F)/(2x), or r³ times g′'s series at u = x/(1 + y)² near 0.
-        let (x, d1) = (self.v, 1.0 + y.v);
-        let f = Real::atan1p_sqrt(x, y.v);
-        let q = d1 * d1 + x;
-        let u = x / (d1 * d1);
-        let fx = if u.abs() < 1e-3 {
-            (-1.0 / 3.0 + u * (2.0 / 5.0 - u * (3.0 / 7.0 - u * (4.0 / 9.0 - u * 5.0 / 11.0))))
-                / (d1 * d1 * d1)
-        } else {
-            (d1 / q - f) / (2.0 * x)
-        };
-        D {
-            v: f,
-            d: self.d * fx - y.d / q,
-        }
-    }
     fn atan2(self, x: D) -> D {
         let r2 = self.v * self.v + x.v * x.v;
         D {
             v: self.v.atan2(x.v),
             d: (x.v * self.d - self.v * x.d) / r2,
-        }
-    }
-    fn abs(self) -> D {
-        if self.v < 0.0 {
-            -self
-        } else {
-            self
         }
     }
     fn sign(self) -> D {

@@ -3,7 +3,7 @@
 //! library's cos and sin through √x, corrected for its rounding of √x: within 2 ulp at a
 //! million points of each range; outside them, the library's own values.
 
-use pose_runtime::Real;
+use pose_runtime::lanes::Lanes;
 
 fn ulp(x: f64) -> f64 {
     let a = x.abs();
@@ -35,7 +35,7 @@ fn the_polynomials_agree_with_the_library() {
         let e = (-r).mul_add(r, x) / (2.0 * r);
         let (sr, cr) = r.sin_cos();
         let (c, sn) = (cr - e * sr, sr / r + e * (cr - sr / r) / r);
-        let (gc, gs) = (Real::cos_sqrt(x), Real::sinc_sqrt(x));
+        let (gc, gs) = (Lanes::cos_sqrt(x), Lanes::sinc_sqrt(x));
         // Below cos √x = 1/2 the polynomial 1 − x/2 + x²C(x) cancels: its error is bounded
         // in ulps of 1/2, not of the value (as the quaternion exponential's scalar part is
         // in tests/explog.rs).
@@ -57,19 +57,19 @@ fn the_polynomials_agree_with_the_library() {
 fn outside_the_polynomials_the_library_answers() {
     for x in [5.6, 6.0, 9.0, 1e3, 1e12] {
         let r = f64::sqrt(x);
-        assert_eq!(Real::cos_sqrt(x), r.cos(), "cos_sqrt({x})");
-        assert_eq!(Real::sinc_sqrt(x), r.sin() / r, "sinc_sqrt({x})");
+        assert_eq!(Lanes::cos_sqrt(x), r.cos(), "cos_sqrt({x})");
+        assert_eq!(Lanes::sinc_sqrt(x), r.sin() / r, "sinc_sqrt({x})");
     }
     for x in [-1e-9, -0.5, -4.0, -100.0] {
         let r = f64::sqrt(-x);
-        assert_eq!(Real::cos_sqrt(x), r.cosh(), "cos_sqrt({x})");
-        assert_eq!(Real::sinc_sqrt(x), r.sinh() / r, "sinc_sqrt({x})");
+        assert_eq!(Lanes::cos_sqrt(x), r.cosh(), "cos_sqrt({x})");
+        assert_eq!(Lanes::sinc_sqrt(x), r.sinh() / r, "sinc_sqrt({x})");
     }
     assert_eq!(
-        (Real::cos_sqrt(0.0f64), Real::sinc_sqrt(0.0f64)),
+        (Lanes::cos_sqrt(0.0f64), Lanes::sinc_sqrt(0.0f64)),
         (1.0, 1.0)
     );
-    assert!(Real::cos_sqrt(f64::NAN).is_nan() && Real::sinc_sqrt(f64::NAN).is_nan());
-    assert_eq!(Real::sinc_sqrt(0.0f32), 1.0);
-    assert!((Real::cos_sqrt(2.0f32) - 2f32.sqrt().cos()).abs() < 1e-6);
+    assert!(Lanes::cos_sqrt(f64::NAN).is_nan() && Lanes::sinc_sqrt(f64::NAN).is_nan());
+    assert_eq!(Lanes::sinc_sqrt(0.0f32), 1.0);
+    assert!((Lanes::cos_sqrt(2.0f32) - 2f32.sqrt().cos()).abs() < 1e-6);
 }

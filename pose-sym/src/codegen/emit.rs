@@ -680,6 +680,50 @@ impl Syntax for RustSyntax {
     }
 }
 
+/// Rust over a lane type (`T: Lanes`, `kernels::*_lanes`): as [`RUST`] but for comparisons,
+/// which give a mask (`a.lt_mask(b)`), and `select`, which takes one
+/// (`<T>::select(m, a, b)`) — no `bool` and no `if`, so one kernel serves four lanes.
+pub struct LaneSyntax;
+
+/// The lane syntax.
+pub const LANES: LaneSyntax = LaneSyntax;
+
+impl Syntax for LaneSyntax {
+    fn lit(&self, text: &str) -> String {
+        RUST.lit(text)
+    }
+
+    fn call(&self, f: Func, a: &[String]) -> String {
+        match f {
+            Func::Lt | Func::Le | Func::Gt | Func::Ge | Func::Eq | Func::Ne => {
+                let name = match f {
+                    Func::Lt => "lt",
+                    Func::Le => "le",
+                    Func::Gt => "gt",
+                    Func::Ge => "ge",
+                    Func::Eq => "eq",
+                    _ => "ne",
+                };
+                format!("{}.{name}_mask({})", a[0], a[1])
+            }
+            Func::Select => format!("<T>::select({}, {}, {})", a[0], a[1], a[2]),
+            _ => RUST.call(f, a),
+        }
+    }
+
+    fn bind(&self, name: &str, value: &str) -> String {
+        RUST.bind(name, value)
+    }
+
+    fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String {
+        RUST.branch(cond, then, otherwise)
+    }
+
+    fn outputs(&self, values: &[String]) -> String {
+        RUST.outputs(values)
+    }
+}
+
 /// The operator of a comparison call.
 pub fn comparison(f: Func) -> &'static str {
     match f {
@@ -945,8 +989,8 @@ pub fn lower_to(body: &Body, syntax: &dyn Syntax) -> (String, OpCount) {
 }
 
 /// The functions a lowered body calls (comparisons and `select` included), each once, in
-/// the order first called: what decides whether a kernel has a lane form (only `sin` and
-/// `cos`, which a lane type has).
+/// the order first called: what decides whether a kernel has a lane form (only the
+/// functions a lane type has).
 ///
 /// ```
 /// use pose_sym::codegen::emit::{calls, Body};
@@ -986,9 +1030,14 @@ pub fn calls(body: &Body) -> Vec<Func> {
 /// Lowers a body to the tokens of a Rust function body (an expression block ending in the
 /// output array), generic over the scalar `T`.
 pub fn lower(body: &Body) -> Lowered {
-    let (text, ops) = lower_to(body, &RUST);
+    lower_in(body, &RUST)
+}
+
+/// [`lower`] in a Rust syntax: [`RUST`], or [`LANES`] for a lane kernel.
+pub fn lower_in(body: &Body, syntax: &dyn Syntax) -> Lowered {
+    let (text, ops) = lower_to(body, syntax);
     let body = format!("{{ {text} }}")
         .parse()
-        .expect("the Rust syntax prints valid tokens");
+        .expect("the Rust syntaxes print valid tokens");
     Lowered { body, ops }
 }

@@ -474,6 +474,16 @@ fn describe(body: &Body, depth: usize, out: &mut Vec<String>) {
 
 /// Generates one kernel from a parsed spec; `real` is the path of the scalar trait.
 pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
+    generate_in(item, real, &emit::RUST)
+}
+
+/// [`generate`], the body printed in `syntax` ([`emit::LANES`] for a lane kernel); the
+/// simplified or defined form is chosen, and the ops counted, as in [`emit::RUST`].
+pub fn generate_in(
+    item: &syn::ItemFn,
+    real: &syn::Path,
+    syntax: &dyn emit::Syntax,
+) -> syn::Result<Kernel> {
     let sig = &item.sig;
     if !sig.generics.params.is_empty() {
         return err(
@@ -600,10 +610,11 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
         let l = emit::lower(&b);
         (b, l)
     });
-    let (body, lowered, is_simp) = match candidate {
+    let (body, mut lowered, is_simp) = match candidate {
         Some((b, l)) if l.ops.total() < lr.ops.total() => (b, l, true),
         _ => (raw, lr, false),
     };
+    lowered.body = emit::lower_in(&body, syntax).body;
 
     let name = sig.ident.clone();
     let vis = &item.vis;
@@ -774,14 +785,24 @@ pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
     Ok(out)
 }
 
+/// The calls a lane kernel may make: what the runtime's `Lanes` trait has (a comparison
+/// gives a mask, which `select` takes).
+pub const LANE_FUNCS: &[crate::Func] = {
+    use crate::Func::*;
+    &[
+        Sin, Cos, Abs, CosSqrt, SincSqrt, Atan1pSqrt, Lt, Le, Gt, Ge, Eq, Ne, Select,
+    ]
+};
+
 /// Expands every kernel of [`catalog::CATALOG`] with the given scalar trait path, and
 /// `BY_NAME`: each kernel by name on flat `f64` buffers (its parameters' elements in order,
 /// its result's elements), so any kernel can be run generically — what the C and JavaScript
 /// back ends are tested against.
 ///
-/// With `lanes`, every kernel that is straight-line (no branch, no call but `sin` and `cos`)
-/// is also emitted as `NAME_lanes`, generic over that trait instead — the operations a SIMD
-/// lane type has (`+ − × ÷`, negation, literals, sine and cosine), so a batch can run it on
+/// With `lanes`, every kernel that is straight-line (no branch, no call but
+/// [`LANE_FUNCS`]) is also emitted as `NAME_lanes`, generic over that trait instead — the
+/// operations a SIMD lane type has (`+ − × ÷`, negation, literals, those functions, and
+/// comparisons to masks that a select takes: [`emit::LANES`]), so a batch can run it on
 /// several elements at once —
 /// and `#[inline(always)]`, so that it is compiled with the target features of the batch loop
 /// it is called from (a kernel left out of line is compiled without them).
@@ -793,9 +814,7 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
         let k = generate(&item, real)?;
         out.extend(k.tokens.clone());
         if let Some(lanes) = lanes {
-            let lane_calls = emit::calls(&k.body)
-                .iter()
-                .all(|f| matches!(f, crate::Func::Sin | crate::Func::Cos));
+            let lane_calls = emit::calls(&k.body).iter().all(|f| LANE_FUNCS.contains(f));
             if lane_calls && k.body.leaves().len() == 1 {
                 let mut lane_item = item.clone();
                 lane_item.sig.ident = format_ident!("{}_lanes", k.name);
@@ -805,7 +824,7 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
                              compile it too."]
                 ));
                 lane_item.attrs.push(syn::parse_quote!(#[inline(always)]));
-                out.extend(generate(&lane_item, lanes)?.tokens);
+                out.extend(generate_in(&lane_item, lanes, &emit::LANES)?.tokens);
             }
         }
         let name = format_ident!("{}", k.name);
