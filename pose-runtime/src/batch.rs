@@ -14,7 +14,9 @@
 //! which run four elements at a time through the lane kernel on pose's own sine and cosine
 //! (`Lanes::sin`, within 1 ulp of the library's; the rotation within 2 ulp of 1 of the
 //! scalar kernel's, both within 1 of the exact one): 2× nalgebra's per-element loop, which
-//! calls the library's `sincos` three times. With the `rayon` feature, batches of at least
+//! calls the library's `sincos` three times. The exponential and logarithm ([`quat_exp`],
+//! [`quat_log`]) run on lanes too, each lane the scalar kernel's own polynomials and so its
+//! bits (3–3.6× nalgebra). With the `rayon` feature, batches of at least
 //! [`PARALLEL_MIN`] elements are split over the cores in chunks of [`CHUNK`].
 //!
 //! ```

@@ -4,8 +4,10 @@
 //! vector instructions for the target features of the function they are compiled in — two
 //! SSE2 halves in ordinary code, one 256-bit AVX instruction in the batches' AVX path
 //! (`batch::*_soa`). Each lane's `+ − × ÷` is IEEE (no fused multiply-add), so a kernel
-//! without calls equals the scalar kernel's result bit for bit in every lane; sine and cosine
-//! are pose's own (`sincos.rs`, within 1 ulp of the library's), so a kernel that calls them is
+//! without calls equals the scalar kernel's result bit for bit in every lane, and so does one
+//! that calls `cos_sqrt`, `sinc_sqrt` or `atan1p_sqrt` (the scalar's polynomials in every
+//! lane, the scalar function itself where a lane leaves their domain); sine and cosine are
+//! pose's own (`sincos.rs`, within 1 ulp of the library's), so a kernel that calls them is
 //! within a few ulp of the scalar one. (They replace `wide`'s vectors, which pick
 //! their instructions when the crate is compiled and so stayed SSE2 inside an AVX function:
 //! the same speed in ordinary code, and the AVX path 2.1× nalgebra for VQPose on points where
