@@ -366,3 +366,117 @@ fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
     }
     b::set_avx(true);
 }
+
+/// Structure of arrays from an array of structures: one slice a field.
+fn fields<const A: usize>(v: &[[f64; A]]) -> Vec<Vec<f64>> {
+    (0..A).map(|j| v.iter().map(|e| e[j]).collect()).collect()
+}
+
+/// The slices of `fields`, borrowed as a batch takes them.
+fn ins<const A: usize>(f: &[Vec<f64>]) -> [&[f64]; A] {
+    core::array::from_fn(|j| f[j].as_slice())
+}
+
+/// Runs a structure-of-arrays batch on outputs of `n` elements, returned as structures.
+fn soa_out<const O: usize>(n: usize, run: impl FnOnce([&mut [f64]; O])) -> Vec<[f64; O]> {
+    let mut f = vec![vec![0.0; n]; O];
+    let out: [&mut [f64]; O] = f
+        .iter_mut()
+        .map(|v| v.as_mut_slice())
+        .collect::<Vec<_>>()
+        .try_into()
+        .unwrap();
+    run(out);
+    (0..n).map(|i| core::array::from_fn(|j| f[j][i])).collect()
+}
+
+/// The structure-of-arrays conversions and compositions equal the scalar kernels bit for
+/// bit (rpy → R: its lane kernel, as the array-of-structures batch), at every length modulo
+/// four, on SSE2 halves and on AVX; a field of the wrong length is an error.
+#[test]
+fn structure_of_arrays_batches_equal_the_scalar_kernels() {
+    let mut r = Rng(5);
+    for n in [0, 1, 2, 3, 4, 5, 7, 1001] {
+        let qs: Vec<[f64; 4]> = (0..n).map(|_| r.quat()).collect();
+        let qs2: Vec<[f64; 4]> = (0..n).map(|_| r.quat()).collect();
+        let ws: Vec<[f64; 3]> = (0..n)
+            .map(|_| [r.f(), r.f(), r.f()].map(|x| 2.0 * x))
+            .collect();
+        let ts: Vec<[f64; 12]> = (0..n).map(|_| r.se3()).collect();
+        let ts2: Vec<[f64; 12]> = (0..n).map(|_| r.se3()).collect();
+        let rs: Vec<[f64; 9]> = ts.iter().map(|t| t[..9].try_into().unwrap()).collect();
+        let rs2: Vec<[f64; 9]> = ts2.iter().map(|t| t[..9].try_into().unwrap()).collect();
+        let vq = |q: &[f64; 4], t: &[f64; 12]| -> [f64; 7] {
+            [q[0], q[1], q[2], q[3], t[9], t[10], t[11]]
+        };
+        let vs: Vec<[f64; 7]> = qs.iter().zip(&ts).map(|(q, t)| vq(q, t)).collect();
+        let vs2: Vec<[f64; 7]> = qs2.iter().zip(&ts2).map(|(q, t)| vq(q, t)).collect();
+        let tw = |w: &[f64; 3], t: &[f64; 12]| [w[0], w[1], w[2], t[9], t[10], t[11]];
+        let udq: Vec<[f64; 8]> = ws
+            .iter()
+            .zip(&ts)
+            .map(|(w, t)| k::udq_exp(&tw(w, t)))
+            .collect();
+        let udq2: Vec<[f64; 8]> = ws
+            .iter()
+            .zip(&ts2)
+            .map(|(w, t)| k::udq_exp(&tw(w, t)))
+            .collect();
+        let se2: Vec<[f64; 4]> = ws.iter().map(k::se2_exp).collect();
+        let se2b: Vec<[f64; 4]> = ws.iter().map(|w| k::se2_exp(&[w[1], w[2], w[0]])).collect();
+        for avx in [false, true] {
+            b::set_avx(avx);
+            let (fq, fw, ft, fv) = (fields(&qs), fields(&ws), fields(&ts), fields(&vs));
+            let e = soa_out(n, |o| b::quat_exp_soa(ins(&fw), o).unwrap());
+            assert!(e.iter().zip(&ws).all(|(e, w)| *e == k::quat_exp(w)));
+            let l = soa_out(n, |o| b::quat_log_soa(ins(&fq), o).unwrap());
+            assert!(l.iter().zip(&qs).all(|(l, q)| *l == k::quat_log(q)));
+            let m = soa_out(n, |o| b::quat_to_matrix_soa(ins(&fq), o).unwrap());
+            assert!(m.iter().zip(&qs).all(|(m, q)| *m == k::quat_to_matrix(q)));
+            let rpy = soa_out(n, |o| b::so3_from_rpy_zyx_soa(ins(&fw), o).unwrap());
+            let mut aos = vec![[0.0; 9]; n];
+            b::so3_from_rpy_zyx(&ws, &mut aos).unwrap();
+            assert_eq!(rpy, aos);
+            let i = soa_out(n, |o| b::se3_inverse_soa(ins(&ft), o).unwrap());
+            assert!(i.iter().zip(&ts).all(|(i, t)| *i == k::se3_inverse(t)));
+            let i = soa_out(n, |o| b::quat_inverse_soa(ins(&fq), o).unwrap());
+            assert!(i.iter().zip(&qs).all(|(i, q)| *i == k::quat_inverse(q)));
+            let i = soa_out(n, |o| b::vq_inverse_soa(ins(&fv), o).unwrap());
+            assert!(i.iter().zip(&vs).all(|(i, v)| *i == k::vq_inverse(v)));
+            macro_rules! pair {
+                ($batch:ident, $kernel:ident, $a:expr, $b:expr) => {{
+                    let (fa, fb) = (fields($a), fields($b));
+                    let c = soa_out(n, |o| b::$batch(ins(&fa), ins(&fb), o).unwrap());
+                    let want = $a.iter().zip($b.iter()).map(|(x, y)| k::$kernel(x, y));
+                    assert!(c.iter().copied().eq(want), "{} at {n}", stringify!($batch));
+                }};
+            }
+            pair!(se3_compose_soa, se3_compose, &ts, &ts2);
+            pair!(so3_compose_soa, so3_compose, &rs, &rs2);
+            pair!(quat_compose_soa, quat_compose, &qs, &qs2);
+            pair!(vq_compose_soa, vq_compose, &vs, &vs2);
+            pair!(udq_compose_soa, udq_compose, &udq, &udq2);
+            pair!(se2_compose_soa, se2_compose, &se2, &se2b);
+        }
+    }
+    b::set_avx(true);
+    // A field of the wrong length, in and out.
+    let (x, short) = (vec![0.0; 5], vec![0.0; 4]);
+    let mut o: [Vec<f64>; 4] = core::array::from_fn(|_| vec![0.0; 5]);
+    let [o0, o1, o2, o3] = &mut o;
+    assert_eq!(
+        b::quat_exp_soa([&x, &short, &x], [o0, o1, o2, o3]),
+        Err(b::LengthMismatch {
+            input: 5,
+            output: 4
+        })
+    );
+    let mut o: [Vec<f64>; 4] = core::array::from_fn(|_| vec![0.0; 5]);
+    let [o0, o1, o2, o3] = &mut o;
+    let mut o3s = o3[..4].to_vec();
+    assert!(b::quat_exp_soa([&x, &x, &x], [o0, o1, o2, &mut o3s]).is_err());
+    let q = [&x[..], &x, &x, &short];
+    let mut c: [Vec<f64>; 4] = core::array::from_fn(|_| vec![0.0; 5]);
+    let [c0, c1, c2, c3] = &mut c;
+    assert!(b::quat_compose_soa([&x, &x, &x, &x], q, [c0, c1, c2, c3]).is_err());
+}

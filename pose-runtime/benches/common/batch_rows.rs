@@ -42,6 +42,11 @@ fn read_all<const N: usize>(x: &[[f64; N]]) -> [f64; N] {
     acc
 }
 
+/// The twelve slices of a structure-of-arrays trajectory.
+fn fields12(f: &[Vec<f64>; 12]) -> [&[f64]; 12] {
+    core::array::from_fn(|j| f[j].as_slice())
+}
+
 /// `t[0]` is pose, the last the copy floor (if `floor`), the rest the others.
 fn report(row: &str, names: &[&str], t: &[f64], floor: bool) {
     let n = if floor { t.len() - 1 } else { t.len() };
@@ -267,6 +272,47 @@ pub fn rows(n: usize, rounds: usize, reps: usize) {
     black_box((&o12, &na_o, &gl_o));
     report(
         &format!("{n} SE3 compositions"),
+        &["pose", "nalgebra", "glam"],
+        &tm,
+        true,
+    );
+    // The same compositions as structure of arrays (twelve slices a trajectory).
+    let fa: [Vec<f64>; 12] = core::array::from_fn(|j| poses.iter().map(|p| p[j]).collect());
+    let fb: [Vec<f64>; 12] = core::array::from_fn(|j| poses2.iter().map(|p| p[j]).collect());
+    let mut fo: [Vec<f64>; 12] = core::array::from_fn(|_| vec![0.0; n]);
+    let mut ff: [Vec<f64>; 12] = core::array::from_fn(|_| vec![0.0; n]);
+    let tm = race(
+        rounds,
+        reps,
+        &mut [
+            &mut || {
+                let out: [&mut [f64]; 12] = {
+                    let mut it = fo.iter_mut();
+                    core::array::from_fn(|_| it.next().unwrap().as_mut_slice())
+                };
+                b::se3_compose_soa(fields12(&fa), fields12(&fb), out).unwrap()
+            },
+            &mut || {
+                for ((o, x), y) in na_o.iter_mut().zip(&na_a).zip(&na_b) {
+                    *o = x * y;
+                }
+            },
+            &mut || {
+                for ((o, x), y) in gl_o.iter_mut().zip(&gl_a).zip(&gl_b) {
+                    *o = *x * *y;
+                }
+            },
+            &mut || {
+                for j in 0..12 {
+                    ff[j].copy_from_slice(&fa[j]);
+                    black_box(read_all(fb[j].as_chunks::<8>().0));
+                }
+            },
+        ],
+    );
+    black_box((&fo, &na_o, &gl_o));
+    report(
+        &format!("{n} SE3 compositions, SoA"),
         &["pose", "nalgebra", "glam"],
         &tm,
         true,
