@@ -91,3 +91,70 @@ pub(crate) fn atan2(y: f64, x: f64, library: fn(f64, f64) -> f64) -> f64 {
     let ang = (PI_OFF_HI[neg] + SGN[neg] * ang) + PI_OFF_LO[neg];
     f64::from_bits(ang.to_bits() | (y.to_bits() & SIGN))
 }
+
+/// The bits of `a` where `m` is all ones, of `b` where it is zero.
+#[inline(always)]
+fn pick(m: u64, a: f64, b: f64) -> f64 {
+    f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+}
+
+/// All ones if `c`, else zero.
+#[inline(always)]
+fn mask(c: bool) -> u64 {
+    0u64.wrapping_sub(c as u64)
+}
+
+/// One lane of [`atan2_4`]: [`atan2`]'s operations past its fallback, each table read and
+/// each choice a select of bits instead of an index or a branch (the same constants, so the
+/// same result), and whether the lane is one [`atan2`] hands to the library.
+#[inline(always)]
+fn lane(y: f64, x: f64) -> (f64, bool) {
+    let (ax, ay) = (abs(x), abs(y));
+    let sw = mask(ay > ax);
+    let (num, den) = (pick(sw, ax, ay), pick(sw, ay, ax));
+    let special = den.to_bits().wrapping_sub(1) >= f64::INFINITY.to_bits() - 1;
+    let g: [u64; 4] = core::array::from_fn(|i| mask(num > BOUND[i] * den));
+    // T[k], k the number of bounds exceeded: the comparisons hold for a prefix of the
+    // bounds (each product is rounded monotonically), so the highest that holds decides.
+    let table = |t: &[f64; 5]| {
+        pick(
+            g[3],
+            t[4],
+            pick(g[2], t[3], pick(g[1], t[2], pick(g[0], t[1], t[0]))),
+        )
+    };
+    let tc = table(&TAN_C);
+    let r = (num - tc * den) / (den + tc * num);
+    let t = r * r;
+    let t2 = t * t;
+    let p = ((P[0] * t + P[1]) * t2 + (P[2] * t + P[3])) * t2 + (P[4] * t + P[5]);
+    let ang = table(&HI) + (table(&LO) + (r + r * t * p));
+    let neg = 0u64.wrapping_sub(x.to_bits() >> 63);
+    let ang = (pick(sw, OFF_HI[1], OFF_HI[0]) + pick(sw, SGN[1], SGN[0]) * ang)
+        + pick(sw, OFF_LO[1], OFF_LO[0]);
+    let ang = (pick(neg, PI_OFF_HI[1], PI_OFF_HI[0]) + pick(neg, SGN[1], SGN[0]) * ang)
+        + pick(neg, PI_OFF_LO[1], PI_OFF_LO[0]);
+    (
+        f64::from_bits(ang.to_bits() | (y.to_bits() & SIGN)),
+        special,
+    )
+}
+
+/// [`atan2`] of four lanes without a branch a lane, and `scalar` (the f64 function itself)
+/// for all four where one is a zero, an infinity or NaN: each lane's bits are the scalar
+/// function's.
+#[inline(always)]
+pub(crate) fn atan2_4(y: [f64; 4], x: [f64; 4], scalar: fn(f64, f64) -> f64) -> [f64; 4] {
+    // Spelled out, and computed before the branch (as `sincos::sin_cos4`).
+    let v = [
+        lane(y[0], x[0]),
+        lane(y[1], x[1]),
+        lane(y[2], x[2]),
+        lane(y[3], x[3]),
+    ];
+    if v[0].1 | v[1].1 | v[2].1 | v[3].1 {
+        core::array::from_fn(|i| scalar(y[i], x[i]))
+    } else {
+        [v[0].0, v[1].0, v[2].0, v[3].0]
+    }
+}

@@ -16,8 +16,8 @@
 //! (`Lanes::sin`, within 1 ulp of the library's; the rotation within 2 ulp of 1 of the
 //! scalar kernel's, both within 1 of the exact one): 2× nalgebra's per-element loop, which
 //! calls the library's `sincos` three times. The exponential and logarithm ([`quat_exp`],
-//! [`quat_log`]) run on lanes too, each lane the scalar kernel's own polynomials and so its
-//! bits (3–3.6× nalgebra). With the `rayon` feature, batches of at least
+//! [`quat_log`]) and R → rpy ([`so3_to_rpy_zyx`]) run on lanes too, each lane the scalar
+//! kernel's own polynomials (and its branch as a select) and so its bits (3–3.6× nalgebra). With the `rayon` feature, batches of at least
 //! [`PARALLEL_MIN`] elements are split over the cores in chunks of [`CHUNK`].
 //!
 //! ```
@@ -421,8 +421,6 @@ map! {
     quat_inverse, quat_inverse, 4, 4;
     /// The rotation matrix of each unit quaternion.
     quat_to_matrix, quat_to_matrix, 4, 9;
-    /// The (roll, pitch, yaw), zyx, of each rotation matrix.
-    so3_to_rpy_zyx, so3_to_rpy_zyx, 9, 3;
     /// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0).
     quat_from_matrix, quat_from_matrix, 9, 4;
 }
@@ -537,6 +535,18 @@ map_lanes! {
     /// The rotation vector of each unit quaternion, four at a time through `quat_log_lanes`
     /// (the sign of s a select of bits), each the scalar kernel's bits, as [`quat_exp`].
     quat_log, quat_log_lanes, 4, 3;
+    /// The (roll, pitch, yaw), zyx (the inverse of Eq. 2.15), of each rotation matrix, four
+    /// at a time through `so3_to_rpy_zyx_lanes`: the gimbal-lock branch taken as selects and
+    /// pose's atan2 in every lane, so each the scalar kernel's bits, as [`quat_exp`].
+    ///
+    /// ```
+    /// use pose_runtime::{batch, kernels};
+    /// let r = vec![kernels::so3_from_rpy_zyx(&[0.1f64, 0.2, 0.3]); 5];
+    /// let mut rpy = vec![[0.0; 3]; 5];
+    /// batch::so3_to_rpy_zyx(&r, &mut rpy).unwrap();
+    /// assert_eq!(rpy[4], kernels::so3_to_rpy_zyx(&r[4]));
+    /// ```
+    so3_to_rpy_zyx, so3_to_rpy_zyx_lanes, 9, 3;
 }
 
 /// Whether the structure-of-arrays actions may use 256-bit AVX lanes where the processor has
@@ -757,6 +767,9 @@ map_soa! {
     /// The rotation matrix of each unit quaternion, structure of arrays (s, x, y, z in; the
     /// nine entries out, row-major).
     quat_to_matrix_soa, quat_to_matrix_lanes, 4, 9;
+    /// The (roll, pitch, yaw), zyx, of each rotation matrix, structure of arrays (the nine
+    /// entries in, row-major; roll, pitch, yaw out), as [`so3_to_rpy_zyx`].
+    so3_to_rpy_zyx_soa, so3_to_rpy_zyx_lanes, 9, 3;
     /// The rotation matrix of each (roll, pitch, yaw), zyx (Eq. 2.15), structure of arrays,
     /// as [`so3_from_rpy_zyx`] (pose's own sine and cosine over lanes).
     so3_from_rpy_zyx_soa, so3_from_rpy_zyx_lanes, 3, 9;

@@ -49,6 +49,13 @@ pub trait Lanes:
     fn cos(self) -> Self;
     /// Absolute value.
     fn abs(self) -> Self;
+    /// Square root (IEEE, correctly rounded, in every lane).
+    fn sqrt(self) -> Self;
+    /// Four-quadrant inverse tangent of `self / x`. For f64 this is pose's own, inlined and
+    /// branch-free (within 3 ulp of the library's; the library's at zeros, infinities and
+    /// NaN: `atan2.rs`) — the kernels that extract angles spend most of their time here; in
+    /// each lane of [`F64x4`] the same operations, so the same bits.
+    fn atan2(self, x: Self) -> Self;
     /// cos √x (cosh √−x for x < 0): an entire function of x, so the exponentials need no
     /// branch at θ = 0. For f64, pose's own: polynomials below x = 5.6 (`stumpff.rs`; the
     /// same operations in each lane of [`F64x4`], so the same bits).
@@ -134,7 +141,7 @@ macro_rules! lane_cmp {
 }
 
 macro_rules! lane_type {
-    ($(#[$m:meta])* $name:ident, $t:ty, $u:ty, $sin_cos:ident, $cos_sinc_sqrt:ident, $atan1p:ident) => {
+    ($(#[$m:meta])* $name:ident, $t:ty, $u:ty, $sin_cos:ident, $cos_sinc_sqrt:ident, $atan1p:ident, $atan2:ident) => {
         $(#[$m])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         #[repr(C, align(16))]
@@ -192,6 +199,15 @@ macro_rules! lane_type {
                 // The sign bit cleared (the library's abs, without its call where it has one).
                 let m = <$u>::MAX >> 1;
                 $name(core::array::from_fn(|i| <$t>::from_bits(a[i].to_bits() & m)))
+            }
+            #[inline(always)]
+            fn sqrt(self) -> $name {
+                let a = self.0;
+                $name(core::array::from_fn(|i| <$t as Lanes>::sqrt(a[i])))
+            }
+            #[inline(always)]
+            fn atan2(self, x: $name) -> $name {
+                $name($atan2(self.0, x.0))
             }
             #[inline(always)]
             fn cos_sqrt(self) -> $name {
@@ -255,6 +271,23 @@ fn atan1p_sqrt(x: [f64; 4], y: [f64; 4]) -> [f64; 4] {
     crate::atan1p::atan1p_sqrt4(x, y, atan1p_sqrt_f64)
 }
 
+/// The scalar f64 atan2: where a lane is a zero, an infinity or NaN.
+fn atan2_f64(y: f64, x: f64) -> f64 {
+    <f64 as Lanes>::atan2(y, x)
+}
+
+/// atan2 of four f64 lanes (`atan2.rs`), each lane's bits the scalar's.
+#[inline(always)]
+fn atan2(y: [f64; 4], x: [f64; 4]) -> [f64; 4] {
+    crate::atan2::atan2_4(y, x, atan2_f64)
+}
+
+/// atan2 of four f32 lanes, each the scalar f32's.
+#[inline(always)]
+fn atan2_f32(y: [f32; 4], x: [f32; 4]) -> [f32; 4] {
+    core::array::from_fn(|i| <f32 as Lanes>::atan2(y[i], x[i]))
+}
+
 /// (cos √x, sin √x/√x) of four f32 lanes, each the scalar f32's.
 #[inline(always)]
 fn cos_sinc_sqrt_f32(x: [f32; 4]) -> ([f32; 4], [f32; 4]) {
@@ -295,11 +328,11 @@ macro_rules! lane_op {
 lane_type!(
     /// Four f64 lanes: two SSE2 halves, or one AVX vector where the function is compiled for
     /// AVX.
-    F64x4, f64, u64, sin_cos, cos_sinc_sqrt, atan1p_sqrt
+    F64x4, f64, u64, sin_cos, cos_sinc_sqrt, atan1p_sqrt, atan2
 );
 lane_type!(
     /// Four f32 lanes (one SSE vector).
-    F32x4, f32, u32, sin_cos_f32, cos_sinc_sqrt_f32, atan1p_sqrt_f32
+    F32x4, f32, u32, sin_cos_f32, cos_sinc_sqrt_f32, atan1p_sqrt_f32, atan2_f32
 );
 
 /// A scalar with a four-lane vector type: how a structure-of-arrays batch loads four

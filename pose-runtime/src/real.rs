@@ -9,7 +9,7 @@ use crate::lanes::Lanes;
 /// ```
 /// use pose_runtime::{lanes::Lanes, Real};
 /// assert_eq!(<f64 as Lanes>::lit(0.5), 0.5);
-/// assert_eq!(Real::atan2(1.0f32, 1.0), core::f32::consts::FRAC_PI_4);
+/// assert_eq!(Real::asin(1.0f32), core::f32::consts::FRAC_PI_2);
 /// ```
 pub trait Real: Lanes + PartialOrd {
     /// Whether the type is plain IEEE bits with no padding (f32, f64: true), so that a batch
@@ -17,18 +17,12 @@ pub trait Real: Lanes + PartialOrd {
     const PLAIN: bool = false;
     /// The value as an `f64` (for validation and display).
     fn to_f64(self) -> f64;
-    /// Square root.
-    fn sqrt(self) -> Self;
     /// Tangent.
     fn tan(self) -> Self;
     /// Inverse sine.
     fn asin(self) -> Self;
     /// Inverse cosine.
     fn acos(self) -> Self;
-    /// Four-quadrant inverse tangent of `self / x`. For f64 this is pose's own, inlined and
-    /// branch-free (within 3 ulp of the library's; the library's at zeros, infinities and
-    /// NaN) — the kernels that extract angles spend most of their time here.
-    fn atan2(self, x: Self) -> Self;
     /// −1, 0 or 1.
     fn sign(self) -> Self;
     /// The smaller.
@@ -58,6 +52,14 @@ macro_rules! real_impl {
                 $m::abs(self)
             }
             #[inline]
+            fn sqrt(self) -> Self {
+                $m::sqrt(self)
+            }
+            #[inline]
+            fn atan2(self, x: Self) -> Self {
+                $m::atan2(self, x)
+            }
+            #[inline]
             fn cos_sqrt(self) -> Self {
                 $m::cos_sinc_sqrt(self).0
             }
@@ -79,10 +81,6 @@ macro_rules! real_impl {
                 self as f64
             }
             #[inline]
-            fn sqrt(self) -> Self {
-                $m::sqrt(self)
-            }
-            #[inline]
             fn tan(self) -> Self {
                 $m::tan(self)
             }
@@ -93,10 +91,6 @@ macro_rules! real_impl {
             #[inline]
             fn acos(self) -> Self {
                 $m::acos(self)
-            }
-            #[inline]
-            fn atan2(self, x: Self) -> Self {
-                $m::atan2(self, x)
             }
             #[inline]
             fn sign(self) -> Self {

@@ -1,7 +1,7 @@
 //! The kernels' f64 `atan2` (pose-runtime's own, not the library call) against the
 //! library's: within 3 ulp everywhere, exactly the library's at zeros, infinities and NaN.
 
-use pose_runtime::Real;
+use pose_runtime::lanes::Lanes;
 
 fn ulps(a: f64, b: f64) -> u64 {
     (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
@@ -20,7 +20,7 @@ fn within_three_ulp_of_the_library() {
         // Every octant, and ratios from 1e-12 to 1e12.
         let scale = 10f64.powi((i % 25) as i32 - 12);
         let (y, x) = (rnd() * scale, rnd());
-        let (got, want) = (Real::atan2(y, x), y.atan2(x));
+        let (got, want) = (Lanes::atan2(y, x), y.atan2(x));
         let u = ulps(got, want);
         assert!(
             u <= 3,
@@ -31,7 +31,7 @@ fn within_three_ulp_of_the_library() {
     for k in 0..=64 {
         let a = (k as f64 * std::f64::consts::PI / 64.0).tan();
         for (y, x) in [(a, 1.0), (1.0, a), (-a, 1.0), (a, -1.0), (-1.0, -a)] {
-            assert!(ulps(Real::atan2(y, x), y.atan2(x)) <= 3, "({y}, {x})");
+            assert!(ulps(Lanes::atan2(y, x), y.atan2(x)) <= 3, "({y}, {x})");
         }
     }
 }
@@ -57,11 +57,11 @@ fn special_values_are_the_librarys() {
         (1.0, 5e-324),
         (1e-300, 1e300),
     ] {
-        let (got, want) = (Real::atan2(y, x), y.atan2(x));
+        let (got, want) = (Lanes::atan2(y, x), y.atan2(x));
         assert!(
             ulps(got, want) <= 1,
             "atan2({y}, {x}) = {got}, library {want}"
         );
     }
-    assert!(Real::atan2(f64::NAN, 1.0).is_nan() && Real::atan2(1.0, f64::NAN).is_nan());
+    assert!(Lanes::atan2(f64::NAN, 1.0).is_nan() && Lanes::atan2(1.0, f64::NAN).is_nan());
 }

@@ -367,6 +367,58 @@ fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
     b::set_avx(true);
 }
 
+/// R → rpy runs on lanes (`so3_to_rpy_zyx_lanes`: the gimbal-lock branch as selects, pose's
+/// atan2 in every lane): each element is the scalar kernel's bits, at and near gimbal lock
+/// (pitch ±π/2), at roll/yaw ±π and 0 (signed zeros), at exact rotations about one axis, on
+/// matrices that are not rotations, with an infinity or NaN entry — each in every position
+/// of a group of four, on SSE2 halves and on AVX.
+#[test]
+fn rpy_lanes_are_the_scalar_kernels_bits() {
+    let mut r = Rng(17);
+    let h = core::f64::consts::FRAC_PI_2;
+    let pi = core::f64::consts::PI;
+    let mut special: Vec<[f64; 9]> = Vec::new();
+    for p in [h, -h, h - 1e-8, -h + 1e-12, h - 2e-8, 0.0, -0.0, 1e-300] {
+        for a in [0.0, -0.0, pi, -pi, 1.0, pi - 1e-10] {
+            special.push(k::so3_from_rpy_zyx(&[a, p, 0.5]));
+            special.push(k::so3_from_rpy_zyx(&[0.5, p, a]));
+        }
+    }
+    let mut odd = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    special.push(odd);
+    odd[7] = -0.0;
+    odd[8] = -1.0;
+    special.push(odd);
+    special.push([0.0; 9]);
+    special.push([2.0; 9]);
+    special.push([f64::NAN; 9]);
+    let mut inf = k::so3_from_rpy_zyx(&[0.3, 0.2, 0.1]);
+    inf[0] = f64::INFINITY;
+    special.push(inf);
+    let mut m = Vec::new();
+    for s in &special {
+        for pos in 0..4 {
+            for j in 0..4 {
+                m.push(if j == pos {
+                    *s
+                } else {
+                    k::so3_from_rpy_zyx(&[3.0 * r.f(), 1.5 * r.f(), 3.0 * r.f()])
+                });
+            }
+        }
+    }
+    let same = |a: &[f64; 3], b: &[f64; 3]| (0..3).all(|i| a[i].to_bits() == b[i].to_bits());
+    for avx in [false, true] {
+        b::set_avx(avx);
+        let mut o = vec![[0.0; 3]; m.len()];
+        b::so3_to_rpy_zyx(&m, &mut o).unwrap();
+        for (o, m) in o.iter().zip(&m) {
+            assert!(same(o, &k::so3_to_rpy_zyx(m)), "{m:?} (AVX {avx})");
+        }
+    }
+    b::set_avx(true);
+}
+
 /// Structure of arrays from an array of structures: one slice a field.
 fn fields<const A: usize>(v: &[[f64; A]]) -> Vec<Vec<f64>> {
     (0..A).map(|j| v.iter().map(|e| e[j]).collect()).collect()
@@ -437,6 +489,9 @@ fn structure_of_arrays_batches_equal_the_scalar_kernels() {
             let mut aos = vec![[0.0; 9]; n];
             b::so3_from_rpy_zyx(&ws, &mut aos).unwrap();
             assert_eq!(rpy, aos);
+            let fr = fields(&rs);
+            let a = soa_out(n, |o| b::so3_to_rpy_zyx_soa(ins(&fr), o).unwrap());
+            assert!(a.iter().zip(&rs).all(|(a, m)| *a == k::so3_to_rpy_zyx(m)));
             let i = soa_out(n, |o| b::se3_inverse_soa(ins(&ft), o).unwrap());
             assert!(i.iter().zip(&ts).all(|(i, t)| *i == k::se3_inverse(t)));
             let i = soa_out(n, |o| b::quat_inverse_soa(ins(&fq), o).unwrap());

@@ -153,6 +153,20 @@ impl Lanes for D {
     fn ne_mask(self, o: D) -> bool {
         self.v != o.v
     }
+    fn sqrt(self) -> D {
+        let s = self.v.sqrt();
+        D {
+            v: s,
+            d: self.d / (2.0 * s),
+        }
+    }
+    fn atan2(self, x: D) -> D {
+        let r2 = self.v * self.v + x.v * x.v;
+        D {
+            v: self.v.atan2(x.v),
+            d: (x.v * self.d - self.v * x.d) / r2,
+        }
+    }
     fn select(m: bool, a: D, b: D) -> D {
         if m {
             a
@@ -165,13 +179,6 @@ impl Lanes for D {
 impl Real for D {
     fn to_f64(self) -> f64 {
         self.v
-    }
-    fn sqrt(self) -> D {
-        let s = self.v.sqrt();
-        D {
-            v: s,
-            d: self.d / (2.0 * s),
-        }
     }
     fn tan(self) -> D {
         let t = self.v.tan();
@@ -190,13 +197,6 @@ impl Real for D {
         D {
             v: self.v.acos(),
             d: -self.d / (1.0 - self.v * self.v).sqrt(),
-        }
-    }
-    fn atan2(self, x: D) -> D {
-        let r2 = self.v * self.v + x.v * x.v;
-        D {
-            v: self.v.atan2(x.v),
-            d: (x.v * self.d - self.v * x.d) / r2,
         }
     }
     fn sign(self) -> D {

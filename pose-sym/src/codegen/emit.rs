@@ -153,6 +153,50 @@ impl Body {
         }
     }
 
+    /// The same outputs without a branch: each `Branch` becomes, output by output,
+    /// `select(cond, then, otherwise)` of its arms (its lets substituted first) — both arms
+    /// computed and one kept, as a lane kernel must (a lane type has masks, not `bool`).
+    ///
+    /// ```
+    /// use pose_sym::codegen::emit::Body;
+    /// use pose_sym::{Expr, Func};
+    /// let x = Expr::sym("x");
+    /// let cond = Expr::call(Func::Lt, vec![x.clone(), Expr::zero()]);
+    /// let b = Body::Branch {
+    ///     cond: cond.clone(),
+    ///     then: Box::new(Body::Leaf(vec![-x.clone()])),
+    ///     otherwise: Box::new(Body::Leaf(vec![x.clone()])),
+    /// };
+    /// let Body::Leaf(v) = b.selects() else { panic!("a branch left") };
+    /// assert_eq!(v, [Expr::call(Func::Select, vec![cond, -x.clone(), x])]);
+    /// ```
+    pub fn selects(&self) -> Body {
+        fn flat(b: &Body) -> Vec<Expr> {
+            match b {
+                Body::Leaf(v) => v.clone(),
+                Body::Let { .. } => flat(&b.inline_lets()),
+                Body::Branch {
+                    cond,
+                    then,
+                    otherwise,
+                } => flat(then)
+                    .into_iter()
+                    .zip(flat(otherwise))
+                    .map(|(a, o)| Expr::call(Func::Select, vec![cond.clone(), a, o]))
+                    .collect(),
+            }
+        }
+        match self {
+            Body::Leaf(_) => self.clone(),
+            Body::Let { name, value, body } => Body::Let {
+                name: name.clone(),
+                value: value.clone(),
+                body: Box::new(body.selects()),
+            },
+            Body::Branch { .. } => Body::Leaf(flat(self)),
+        }
+    }
+
     /// Every leaf, in order.
     pub fn leaves(&self) -> Vec<&[Expr]> {
         match self {

@@ -474,15 +474,21 @@ fn describe(body: &Body, depth: usize, out: &mut Vec<String>) {
 
 /// Generates one kernel from a parsed spec; `real` is the path of the scalar trait.
 pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
-    generate_in(item, real, &emit::RUST)
+    generate_in(item, real, None)
 }
 
-/// [`generate`], the body printed in `syntax` ([`emit::LANES`] for a lane kernel); the
-/// simplified or defined form is chosen, and the ops counted, as in [`emit::RUST`].
-pub fn generate_in(
+/// [`generate`] as a lane kernel: the body printed in [`emit::LANES`], its branches taken as
+/// selects ([`emit::Body::selects`]); the simplified or defined form is chosen, and the ops
+/// counted (and documented), as for [`generate`].
+pub fn generate_lanes(item: &syn::ItemFn, lanes: &syn::Path) -> syn::Result<Kernel> {
+    generate_in(item, lanes, Some(&emit::LANES))
+}
+
+/// [`generate`], or with a lane `syntax`, [`generate_lanes`].
+fn generate_in(
     item: &syn::ItemFn,
     real: &syn::Path,
-    syntax: &dyn emit::Syntax,
+    lanes: Option<&dyn emit::Syntax>,
 ) -> syn::Result<Kernel> {
     let sig = &item.sig;
     if !sig.generics.params.is_empty() {
@@ -614,7 +620,9 @@ pub fn generate_in(
         Some((b, l)) if l.ops.total() < lr.ops.total() => (b, l, true),
         _ => (raw, lr, false),
     };
-    lowered.body = emit::lower_in(&body, syntax).body;
+    if let Some(syntax) = lanes {
+        lowered.body = emit::lower_in(&body.selects(), syntax).body;
+    }
 
     let name = sig.ident.clone();
     let vis = &item.vis;
@@ -790,7 +798,7 @@ pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
 pub const LANE_FUNCS: &[crate::Func] = {
     use crate::Func::*;
     &[
-        Sin, Cos, Abs, CosSqrt, SincSqrt, Atan1pSqrt, Lt, Le, Gt, Ge, Eq, Ne, Select,
+        Sin, Cos, Abs, Sqrt, Atan2, CosSqrt, SincSqrt, Atan1pSqrt, Lt, Le, Gt, Ge, Eq, Ne, Select,
     ]
 };
 
@@ -799,8 +807,9 @@ pub const LANE_FUNCS: &[crate::Func] = {
 /// its result's elements), so any kernel can be run generically — what the C and JavaScript
 /// back ends are tested against.
 ///
-/// With `lanes`, every kernel that is straight-line (no branch, no call but
-/// [`LANE_FUNCS`]) is also emitted as `NAME_lanes`, generic over that trait instead — the
+/// With `lanes`, every kernel with at most one branch and no call but [`LANE_FUNCS`] is also
+/// emitted as `NAME_lanes`, straight-line (the branch as selects), generic over that trait
+/// instead — the
 /// operations a SIMD lane type has (`+ − × ÷`, negation, literals, those functions, and
 /// comparisons to masks that a select takes: [`emit::LANES`]), so a batch can run it on
 /// several elements at once —
@@ -815,16 +824,18 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
         out.extend(k.tokens.clone());
         if let Some(lanes) = lanes {
             let lane_calls = emit::calls(&k.body).iter().all(|f| LANE_FUNCS.contains(f));
-            if lane_calls && k.body.leaves().len() == 1 {
+            // At most one branch, taken as selects (both arms computed: more would multiply
+            // the work, and the code to compile).
+            if lane_calls && k.body.leaves().len() <= 2 {
                 let mut lane_item = item.clone();
                 lane_item.sig.ident = format_ident!("{}_lanes", k.name);
                 lane_item.attrs.push(syn::parse_quote!(
-                    #[doc = " The same kernel over a lane type (straight-line arithmetic), always \
-                             inlined: a batch's loop compiled for wider vectors (AVX) must \
-                             compile it too."]
+                    #[doc = " The same kernel over a lane type (straight-line arithmetic, a \
+                             branch taken as selects of both arms), always inlined: a batch's \
+                             loop compiled for wider vectors (AVX) must compile it too."]
                 ));
                 lane_item.attrs.push(syn::parse_quote!(#[inline(always)]));
-                out.extend(generate_in(&lane_item, lanes, &emit::LANES)?.tokens);
+                out.extend(generate_lanes(&lane_item, lanes)?.tokens);
             }
         }
         let name = format_ident!("{}", k.name);
