@@ -3,10 +3,13 @@
 //!
 //! `valgrind --tool=callgrind target/release/examples/per_element se3_act_batch 100000`
 //!
-//! Paths: `setup` (the inputs only, to subtract), `se3_act_scalar` (a loop over the kernel), `se3_act_batch`, `se3_act_soa`,
-//! `se3_act_nalgebra`, `vq_act_soa`, `vq_act_nalgebra`, `quat_exp`, `quat_exp_small` (|ω| < 0.6), `quat_exp_nalgebra`,
-//! `quat_exp_small_nalgebra`, `quat_log`, `quat_log_nalgebra`, `to_rpy_batch`,
-//! `to_rpy_nalgebra`, `from_rpy_batch`, `from_rpy_nalgebra`, `to_quat_batch`,
+//! Paths: `setup` (the inputs only, to subtract); `se3_act_scalar` (a loop over the kernel,
+//! as every `_scalar` path), `se3_act_batch`, `se3_act_soa`, `se3_act_nalgebra`;
+//! `vq_act_soa`, `vq_act_nalgebra`; `quat_exp`, `quat_exp_scalar`, `quat_exp_nalgebra`, and
+//! the same within 90° (|ω| < 0.6, the usual range: the others' |ω| reaches 100, past the
+//! polynomials) `quat_exp_small`, `quat_exp_small_scalar`, `quat_exp_small_nalgebra`;
+//! `quat_log`, `quat_log_scalar`, `quat_log_nalgebra`; `to_rpy_batch`, `to_rpy_scalar`,
+//! `to_rpy_nalgebra`; `from_rpy_batch`, `from_rpy_nalgebra`; `to_quat_batch`,
 //! `to_quat_nalgebra`.
 
 use nalgebra as na;
@@ -85,6 +88,26 @@ fn main() {
             }
         }
         "quat_exp" => b::quat_exp(&pts, &mut q4).unwrap(),
+        "quat_exp_scalar" => {
+            for (o, w) in q4.iter_mut().zip(&pts) {
+                *o = k::quat_exp(w);
+            }
+        }
+        "quat_exp_small_scalar" => {
+            for (o, w) in q4.iter_mut().zip(&small) {
+                *o = k::quat_exp(w);
+            }
+        }
+        "quat_log_scalar" => {
+            for (o, q) in out.iter_mut().zip(&quats) {
+                *o = k::quat_log(q);
+            }
+        }
+        "to_rpy_scalar" => {
+            for (o, m) in out.iter_mut().zip(&mats) {
+                *o = k::so3_to_rpy_zyx(m);
+            }
+        }
         "quat_exp_small" => b::quat_exp(&small, &mut q4).unwrap(),
         "quat_exp_nalgebra" | "quat_exp_small_nalgebra" => {
             let w = if path.contains("small") { &small } else { &pts };
