@@ -6,7 +6,7 @@
 //! Paths: `setup` (the inputs only, to subtract); `se3_act_scalar` (a loop over the kernel,
 //! as every `_scalar` path), `se3_act_batch`, `se3_act_soa`, `se3_act_nalgebra`;
 //! `vq_act_soa`, `vq_act_nalgebra`; `quat_exp`, `quat_exp_scalar`, `quat_exp_nalgebra`, and
-//! the same within 90° (|ω| < 0.6, the usual range: the others' |ω| reaches 100, past the
+//! the same for small angles (|ω| < 0.6; the others' |ω| reaches 100, past the
 //! polynomials) `quat_exp_small`, `quat_exp_small_scalar`, `quat_exp_small_nalgebra`;
 //! `quat_log`, `quat_log_scalar`, `quat_log_nalgebra`; `to_rpy_batch`, `to_rpy_scalar`,
 //! `to_rpy_nalgebra`; `from_rpy_batch`, `from_rpy_nalgebra`; `to_quat_batch`,
