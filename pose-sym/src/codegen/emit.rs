@@ -673,17 +673,28 @@ fn count_op(op: &Op, c: &mut OpCount) {
 /// subexpressions, shared pairs, branches, the op count) serves every language; a `Syntax`
 /// only prints. [`RUST`] is what `kernel!` emits; C99 and JavaScript are the other back ends
 /// ([`super::foreign`]).
+///
+/// The pieces other than calls default to Rust's (what the Rust syntaxes share: [`RUST`],
+/// [`LANES`]); a foreign language writes them all.
 pub trait Syntax {
     /// A literal number, from its shortest round-trip decimal text (always with `.` or `e`).
-    fn lit(&self, text: &str) -> String;
+    fn lit(&self, text: &str) -> String {
+        format!("<T>::lit({text})")
+    }
     /// A call (comparisons and `select` included) on printed arguments.
     fn call(&self, f: Func, args: &[String]) -> String;
     /// `name = value` as a statement.
-    fn bind(&self, name: &str, value: &str) -> String;
+    fn bind(&self, name: &str, value: &str) -> String {
+        format!("let {name} = {value};")
+    }
     /// `if cond { then } else { otherwise }` around two printed blocks.
-    fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String;
+    fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String {
+        format!("if {cond} {{ {then} }} else {{ {otherwise} }}")
+    }
     /// The outputs, ending a block.
-    fn outputs(&self, values: &[String]) -> String;
+    fn outputs(&self, values: &[String]) -> String {
+        format!("[{}]", values.join(", "))
+    }
 }
 
 /// Rust, generic over the scalar `T: Real` (`<T>::lit(2.0)`, `x.atan2(y)`); a block ends in
@@ -694,10 +705,6 @@ pub struct RustSyntax;
 pub const RUST: RustSyntax = RustSyntax;
 
 impl Syntax for RustSyntax {
-    fn lit(&self, text: &str) -> String {
-        format!("<T>::lit({text})")
-    }
-
     fn call(&self, f: Func, a: &[String]) -> String {
         match f {
             Func::Lt | Func::Le | Func::Gt | Func::Ge | Func::Eq | Func::Ne => {
@@ -710,18 +717,6 @@ impl Syntax for RustSyntax {
             _ => format!("{}.{}()", a[0], f.name()),
         }
     }
-
-    fn bind(&self, name: &str, value: &str) -> String {
-        format!("let {name} = {value};")
-    }
-
-    fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String {
-        format!("if {cond} {{ {then} }} else {{ {otherwise} }}")
-    }
-
-    fn outputs(&self, values: &[String]) -> String {
-        format!("[{}]", values.join(", "))
-    }
 }
 
 /// Rust over a lane type (`T: Lanes`, `kernels::*_lanes`): as [`RUST`] but for comparisons,
@@ -733,10 +728,6 @@ pub struct LaneSyntax;
 pub const LANES: LaneSyntax = LaneSyntax;
 
 impl Syntax for LaneSyntax {
-    fn lit(&self, text: &str) -> String {
-        RUST.lit(text)
-    }
-
     fn call(&self, f: Func, a: &[String]) -> String {
         match f {
             Func::Lt | Func::Le | Func::Gt | Func::Ge | Func::Eq | Func::Ne => {
@@ -753,18 +744,6 @@ impl Syntax for LaneSyntax {
             Func::Select => format!("<T>::select({}, {}, {})", a[0], a[1], a[2]),
             _ => RUST.call(f, a),
         }
-    }
-
-    fn bind(&self, name: &str, value: &str) -> String {
-        RUST.bind(name, value)
-    }
-
-    fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String {
-        RUST.branch(cond, then, otherwise)
-    }
-
-    fn outputs(&self, values: &[String]) -> String {
-        RUST.outputs(values)
     }
 }
 
@@ -1046,24 +1025,12 @@ pub fn lower_to(body: &Body, syntax: &dyn Syntax) -> (String, OpCount) {
 pub fn calls(body: &Body) -> Vec<Func> {
     struct Probe(std::cell::RefCell<Vec<Func>>);
     impl Syntax for Probe {
-        fn lit(&self, text: &str) -> String {
-            RUST.lit(text)
-        }
         fn call(&self, f: Func, args: &[String]) -> String {
             let mut seen = self.0.borrow_mut();
             if !seen.contains(&f) {
                 seen.push(f);
             }
             RUST.call(f, args)
-        }
-        fn bind(&self, name: &str, value: &str) -> String {
-            RUST.bind(name, value)
-        }
-        fn branch(&self, cond: &str, then: &str, otherwise: &str) -> String {
-            RUST.branch(cond, then, otherwise)
-        }
-        fn outputs(&self, values: &[String]) -> String {
-            RUST.outputs(values)
         }
     }
     let probe = Probe(Default::default());
