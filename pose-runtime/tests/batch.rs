@@ -535,3 +535,45 @@ fn structure_of_arrays_batches_equal_the_scalar_kernels() {
     let [c0, c1, c2, c3] = &mut c;
     assert!(b::quat_compose_soa([&x, &x, &x, &x], q, [c0, c1, c2, c3]).is_err());
 }
+
+/// In f32 the lane batches (exp, log, R → rpy, rpy → R; F32x4, each lane the scalar f32
+/// function) equal the f32 kernels bit for bit — the sine and cosine in f64 rounded once, as
+/// the f32 kernel's are not, so rpy → R within 2 ulp of 1.
+#[test]
+fn f32_lane_batches_equal_the_f32_kernels() {
+    let mut r = Rng(23);
+    let n = 1003;
+    let f = |v: &[f64]| -> Vec<f32> { v.iter().map(|&x| x as f32).collect() };
+    let ws: Vec<[f32; 3]> = (0..n)
+        .map(|_| {
+            f(&[4.0 * r.f(), 4.0 * r.f(), 4.0 * r.f()])
+                .try_into()
+                .unwrap()
+        })
+        .collect();
+    let qs: Vec<[f32; 4]> = (0..n).map(|_| f(&r.quat()).try_into().unwrap()).collect();
+    let ms: Vec<[f32; 9]> = (0..n)
+        .map(|_| f(&k::quat_to_matrix(&r.quat())).try_into().unwrap())
+        .collect();
+    let same = |a: &[f32], b: &[f32]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+    let mut q = vec![[0.0f32; 4]; n];
+    b::quat_exp(&ws, &mut q).unwrap();
+    assert!(q.iter().zip(&ws).all(|(q, w)| same(q, &k::quat_exp(w))));
+    let mut w = vec![[0.0f32; 3]; n];
+    b::quat_log(&qs, &mut w).unwrap();
+    assert!(w.iter().zip(&qs).all(|(w, q)| same(w, &k::quat_log(q))));
+    b::so3_to_rpy_zyx(&ms, &mut w).unwrap();
+    assert!(w
+        .iter()
+        .zip(&ms)
+        .all(|(w, m)| same(w, &k::so3_to_rpy_zyx(m))));
+    let mut m = vec![[0.0f32; 9]; n];
+    b::so3_from_rpy_zyx(&ws, &mut m).unwrap();
+    for (m, a) in m.iter().zip(&ws) {
+        let s = k::so3_from_rpy_zyx(a);
+        assert!(m
+            .iter()
+            .zip(s)
+            .all(|(x, y)| (x - y).abs() <= 2.0 * f32::EPSILON));
+    }
+}
