@@ -16,7 +16,8 @@
 //! (`Lanes::sin`, within 1 ulp of the library's; the rotation within 2 ulp of 1 of the
 //! scalar kernel's, both within 1 of the exact one): 2× nalgebra's per-element loop, which
 //! calls the library's `sincos` three times. The exponential and logarithm ([`quat_exp`],
-//! [`quat_log`]) and R → rpy ([`so3_to_rpy_zyx`]) run on lanes too, each lane the scalar
+//! [`quat_log`]) and R → angles ([`so3_to_rpy_zyx`], [`so3_to_rpy_xyz`], [`so3_to_rpy_yxz`],
+//! [`so3_to_eul`]) run on lanes too, each lane the scalar
 //! kernel's own polynomials (and its branch as a select) and so its bits (3–3.6× nalgebra). With the `rayon` feature, batches of at least
 //! [`PARALLEL_MIN`] elements are split over the cores in chunks of [`CHUNK`].
 //!
@@ -547,6 +548,14 @@ map_lanes! {
     /// assert_eq!(rpy[4], kernels::so3_to_rpy_zyx(&r[4]));
     /// ```
     so3_to_rpy_zyx, so3_to_rpy_zyx_lanes, 9, 3;
+    /// The (roll, pitch, yaw), xyz (the inverse of Eq. 2.16), of each rotation matrix, as
+    /// [`so3_to_rpy_zyx`].
+    so3_to_rpy_xyz, so3_to_rpy_xyz_lanes, 9, 3;
+    /// The (roll, pitch, yaw), yxz, of each rotation matrix, as [`so3_to_rpy_zyx`].
+    so3_to_rpy_yxz, so3_to_rpy_yxz_lanes, 9, 3;
+    /// The ZYZ Euler angles (φ, θ, ψ) of each rotation matrix (the inverse of Eq. 2.14, θ ≥ 0;
+    /// `tr2eul`), as [`so3_to_rpy_zyx`].
+    so3_to_eul, so3_to_eul_lanes, 9, 3;
 }
 
 /// Whether the structure-of-arrays actions may use 256-bit AVX lanes where the processor has

@@ -367,8 +367,9 @@ fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
     b::set_avx(true);
 }
 
-/// R → rpy runs on lanes (`so3_to_rpy_zyx_lanes`: the gimbal-lock branch as selects, pose's
-/// atan2 in every lane): each element is the scalar kernel's bits, at and near gimbal lock
+/// R → rpy (zyx, xyz, yxz) and R → ZYZ Euler run on lanes (`so3_to_rpy_zyx_lanes` …: the
+/// singular branch as selects, pose's atan2 in every lane): each element is the scalar kernel's
+/// bits, at and near gimbal lock
 /// (pitch ±π/2), at roll/yaw ±π and 0 (signed zeros), at exact rotations about one axis, on
 /// matrices that are not rotations, with an infinity or NaN entry — each in every position
 /// of a group of four, on SSE2 halves and on AVX.
@@ -407,13 +408,46 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
             }
         }
     }
+    // And the same near the other orders' and ZYZ's singular points.
+    for s in [
+        k::so3_from_rpy_xyz(&[0.3, h, 0.2]),
+        k::so3_from_rpy_xyz(&[0.3, -h, -0.0]),
+        k::so3_from_rpy_yxz(&[0.3, h, pi]),
+        k::so3_from_rpy_yxz(&[0.3, -h + 1e-12, 0.2]),
+        k::so3_from_eul(&[0.3, 0.0, 0.2]),
+        k::so3_from_eul(&[0.3, 1e-12, 0.2]),
+        k::so3_from_eul(&[0.3, pi, 0.2]),
+        k::so3_from_eul(&[-0.0, pi - 1e-10, pi]),
+    ] {
+        for pos in 0..4 {
+            for j in 0..4 {
+                m.push(if j == pos {
+                    s
+                } else {
+                    k::so3_from_rpy_zyx(&[3.0 * r.f(), 1.5 * r.f(), 3.0 * r.f()])
+                });
+            }
+        }
+    }
     let same = |a: &[f64; 3], b: &[f64; 3]| (0..3).all(|i| a[i].to_bits() == b[i].to_bits());
+    type Angles = (
+        fn(&[[f64; 9]], &mut [[f64; 3]]) -> Result<(), b::LengthMismatch>,
+        fn(&[f64; 9]) -> [f64; 3],
+    );
+    let all: [Angles; 4] = [
+        (b::so3_to_rpy_zyx, k::so3_to_rpy_zyx),
+        (b::so3_to_rpy_xyz, k::so3_to_rpy_xyz),
+        (b::so3_to_rpy_yxz, k::so3_to_rpy_yxz),
+        (b::so3_to_eul, k::so3_to_eul),
+    ];
     for avx in [false, true] {
         b::set_avx(avx);
-        let mut o = vec![[0.0; 3]; m.len()];
-        b::so3_to_rpy_zyx(&m, &mut o).unwrap();
-        for (o, m) in o.iter().zip(&m) {
-            assert!(same(o, &k::so3_to_rpy_zyx(m)), "{m:?} (AVX {avx})");
+        for (i, (batch, scalar)) in all.iter().enumerate() {
+            let mut o = vec![[0.0; 3]; m.len()];
+            batch(&m, &mut o).unwrap();
+            for (o, m) in o.iter().zip(&m) {
+                assert!(same(o, &scalar(m)), "order {i}: {m:?} (AVX {avx})");
+            }
         }
     }
     b::set_avx(true);
