@@ -141,7 +141,10 @@ macro_rules! lane_cmp {
 }
 
 macro_rules! lane_type {
-    ($(#[$m:meta])* $name:ident, $t:ty, $u:ty, $sin_cos:ident, $cos_sinc_sqrt:ident, $atan1p:ident, $atan2:ident) => {
+    (
+        $(#[$m:meta])* $name:ident, $t:ty, $u:ty,
+        $sin_cos:ident, $cos_sinc_sqrt:ident, $atan1p:ident, $atan2:ident
+    ) => {
         $(#[$m])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         #[repr(C, align(16))]

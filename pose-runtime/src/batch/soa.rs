@@ -1,0 +1,275 @@
+//! Structure-of-arrays batches: one slice a field (the actions' `x`, `y`, `z`; a pose's or a
+//! rotation's entries), four elements at a time through the kernels' lane forms, in a copy
+//! of the loop compiled for AVX where the processor has it ([`super::set_avx`]). Re-exported
+//! by [`super`] (`batch::se3_act_soa`, `batch::quat_exp_soa`, …).
+
+use super::{avx, check, LengthMismatch, STREAM_MIN_BYTES};
+use crate::kernels as k;
+use crate::lanes::Wide;
+
+/// A structure-of-arrays action's loop: four points at a time through the lane kernel, the
+/// last few through the scalar one. Each action's macro expansion compiles it twice, in
+/// ordinary code and in a function for AVX, with the kernels called directly (through a
+/// closure or a function pointer the compiler left the lane kernel out of line, compiled
+/// without AVX: VQPose 0.8× nalgebra).
+macro_rules! soa_loop {
+    ($a:ident, $p:ident, $out:ident, $lanes:ident, $kernel:ident, $n:literal) => {{
+        let n = $p[0].len();
+        let [ox, oy, oz] = $out;
+        let al: [T::X4; $n] = core::array::from_fn(|i| T::splat($a[i]));
+        let four = n - n % 4;
+        for i in (0..four).step_by(4) {
+            let ld = |s: &[T]| T::load4(&s[i..i + 4]);
+            let r = k::$lanes(&al, &[ld($p[0]), ld($p[1]), ld($p[2])]);
+            T::store4(r[0], &mut ox[i..i + 4]);
+            T::store4(r[1], &mut oy[i..i + 4]);
+            T::store4(r[2], &mut oz[i..i + 4]);
+        }
+        for i in four..n {
+            let r = k::$kernel($a, &[$p[0][i], $p[1][i], $p[2][i]]);
+            ox[i] = r[0];
+            oy[i] = r[1];
+            oz[i] = r[2];
+        }
+    }};
+}
+
+macro_rules! act_soa {
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Wide>(
+            a: &[T; $n],
+            p: [&[T]; 3],
+            out: [&mut [T]; 3],
+        ) -> Result<(), LengthMismatch> {
+            let n = p[0].len();
+            for s in &p[1..] {
+                check(n, s.len())?;
+            }
+            for s in &out {
+                check(n, s.len())?;
+            }
+            /// The loop compiled for AVX: the lane kernel, inlined, runs on 256-bit vectors
+            /// (VQPose on 4,096 points: 2.1× nalgebra, against 1.3× in SSE2 halves; SE3 1.5×,
+            /// bound by the L2 cache's bandwidth).
+            ///
+            /// # Safety
+            /// The processor must have AVX.
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            #[target_feature(enable = "avx")]
+            unsafe fn with_avx<T: Wide>(a: &[T; $n], p: [&[T]; 3], out: [&mut [T]; 3]) {
+                soa_loop!(a, p, out, $lanes, $kernel, $n)
+            }
+            // Past the caches (outputs of STREAM_MIN_BYTES) the SSE2 loop: there 32-byte stores
+            // that split cache lines measured slower (1M points by one SE3: 0.81× nalgebra's
+            // time against 0.93×).
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            if avx() && 3 * n * core::mem::size_of::<T>() < STREAM_MIN_BYTES {
+                // SAFETY: `avx()` detected AVX on this processor.
+                unsafe { with_avx(a, p, out) };
+                return Ok(());
+            }
+            soa_loop!(a, p, out, $lanes, $kernel, $n);
+            Ok(())
+        }
+    )*};
+}
+
+act_soa! {
+    /// `R·p + t` on points given as three coordinate slices (structure of arrays), written
+    /// to three output slices, four points at a time through `se3_act_lanes` (one core).
+    ///
+    /// ```
+    /// use pose_runtime::batch::se3_act_soa;
+    /// let t = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+    /// let (x, y, z) = (vec![1.0; 7], vec![0.0; 7], vec![0.0; 7]);
+    /// let (mut ox, mut oy, mut oz) = (vec![0.0; 7], vec![0.0; 7], vec![0.0; 7]);
+    /// se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
+    /// assert_eq!((ox[6], oy[6], oz[6]), (2.0, 2.0, 3.0));
+    /// ```
+    se3_act_soa, se3_act, se3_act_lanes, 12;
+    /// `R·p` on points as three coordinate slices.
+    so3_act_soa, so3_act, so3_act_lanes, 9;
+    /// `q·p·q⁻¹` on points as three coordinate slices.
+    quat_act_soa, quat_act, quat_act_lanes, 4;
+    /// `q·p·q⁻¹ + t` on points as three coordinate slices.
+    vq_act_soa, vq_act, vq_act_lanes, 7;
+}
+
+/// A structure-of-arrays loop over `n` elements: four at a time, each input field loaded
+/// into lanes by `$ld` (four consecutive values of its slice), through `$call` (a lane
+/// kernel), and each output field stored to four consecutive values of its slice; the last
+/// few padded to four (with copies of the last element), so that every element takes the
+/// same lane code wherever it lies.
+macro_rules! soa_lanes_loop {
+    ($n:expr, $out:ident, |$ld:ident| $call:expr) => {{
+        let n = $n;
+        let four = n - n % 4;
+        for i in (0..four).step_by(4) {
+            // SAFETY: i + 4 <= four <= n, and every slice has length n (checked by the
+            // caller): bounds checks of 20-odd slices a step took more time than the kernel.
+            let $ld = |s: &[T]| T::load4(unsafe { s.get_unchecked(i..i + 4) });
+            let r = $call;
+            // Indexed, not `zip(r)`: the array moved into an iterator went through the stack
+            // (SE3 compositions 4× slower).
+            for j in 0..r.len() {
+                // SAFETY: as for the loads.
+                T::store4(r[j], unsafe { $out[j].get_unchecked_mut(i..i + 4) });
+            }
+        }
+        if four < n {
+            let $ld = |s: &[T]| T::pack(core::array::from_fn(|m| s[(four + m).min(n - 1)]));
+            let r = $call;
+            for (o, v) in $out.iter_mut().zip(r) {
+                o[four..].copy_from_slice(&T::unpack(v)[..n - four]);
+            }
+        }
+    }};
+}
+
+/// Every slice of `s` has length `n`.
+fn check_all<T>(n: usize, s: &[&[T]]) -> Result<(), LengthMismatch> {
+    s.iter().try_for_each(|s| check(n, s.len()))
+}
+
+macro_rules! map_soa {
+    ($($(#[$m:meta])* $name:ident, $lanes:ident, $a:literal, $o:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Wide>(
+            input: [&[T]; $a],
+            mut out: [&mut [T]; $o],
+        ) -> Result<(), LengthMismatch> {
+            let n = input[0].len();
+            check_all(n, &input)?;
+            out.iter().try_for_each(|s| check(n, s.len()))?;
+            /// The loop compiled for AVX (the lane kernel inlined into it).
+            ///
+            /// # Safety
+            /// The processor must have AVX.
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            #[target_feature(enable = "avx")]
+            unsafe fn with_avx<T: Wide>(input: [&[T]; $a], out: &mut [&mut [T]; $o], n: usize) {
+                soa_lanes_loop!(n, out, |ld| k::$lanes(&core::array::from_fn(|j| ld(input[j]))))
+            }
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            if avx() {
+                // SAFETY: `avx()` detected AVX on this processor.
+                unsafe { with_avx(input, &mut out, n) };
+                return Ok(());
+            }
+            soa_lanes_loop!(n, out, |ld| k::$lanes(&core::array::from_fn(|j| ld(input[j]))));
+            Ok(())
+        }
+    )*};
+}
+
+map_soa! {
+    /// The unit quaternion of each rotation vector, structure of arrays: three slices
+    /// (ωx, ωy, ωz) in, four (s, x, y, z) out, four elements at a time through
+    /// `quat_exp_lanes` — each the scalar kernel's bits, as [`quat_exp`](super::quat_exp)
+    /// (one core).
+    ///
+    /// ```
+    /// use pose_runtime::{batch, kernels};
+    /// let (x, y, z) = (vec![0.1; 5], vec![-0.2; 5], vec![0.3; 5]);
+    /// let mut q = [vec![0.0; 5], vec![0.0; 5], vec![0.0; 5], vec![0.0; 5]];
+    /// let [s, qx, qy, qz] = &mut q;
+    /// batch::quat_exp_soa([&x, &y, &z], [s, qx, qy, qz]).unwrap();
+    /// let one = kernels::quat_exp(&[0.1f64, -0.2, 0.3]);
+    /// assert_eq!([q[0][4], q[1][4], q[2][4], q[3][4]], one);
+    /// ```
+    quat_exp_soa, quat_exp_lanes, 3, 4;
+    /// The rotation vector of each unit quaternion, structure of arrays (s, x, y, z in;
+    /// ωx, ωy, ωz out), as [`quat_log`](super::quat_log).
+    quat_log_soa, quat_log_lanes, 4, 3;
+    /// The rotation matrix of each unit quaternion, structure of arrays (s, x, y, z in; the
+    /// nine entries out, row-major).
+    quat_to_matrix_soa, quat_to_matrix_lanes, 4, 9;
+    /// The (roll, pitch, yaw), zyx, of each rotation matrix, structure of arrays (the nine
+    /// entries in, row-major; roll, pitch, yaw out), as [`so3_to_rpy_zyx`](super::so3_to_rpy_zyx).
+    so3_to_rpy_zyx_soa, so3_to_rpy_zyx_lanes, 9, 3;
+    /// The rotation matrix of each (roll, pitch, yaw), zyx (Eq. 2.15), structure of arrays,
+    /// as [`so3_from_rpy_zyx`](super::so3_from_rpy_zyx) (pose's own sine and cosine over lanes).
+    so3_from_rpy_zyx_soa, so3_from_rpy_zyx_lanes, 3, 9;
+    /// The inverse of each (R, t) pose, structure of arrays (the twelve fields, R row-major
+    /// then t).
+    se3_inverse_soa, se3_inverse_lanes, 12, 12;
+    /// The inverse (conjugate) of each unit quaternion, structure of arrays.
+    quat_inverse_soa, quat_inverse_lanes, 4, 4;
+    /// The inverse of each vector–quaternion pose, structure of arrays.
+    vq_inverse_soa, vq_inverse_lanes, 7, 7;
+}
+
+macro_rules! pairwise_soa {
+    ($($(#[$m:meta])* $name:ident, $lanes:ident, $n:literal;)*) => {$(
+        $(#[$m])*
+        pub fn $name<T: Wide>(
+            a: [&[T]; $n],
+            b: [&[T]; $n],
+            mut out: [&mut [T]; $n],
+        ) -> Result<(), LengthMismatch> {
+            let n = a[0].len();
+            check_all(n, &a)?;
+            check_all(n, &b)?;
+            out.iter().try_for_each(|s| check(n, s.len()))?;
+            /// The loop compiled for AVX (the lane kernel inlined into it).
+            ///
+            /// # Safety
+            /// The processor must have AVX.
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            #[target_feature(enable = "avx")]
+            unsafe fn with_avx<T: Wide>(
+                a: [&[T]; $n],
+                b: [&[T]; $n],
+                out: &mut [&mut [T]; $n],
+                n: usize,
+            ) {
+                soa_lanes_loop!(n, out, |ld| k::$lanes(
+                    &core::array::from_fn(|j| ld(a[j])),
+                    &core::array::from_fn(|j| ld(b[j]))
+                ))
+            }
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            if avx() {
+                // SAFETY: `avx()` detected AVX on this processor.
+                unsafe { with_avx(a, b, &mut out, n) };
+                return Ok(());
+            }
+            soa_lanes_loop!(n, out, |ld| k::$lanes(
+                &core::array::from_fn(|j| ld(a[j])),
+                &core::array::from_fn(|j| ld(b[j]))
+            ));
+            Ok(())
+        }
+    )*};
+}
+
+pairwise_soa! {
+    /// `aᵢ·bᵢ` for (R, t) poses, structure of arrays: each pose's twelve fields (R row-major,
+    /// then t) as twelve slices, four compositions at a time through `se3_compose_lanes` —
+    /// each the scalar kernel's bits (one core).
+    ///
+    /// ```
+    /// use pose_runtime::{batch, kernels};
+    /// let t = [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+    /// // Six poses, each field a slice.
+    /// let a: [Vec<f64>; 12] = t.map(|v| vec![v; 6]);
+    /// let mut c: [Vec<f64>; 12] = core::array::from_fn(|_| vec![0.0; 6]);
+    /// let ins: [&[f64]; 12] = core::array::from_fn(|j| a[j].as_slice());
+    /// let out = c.each_mut().map(|v| v.as_mut_slice());
+    /// batch::se3_compose_soa(ins, ins, out).unwrap();
+    /// let one = kernels::se3_compose(&t, &t);
+    /// assert!((0..12).all(|j| c[j][5] == one[j]));
+    /// ```
+    se3_compose_soa, se3_compose_lanes, 12;
+    /// `aᵢ·bᵢ` for rotation matrices, structure of arrays.
+    so3_compose_soa, so3_compose_lanes, 9;
+    /// `aᵢ·bᵢ` for unit quaternions, structure of arrays.
+    quat_compose_soa, quat_compose_lanes, 4;
+    /// `aᵢ·bᵢ` for vector–quaternion poses, structure of arrays.
+    vq_compose_soa, vq_compose_lanes, 7;
+    /// `aᵢ·bᵢ` for unit dual quaternions, structure of arrays.
+    udq_compose_soa, udq_compose_lanes, 8;
+    /// `aᵢ·bᵢ` in SE(2), structure of arrays.
+    se2_compose_soa, se2_compose_lanes, 4;
+}
