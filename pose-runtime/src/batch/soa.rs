@@ -3,9 +3,9 @@
 //! of the loop compiled for AVX where the processor has it ([`super::set_avx`]). Re-exported
 //! by [`super`] (`batch::se3_act_soa`, `batch::quat_exp_soa`, …).
 
-use super::{check, LengthMismatch};
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 use super::{avx, STREAM_MIN_BYTES};
+use super::{check, LengthMismatch};
 use crate::kernels as k;
 use crate::lanes::Wide;
 
