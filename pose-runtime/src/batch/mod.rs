@@ -38,6 +38,38 @@ use crate::lanes::Wide;
 use crate::Real;
 use core::fmt;
 
+/// Runs `$body` (a batch's loop over lanes, its parameters `$p`) in a copy compiled for AVX
+/// when the processor has it and `$also` holds, else as ordinary code (SSE2 halves): the
+/// lane kernel, always inlined, is compiled with the features of the function it is in.
+macro_rules! avx_or_portable {
+    (if $also:expr; ($($p:ident: $t:ty),*) $body:block) => {{
+        /// The loop compiled for AVX (the lane kernel inlined into it).
+        ///
+        /// # Safety
+        /// The processor must have AVX.
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        #[target_feature(enable = "avx")]
+        unsafe fn with_avx<T: Wide>($($p: $t),*) $body
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        let on = avx() && $also;
+        #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+        let on = {
+            let _ = $also;
+            false
+        };
+        if on {
+            // SAFETY: `avx()` detected AVX on this processor.
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            unsafe {
+                with_avx($($p),*)
+            };
+        } else $body
+    }};
+    (($($p:ident: $t:ty),*) $body:block) => {
+        avx_or_portable!(if true; ($($p: $t),*) $body)
+    };
+}
+
 mod soa;
 pub use soa::*;
 
@@ -469,23 +501,10 @@ macro_rules! map_lanes {
             out: &mut [[T; $o]],
         ) -> Result<(), LengthMismatch> {
             check(input.len(), out.len())?;
-            /// The loop compiled for AVX (the lane kernel inlined into it).
-            ///
-            /// # Safety
-            /// The processor must have AVX.
-            #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            #[target_feature(enable = "avx")]
-            unsafe fn with_avx<T: Wide>(input: &[[T; $a]], out: &mut [[T; $o]]) {
-                lanes_loop!(input, out, $lanes, $a, $o)
-            }
             fn run<T: Wide>(input: &[[T; $a]], out: &mut [[T; $o]]) {
-                #[cfg(all(feature = "std", target_arch = "x86_64"))]
-                if avx() {
-                    // SAFETY: `avx()` detected AVX on this processor.
-                    unsafe { with_avx(input, out) };
-                    return;
-                }
-                lanes_loop!(input, out, $lanes, $a, $o)
+                avx_or_portable!((input: &[[T; $a]], out: &mut [[T; $o]]) {
+                    lanes_loop!(input, out, $lanes, $a, $o)
+                })
             }
             #[cfg(feature = "rayon")]
             if parallel(input.len()) {

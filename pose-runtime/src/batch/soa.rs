@@ -4,8 +4,8 @@
 //! by [`super`] (`batch::se3_act_soa`, `batch::quat_exp_soa`, …).
 
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
-use super::{avx, STREAM_MIN_BYTES};
-use super::{check, LengthMismatch};
+use super::avx;
+use super::{check, LengthMismatch, STREAM_MIN_BYTES};
 use crate::kernels as k;
 use crate::lanes::Wide;
 
@@ -51,27 +51,15 @@ macro_rules! act_soa {
             for s in &out {
                 check(n, s.len())?;
             }
-            /// The loop compiled for AVX: the lane kernel, inlined, runs on 256-bit vectors
-            /// (VQPose on 4,096 points: 2.1× nalgebra, against 1.3× in SSE2 halves; SE3 1.5×,
-            /// bound by the L2 cache's bandwidth).
-            ///
-            /// # Safety
-            /// The processor must have AVX.
-            #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            #[target_feature(enable = "avx")]
-            unsafe fn with_avx<T: Wide>(a: &[T; $n], p: [&[T]; 3], out: [&mut [T]; 3]) {
+            // On AVX the lane kernel runs on 256-bit vectors (VQPose on 4,096 points: 2.1×
+            // nalgebra, against 1.3× in SSE2 halves; SE3 1.5×, bound by the L2 cache's
+            // bandwidth) — but past the caches (outputs of STREAM_MIN_BYTES) the SSE2 loop:
+            // there 32-byte stores that split cache lines measured slower (1M points by one
+            // SE3: 0.81× nalgebra's time against 0.93×).
+            let in_cache = 3 * n * core::mem::size_of::<T>() < STREAM_MIN_BYTES;
+            avx_or_portable!(if in_cache; (a: &[T; $n], p: [&[T]; 3], out: [&mut [T]; 3]) {
                 soa_loop!(a, p, out, $lanes, $kernel, $n)
-            }
-            // Past the caches (outputs of STREAM_MIN_BYTES) the SSE2 loop: there 32-byte stores
-            // that split cache lines measured slower (1M points by one SE3: 0.81× nalgebra's
-            // time against 0.93×).
-            #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            if avx() && 3 * n * core::mem::size_of::<T>() < STREAM_MIN_BYTES {
-                // SAFETY: `avx()` detected AVX on this processor.
-                unsafe { with_avx(a, p, out) };
-                return Ok(());
-            }
-            soa_loop!(a, p, out, $lanes, $kernel, $n);
+            });
             Ok(())
         }
     )*};
@@ -144,22 +132,10 @@ macro_rules! map_soa {
             let n = input[0].len();
             check_all(n, &input)?;
             out.iter().try_for_each(|s| check(n, s.len()))?;
-            /// The loop compiled for AVX (the lane kernel inlined into it).
-            ///
-            /// # Safety
-            /// The processor must have AVX.
-            #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            #[target_feature(enable = "avx")]
-            unsafe fn with_avx<T: Wide>(input: [&[T]; $a], out: &mut [&mut [T]; $o], n: usize) {
+            let out = &mut out;
+            avx_or_portable!((input: [&[T]; $a], out: &mut [&mut [T]; $o], n: usize) {
                 soa_lanes_loop!(n, out, |ld| k::$lanes(&core::array::from_fn(|j| ld(input[j]))))
-            }
-            #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            if avx() {
-                // SAFETY: `avx()` detected AVX on this processor.
-                unsafe { with_avx(input, &mut out, n) };
-                return Ok(());
-            }
-            soa_lanes_loop!(n, out, |ld| k::$lanes(&core::array::from_fn(|j| ld(input[j]))));
+            });
             Ok(())
         }
     )*};
@@ -214,33 +190,13 @@ macro_rules! pairwise_soa {
             check_all(n, &a)?;
             check_all(n, &b)?;
             out.iter().try_for_each(|s| check(n, s.len()))?;
-            /// The loop compiled for AVX (the lane kernel inlined into it).
-            ///
-            /// # Safety
-            /// The processor must have AVX.
-            #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            #[target_feature(enable = "avx")]
-            unsafe fn with_avx<T: Wide>(
-                a: [&[T]; $n],
-                b: [&[T]; $n],
-                out: &mut [&mut [T]; $n],
-                n: usize,
-            ) {
+            let out = &mut out;
+            avx_or_portable!((a: [&[T]; $n], b: [&[T]; $n], out: &mut [&mut [T]; $n], n: usize) {
                 soa_lanes_loop!(n, out, |ld| k::$lanes(
                     &core::array::from_fn(|j| ld(a[j])),
                     &core::array::from_fn(|j| ld(b[j]))
                 ))
-            }
-            #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            if avx() {
-                // SAFETY: `avx()` detected AVX on this processor.
-                unsafe { with_avx(a, b, &mut out, n) };
-                return Ok(());
-            }
-            soa_lanes_loop!(n, out, |ld| k::$lanes(
-                &core::array::from_fn(|j| ld(a[j])),
-                &core::array::from_fn(|j| ld(b[j]))
-            ));
+            });
             Ok(())
         }
     )*};
