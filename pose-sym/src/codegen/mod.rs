@@ -115,6 +115,8 @@ struct Eval<'a> {
     params: &'a [(String, Kind)],
     ret: Kind,
     fresh: Fresh,
+    /// How models with cases are written (selects for a lane kernel).
+    cases: model::Cases,
 }
 
 fn str_arg(e: &syn::Expr) -> syn::Result<String> {
@@ -327,7 +329,7 @@ impl Eval<'_> {
             }
             "from_matrix" => {
                 want(1)?;
-                lift(vals[0].from_matrix())
+                lift(vals[0].from_matrix_in(self.cases))
             }
             "rotx" | "roty" | "rotz" => {
                 want(1)?;
@@ -477,18 +479,24 @@ pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
     generate_in(item, real, None)
 }
 
-/// [`generate`] as a lane kernel: the body printed in [`emit::LANES`], its branches taken as
-/// selects ([`emit::Body::selects`]); the simplified or defined form is chosen, and the ops
-/// counted (and documented), as for [`generate`].
-pub fn generate_lanes(item: &syn::ItemFn, lanes: &syn::Path) -> syn::Result<Kernel> {
-    generate_in(item, lanes, Some(&emit::LANES))
+/// [`generate`] as a lane kernel: the models' cases written as selects
+/// ([`model::Cases::Selects`]: Shepperd's method), the body printed in [`emit::LANES`], its
+/// branches taken as selects ([`emit::Body::selects`]), in the form the scalar kernel of the
+/// same spec took — `simplified` is its [`Kernel::simplified`] — so that each lane does the
+/// scalar kernel's operations; the ops are counted (and documented) as for [`generate`].
+pub fn generate_lanes(
+    item: &syn::ItemFn,
+    lanes: &syn::Path,
+    simplified: bool,
+) -> syn::Result<Kernel> {
+    generate_in(item, lanes, Some((&emit::LANES, simplified)))
 }
 
-/// [`generate`], or with a lane `syntax`, [`generate_lanes`].
+/// [`generate`], or with a lane `syntax` and the scalar kernel's form, [`generate_lanes`].
 fn generate_in(
     item: &syn::ItemFn,
     real: &syn::Path,
-    lanes: Option<&dyn emit::Syntax>,
+    lanes: Option<(&dyn emit::Syntax, bool)>,
 ) -> syn::Result<Kernel> {
     let sig = &item.sig;
     if !sig.generics.params.is_empty() {
@@ -557,6 +565,10 @@ fn generate_in(
         params: &params,
         ret: parts[0],
         fresh: Fresh::default(),
+        cases: match lanes {
+            Some(_) => model::Cases::Selects,
+            None => model::Cases::Branches,
+        },
     };
     let (got, raw) = ev.top(body_expr)?;
     if got != parts {
@@ -611,16 +623,20 @@ fn generate_in(
         .fold(0usize, |n, e| {
             n.saturating_add(e.tree_size_capped(MAX_SIMPLIFY_WRITTEN + 1))
         });
-    let candidate = (size <= MAX_SIMPLIFY_NODES && written <= MAX_SIMPLIFY_WRITTEN).then(|| {
+    let try_simplified = match lanes {
+        Some((_, simplified)) => simplified,
+        None => size <= MAX_SIMPLIFY_NODES && written <= MAX_SIMPLIFY_WRITTEN,
+    };
+    let candidate = try_simplified.then(|| {
         let b = inlined.map(&mut |v| simp.simplify_all(v).exprs);
         let l = emit::lower(&b);
         (b, l)
     });
     let (body, mut lowered, is_simp) = match candidate {
-        Some((b, l)) if l.ops.total() < lr.ops.total() => (b, l, true),
+        Some((b, l)) if lanes.is_some() || l.ops.total() < lr.ops.total() => (b, l, true),
         _ => (raw, lr, false),
     };
-    if let Some(syntax) = lanes {
+    if let Some((syntax, _)) = lanes {
         lowered.body = emit::lower_in(&body.selects(), syntax).body;
     }
 
@@ -824,9 +840,7 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
         out.extend(k.tokens.clone());
         if let Some(lanes) = lanes {
             let lane_calls = emit::calls(&k.body).iter().all(|f| LANE_FUNCS.contains(f));
-            // At most one branch, taken as selects (both arms computed: more would multiply
-            // the work, and the code to compile).
-            if lane_calls && k.body.leaves().len() <= 2 {
+            if lane_calls {
                 let mut lane_item = item.clone();
                 lane_item.sig.ident = format_ident!("{}_lanes", k.name);
                 lane_item.attrs.push(syn::parse_quote!(
@@ -835,7 +849,13 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
                              loop compiled for wider vectors (AVX) must compile it too."]
                 ));
                 lane_item.attrs.push(syn::parse_quote!(#[inline(always)]));
-                out.extend(generate_lanes(&lane_item, lanes)?.tokens);
+                let lk = generate_lanes(&lane_item, lanes, k.simplified)?;
+                // At most one branch left once the models' cases are selects (Shepperd's
+                // four are), taken as selects of both arms: more would multiply the work,
+                // and the code to compile.
+                if lk.body.leaves().len() <= 2 {
+                    out.extend(lk.tokens);
+                }
             }
         }
         let name = format_ident!("{}", k.name);

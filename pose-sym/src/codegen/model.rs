@@ -674,8 +674,14 @@ impl Value {
     }
 
     /// The unit quaternion of a rotation matrix, scalar part made non-negative (the Toolbox's
-    /// convention at construction).
+    /// convention at construction), its cases as branches.
     pub fn from_matrix(&self) -> Result<Value, OpError> {
+        self.from_matrix_in(Cases::Branches)
+    }
+
+    /// [`from_matrix`](Self::from_matrix) with Shepperd's four cases written as `cases` says
+    /// (the lane kernels select them).
+    pub fn from_matrix_in(&self, cases: Cases) -> Result<Value, OpError> {
         match self.kind {
             Kind::Mat(2) => return Ok(self.map(Kind::SO2, |m| vec![m[0].clone(), m[2].clone()])),
             Kind::Mat(3) => {
@@ -703,7 +709,7 @@ impl Value {
         }
         Ok(Value {
             kind: Kind::UnitQuaternion,
-            body: self.body.flat_map(&mut shepperd_nonneg),
+            body: self.body.flat_map(&mut |r| shepperd_nonneg(r, cases)),
         })
     }
 
@@ -748,7 +754,7 @@ impl Value {
         let from_se3 = |f: &LeafFn| {
             self.body.flat_map(&mut |a| {
                 let t = a[9..12].to_vec();
-                shepperd_nonneg(&a[..9]).map(&mut |q| f(q, &t))
+                shepperd_nonneg(&a[..9], Cases::Branches).map(&mut |q| f(q, &t))
             })
         };
         Ok(match (self.kind, target) {
@@ -1183,81 +1189,155 @@ fn quat_log(q: &[Expr]) -> Body {
     Body::Leaf(v.iter().map(|x| &f * x).collect())
 }
 
+/// How a model with several cases is written: as branches (the scalar kernels: one case's
+/// work), or as one straight line that selects each case's inputs and outputs (the lane
+/// kernels: every lane may take another case, and only the selected work is done once).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cases {
+    /// `if`/`else` between the cases.
+    Branches,
+    /// Selects of the cases' inputs before the shared arithmetic, and of its outputs after.
+    Selects,
+}
+
 /// Shepperd's method: the quaternion of a rotation matrix from its largest of (trace,
 /// diagonal), so the square root is never of a small number.
 pub(super) fn shepperd(r: &[Expr]) -> Body {
-    shepperd_with(r, false)
+    shepperd_with(r, false, Cases::Branches)
 }
 
 /// Shepperd's method with the representative s ≥ 0: the trace case's s = √(1 + tr)/2 is
 /// never negative, and each diagonal case is multiplied by select(s < 0, −1, 1) — a product,
 /// not a branch, since a random rotation's sign is random (the branch mispredicted half the
 /// time: R → q at 1M rotations ran at 0.78× nalgebra).
-pub(super) fn shepperd_nonneg(r: &[Expr]) -> Body {
-    shepperd_with(r, true)
+pub(super) fn shepperd_nonneg(r: &[Expr], cases: Cases) -> Body {
+    shepperd_with(r, true, cases)
 }
 
-fn shepperd_with(r: &[Expr], nonneg: bool) -> Body {
+/// One case of Shepperd's method: the argument of its square root, and where each of
+/// [s, x, y, z] comes from — `None` for the case's own component (S/4, S = 2·√arg), else the
+/// numerator that is divided by S.
+type ShepperdCase = (Expr, [Option<Expr>; 4]);
+
+fn shepperd_with(r: &[Expr], nonneg: bool, cases: Cases) -> Body {
     let e = |i: usize, j: usize| r[i * 3 + j].clone();
     let one = Expr::one();
-    let quarter = Expr::frac(1, 4);
     let trace = e(0, 0) + e(1, 1) + e(2, 2);
-    // Each case: (s², the four components as functions of S = 2·sqrt(·)).
-    let case = |arg: Expr, which: usize| {
+    let (a, b, c) = (e(2, 1) - e(1, 2), e(0, 2) - e(2, 0), e(1, 0) - e(0, 1));
+    let (p01, p02, p12) = (e(0, 1) + e(1, 0), e(0, 2) + e(2, 0), e(1, 2) + e(2, 1));
+    // Each case's square-root argument, 1 + r_kk − (the other two) (1 + tr for the trace), as
+    // the two sums its branch is lowered to: the select form binds them by lets (so they are
+    // not regrouped with the other cases' terms), and each lane is the scalar kernel's bits.
+    let halves = [
+        (&one + e(0, 0), e(1, 1) + e(2, 2)),
+        (&one - e(1, 1), e(0, 0) - e(2, 2)),
+        (&one - e(0, 0), e(1, 1) - e(2, 2)),
+        (&one - e(0, 0), e(2, 2) - e(1, 1)),
+    ];
+    let arg = |k: usize| &halves[k].0 + &halves[k].1;
+    let table: [ShepperdCase; 4] = [
+        (
+            arg(0),
+            [None, Some(a.clone()), Some(b.clone()), Some(c.clone())],
+        ),
+        (
+            arg(1),
+            [Some(a), None, Some(p01.clone()), Some(p02.clone())],
+        ),
+        (arg(2), [Some(b), Some(p01), None, Some(p12.clone())]),
+        (arg(3), [Some(c), Some(p02), Some(p12), None]),
+    ];
+    // The four components from the square root's argument and the numerators.
+    let finish = |arg: &Expr, from: [Option<&Expr>; 4], sign_it: bool| {
         let big = Expr::int(2) * arg.sqrt();
         let inv = big.recip();
-        let mut q = vec![
-            (e(2, 1) - e(1, 2)) * &inv,
-            (e(0, 1) + e(1, 0)) * &inv,
-            (e(0, 2) + e(2, 0)) * &inv,
-            (e(1, 2) + e(2, 1)) * &inv,
-        ];
-        // Arrange [s, x, y, z] for the case: which = 0 (trace), 1 (x), 2 (y), 3 (z).
-        let sxyz = match which {
-            0 => vec![
-                &big * &quarter,
-                q[0].clone(),
-                (e(0, 2) - e(2, 0)) * &inv,
-                (e(1, 0) - e(0, 1)) * &inv,
-            ],
-            1 => vec![q.remove(0), &big * &quarter, q[0].clone(), q[1].clone()],
-            2 => vec![
-                (e(0, 2) - e(2, 0)) * &inv,
-                q[1].clone(),
-                &big * &quarter,
-                q[3].clone(),
-            ],
-            _ => vec![
-                (e(1, 0) - e(0, 1)) * &inv,
-                q[2].clone(),
-                q[3].clone(),
-                &big * &quarter,
-            ],
-        };
-        if nonneg && which != 0 {
+        let sxyz: Vec<Expr> = from
+            .iter()
+            .map(|n| match n {
+                None => &big * Expr::frac(1, 4),
+                Some(n) => *n * &inv,
+            })
+            .collect();
+        if nonneg && sign_it {
             let sign = signed(&sxyz[0], 1);
-            return Body::Leaf(sxyz.iter().map(|x| x * &sign).collect());
+            return sxyz.iter().map(|x| x * &sign).collect();
         }
-        Body::Leaf(sxyz)
+        sxyz
     };
+    // The case: trace > 0, else the largest diagonal entry (the first of equals).
     let ge = |a: Expr, b: Expr| Expr::call(Func::Ge, vec![a, b]);
-    let z_case = case(&one + e(2, 2) - e(0, 0) - e(1, 1), 3);
-    Body::Branch {
-        cond: Expr::call(Func::Gt, vec![trace.clone(), Expr::zero()]),
-        then: Box::new(case(&one + &trace, 0)),
-        otherwise: Box::new(Body::Branch {
-            cond: ge(e(0, 0), e(1, 1)),
-            then: Box::new(Body::Branch {
-                cond: ge(e(0, 0), e(2, 2)),
-                then: Box::new(case(&one + e(0, 0) - e(1, 1) - e(2, 2), 1)),
-                otherwise: Box::new(z_case.clone()),
-            }),
-            otherwise: Box::new(Body::Branch {
-                cond: ge(e(1, 1), e(2, 2)),
-                then: Box::new(case(&one + e(1, 1) - e(0, 0) - e(2, 2), 2)),
-                otherwise: Box::new(z_case),
-            }),
-        }),
+    let positive = |x: Expr| Expr::call(Func::Gt, vec![x, Expr::zero()]);
+    let mut conds = [
+        positive(trace.clone()),
+        ge(e(0, 0), e(1, 1)),
+        ge(e(0, 0), e(2, 2)),
+        ge(e(1, 1), e(2, 2)),
+    ];
+    match cases {
+        Cases::Branches => {
+            let leaf = |k: usize| {
+                let (arg, from) = &table[k];
+                let from = [0, 1, 2, 3].map(|i| from[i].as_ref());
+                Body::Leaf(finish(arg, from, k != 0))
+            };
+            let branch = |cond: &Expr, then: Body, otherwise: Body| Body::Branch {
+                cond: cond.clone(),
+                then: Box::new(then),
+                otherwise: Box::new(otherwise),
+            };
+            branch(
+                &conds[0],
+                leaf(0),
+                branch(
+                    &conds[1],
+                    branch(&conds[2], leaf(1), leaf(3)),
+                    branch(&conds[3], leaf(2), leaf(3)),
+                ),
+            )
+        }
+        Cases::Selects => {
+            // The halves, and r00 + r11 of the trace (as the branch form sums it), by lets.
+            let names = Fresh(3000).names(9);
+            let h: Vec<Expr> = names.iter().map(Expr::symbol).collect();
+            conds[0] = positive(&h[8] + e(2, 2));
+            // The same choice as the branches, as nested selects of the four cases' values.
+            let pick = |v: [Expr; 4]| {
+                let sel =
+                    |c: &Expr, a: Expr, b: Expr| Expr::call(Func::Select, vec![c.clone(), a, b]);
+                let [v0, v1, v2, v3] = v;
+                sel(
+                    &conds[0],
+                    v0,
+                    sel(
+                        &conds[1],
+                        sel(&conds[2], v1, v3.clone()),
+                        sel(&conds[3], v2, v3),
+                    ),
+                )
+            };
+            let arg = pick([0, 1, 2, 3].map(|k| &h[2 * k] + &h[2 * k + 1]));
+            let big = Expr::int(2) * arg.sqrt();
+            let inv = big.recip();
+            let own = &big * Expr::frac(1, 4);
+            let sxyz: Vec<Expr> = (0..4)
+                .map(|i| {
+                    pick([0, 1, 2, 3].map(|k| match &table[k].1[i] {
+                        None => own.clone(),
+                        Some(n) => n * &inv,
+                    }))
+                })
+                .collect();
+            // In the trace case s = S/4 > 0, so the sign is 1 there and the product exact.
+            let out = if nonneg {
+                let sign = signed(&sxyz[0], 1);
+                sxyz.iter().map(|x| x * &sign).collect()
+            } else {
+                sxyz
+            };
+            let mut values: Vec<Expr> = halves.into_iter().flat_map(|(u, v)| [u, v]).collect();
+            values.push(e(0, 0) + e(1, 1));
+            lets(names, values, Body::Leaf(out))
+        }
     }
 }
 
