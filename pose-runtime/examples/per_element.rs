@@ -136,6 +136,13 @@ fn main() {
             b::quat_from_matrix(&mats, &mut q4).unwrap();
             black_box(&q4);
         }
+        "to_quat_soa" => {
+            let f: [Vec<f64>; 9] = core::array::from_fn(|j| mats.iter().map(|m| m[j]).collect());
+            let mut o: [Vec<f64>; 4] = core::array::from_fn(|_| vec![0.0; n]);
+            let ins: [&[f64]; 9] = core::array::from_fn(|j| f[j].as_slice());
+            b::quat_from_matrix_soa(ins, o.each_mut().map(|v| v.as_mut_slice())).unwrap();
+            black_box(&o);
+        }
         "to_quat_nalgebra" => {
             let mut o = vec![na::UnitQuaternion::identity(); n];
             for (o, m) in o.iter_mut().zip(&mats) {

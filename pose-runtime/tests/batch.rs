@@ -7,6 +7,14 @@ use pose_runtime::batch as b;
 use pose_runtime::kernels as k;
 use pose_runtime::lanes::F64x4;
 
+/// Equal bits, or both NaN: Rust leaves a NaN's sign and payload unspecified (an optimiser
+/// may swap a commutative operation's operands, and with them which NaN propagates).
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
+}
+
 struct Rng(u64);
 impl Rng {
     fn f(&mut self) -> f64 {
@@ -305,7 +313,7 @@ fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
     for _ in 0..200 {
         angles.push(r.f() * 6.0);
     }
-    let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+    let same = |a: &[f64], b: &[f64]| same_bits(a, b);
     let mut w = Vec::new();
     for (i, th) in angles.iter().enumerate() {
         let a = [r.f() - 0.5, r.f() - 0.5, r.f() - 0.5];
@@ -429,7 +437,7 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
             }
         }
     }
-    let same = |a: &[f64; 3], b: &[f64; 3]| (0..3).all(|i| a[i].to_bits() == b[i].to_bits());
+    let same = |a: &[f64; 3], b: &[f64; 3]| same_bits(a, b);
     type Angles = (
         fn(&[[f64; 9]], &mut [[f64; 3]]) -> Result<(), b::LengthMismatch>,
         fn(&[f64; 9]) -> [f64; 3],
@@ -448,6 +456,92 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
             for (o, m) in o.iter().zip(&m) {
                 assert!(same(o, &scalar(m)), "order {i}: {m:?} (AVX {avx})");
             }
+        }
+    }
+    b::set_avx(true);
+}
+
+/// R → q over structure of arrays runs on lanes (`quat_from_matrix_lanes`: Shepperd's case
+/// chosen per lane, its square root's argument and numerators selected): each element is the scalar kernel's bits
+/// in each of the four cases, at their boundaries (trace 0, equal diagonal entries), at θ = 0,
+/// 1e-12, 1e-8, π − 1e-10 and π about the axes and between them, with signed zeros, on
+/// matrices that are not rotations (a negative square-root argument), with an infinity or NaN
+/// entry — each in every position of a group of four, on SSE2 halves and on AVX.
+#[test]
+fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
+    let mut r = Rng(23);
+    let pi = core::f64::consts::PI;
+    let mut special: Vec<[f64; 9]> = Vec::new();
+    let s3 = 1.0 / 3f64.sqrt();
+    let axes = [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [s3, s3, s3],
+        [s3, -s3, s3],
+        [
+            0.0,
+            -core::f64::consts::FRAC_1_SQRT_2,
+            core::f64::consts::FRAC_1_SQRT_2,
+        ],
+    ];
+    for a in axes {
+        for th in [
+            0.0,
+            1e-12,
+            1e-8,
+            0.5,
+            2.0,
+            pi / 2.0,
+            2.0 * pi / 3.0,
+            pi - 1e-10,
+            pi,
+        ] {
+            for sgn in [1.0, -1.0] {
+                let w = a.map(|x| sgn * th * x);
+                special.push(k::quat_to_matrix(&k::quat_exp(&w)));
+            }
+        }
+    }
+    // Exact boundaries: trace 0 (a rotation of 2π/3 about a diagonal, entries exact), equal
+    // diagonal entries with a non-positive trace, signed zeros.
+    special.push([0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
+    special.push([-0.0, 1.0, -0.0, -0.0, -0.0, 1.0, 1.0, -0.0, -0.0]);
+    special.push([-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0]);
+    special.push([-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0]);
+    special.push([1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0]);
+    special.push([-0.5, 0.0, 0.0, 0.0, -0.5, 0.0, 0.0, 0.0, -0.5]);
+    special.push([1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+    special.push([0.0; 9]);
+    special.push([-2.0, 0.0, 0.0, 0.0, -2.0, 0.0, 0.0, 0.0, -2.0]);
+    special.push([f64::NAN; 9]);
+    let mut odd = k::quat_to_matrix(&r.quat());
+    odd[4] = f64::INFINITY;
+    special.push(odd);
+    odd[4] = f64::NAN;
+    special.push(odd);
+    let mut m = Vec::new();
+    for s in &special {
+        for pos in 0..4 {
+            for j in 0..4 {
+                m.push(if j == pos {
+                    *s
+                } else {
+                    k::quat_to_matrix(&r.quat())
+                });
+            }
+        }
+    }
+    m.extend((0..10_000).map(|_| k::quat_to_matrix(&r.quat())));
+    for avx in [false, true] {
+        b::set_avx(avx);
+        let f = fields(&m);
+        let o = soa_out(m.len(), |o| b::quat_from_matrix_soa(ins(&f), o).unwrap());
+        for (o, m) in o.iter().zip(&m) {
+            assert!(
+                same_bits(o, &k::quat_from_matrix(m)),
+                "{m:?} (AVX {avx}): {o:?}"
+            );
         }
     }
     b::set_avx(true);
@@ -526,6 +620,8 @@ fn structure_of_arrays_batches_equal_the_scalar_kernels() {
             let fr = fields(&rs);
             let a = soa_out(n, |o| b::so3_to_rpy_zyx_soa(ins(&fr), o).unwrap());
             assert!(a.iter().zip(&rs).all(|(a, m)| *a == k::so3_to_rpy_zyx(m)));
+            let q = soa_out(n, |o| b::quat_from_matrix_soa(ins(&fr), o).unwrap());
+            assert!(q.iter().zip(&rs).all(|(q, m)| *q == k::quat_from_matrix(m)));
             let i = soa_out(n, |o| b::se3_inverse_soa(ins(&ft), o).unwrap());
             assert!(i.iter().zip(&ts).all(|(i, t)| *i == k::se3_inverse(t)));
             let i = soa_out(n, |o| b::quat_inverse_soa(ins(&fq), o).unwrap());
@@ -589,7 +685,11 @@ fn f32_lane_batches_equal_the_f32_kernels() {
     let ms: Vec<[f32; 9]> = (0..n)
         .map(|_| f(&k::quat_to_matrix(&r.quat())).try_into().unwrap())
         .collect();
-    let same = |a: &[f32], b: &[f32]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+    let same = |a: &[f32], b: &[f32]| {
+        a.iter()
+            .zip(b)
+            .all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
+    };
     let mut q = vec![[0.0f32; 4]; n];
     b::quat_exp(&ws, &mut q).unwrap();
     assert!(q.iter().zip(&ws).all(|(q, w)| same(q, &k::quat_exp(w))));

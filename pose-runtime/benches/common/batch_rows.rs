@@ -371,6 +371,27 @@ pub fn rows(n: usize, rounds: usize, reps: usize) {
     );
     black_box((&o4, &na_q));
     report(&format!("{n} R → q"), &["pose", "nalgebra"], &tm, false);
+    let fm: Vec<Vec<f64>> = (0..9)
+        .map(|j| mats.iter().map(|m| m[j]).collect())
+        .collect();
+    let mut fq: [Vec<f64>; 4] = core::array::from_fn(|_| vec![0.0; n]);
+    let tm = race(
+        rounds,
+        reps,
+        &mut [
+            &mut || {
+                let ins: [&[f64]; 9] = core::array::from_fn(|j| fm[j].as_slice());
+                b::quat_from_matrix_soa(ins, fq.each_mut().map(|v| v.as_mut_slice())).unwrap()
+            },
+            &mut || {
+                for (o, m) in na_q.iter_mut().zip(&na_rots) {
+                    *o = na::UnitQuaternion::from_rotation_matrix(m);
+                }
+            },
+        ],
+    );
+    black_box((&fq, &na_q));
+    report(&format!("{n} R → q SoA"), &["pose", "nalgebra"], &tm, false);
     let ws: Vec<[f64; 3]> = rpys.clone();
     let na_ws: Vec<na::Vector3<f64>> = ws.iter().map(|w| na::Vector3::from(*w)).collect();
     let tm = race(

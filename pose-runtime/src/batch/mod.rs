@@ -458,8 +458,25 @@ map! {
     quat_inverse, quat_inverse, 4, 4;
     /// The rotation matrix of each unit quaternion.
     quat_to_matrix, quat_to_matrix, 4, 9;
-    /// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0).
+    /// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0), through the scalar
+    /// kernel: its lane form (one square root and one division for four, the case selected)
+    /// runs from structure of arrays ([`quat_from_matrix_soa`]), but here, behind the
+    /// transposition of nine fields in and four out, at half the scalar kernel's speed.
     quat_from_matrix, quat_from_matrix, 9, 4;
+}
+
+/// Keeps LLVM's loop vectorizer off a lane loop (an empty `asm!`, which it cannot widen), so
+/// that the lanes are the elements of one group of four. Left to it, a loop of arithmetic
+/// alone (R → q, the compositions) was vectorized across groups — each vector the same lane
+/// of four consecutive groups, gathered with strided loads — and ran slower than the scalar
+/// kernel (4,096 R → q over structure of arrays: 6 ns an element against 4).
+#[inline(always)]
+pub(crate) fn lanes_only() {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: an empty instruction sequence: it touches no memory, stack or flags.
+    unsafe {
+        core::arch::asm!("", options(nomem, nostack, preserves_flags));
+    }
 }
 
 /// A lane map's loop over arrays of structures: four elements at a time gathered into lanes,
@@ -484,6 +501,7 @@ macro_rules! lanes_loop {
             }
         };
         for (x, o) in ins.iter().zip(outs) {
+            lanes_only();
             four(x, o);
         }
         if let Some(first) = in_rest.first() {

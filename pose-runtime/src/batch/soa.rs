@@ -96,6 +96,7 @@ macro_rules! soa_lanes_loop {
         let n = $n;
         let four = n - n % 4;
         for i in (0..four).step_by(4) {
+            super::lanes_only();
             // SAFETY: i + 4 <= four <= n, and every slice has length n (checked by the
             // caller): bounds checks of 20-odd slices a step took more time than the kernel.
             let $ld = |s: &[T]| T::load4(unsafe { s.get_unchecked(i..i + 4) });
@@ -163,6 +164,22 @@ map_soa! {
     /// The rotation matrix of each unit quaternion, structure of arrays (s, x, y, z in; the
     /// nine entries out, row-major).
     quat_to_matrix_soa, quat_to_matrix_lanes, 4, 9;
+    /// The unit quaternion (s ≥ 0) of each rotation matrix, structure of arrays (the nine
+    /// entries in, row-major; s, x, y, z out), four at a time through
+    /// `quat_from_matrix_lanes`: Shepperd's case chosen in each lane, its square root's
+    /// argument and numerators selected — one square root and one division for the four,
+    /// where the scalar kernel branches to its case — each the scalar kernel's bits.
+    ///
+    /// ```
+    /// use pose_runtime::{batch, kernels};
+    /// let r = kernels::so3_from_rpy_zyx(&[0.1f64, 3.0, -2.0]);
+    /// let m: [Vec<f64>; 9] = r.map(|v| vec![v; 5]);
+    /// let mut q: [Vec<f64>; 4] = core::array::from_fn(|_| vec![0.0; 5]);
+    /// let ins: [&[f64]; 9] = core::array::from_fn(|j| m[j].as_slice());
+    /// batch::quat_from_matrix_soa(ins, q.each_mut().map(|v| v.as_mut_slice())).unwrap();
+    /// assert_eq!([q[0][4], q[1][4], q[2][4], q[3][4]], kernels::quat_from_matrix(&r));
+    /// ```
+    quat_from_matrix_soa, quat_from_matrix_lanes, 9, 4;
     /// The (roll, pitch, yaw), zyx, of each rotation matrix, structure of arrays (the nine
     /// entries in, row-major; roll, pitch, yaw out), as [`so3_to_rpy_zyx`](super::so3_to_rpy_zyx).
     so3_to_rpy_zyx_soa, so3_to_rpy_zyx_lanes, 9, 3;
