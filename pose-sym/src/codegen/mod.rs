@@ -476,19 +476,38 @@ fn describe(body: &Body, depth: usize, out: &mut Vec<String>) {
 
 /// Generates one kernel from a parsed spec; `real` is the path of the scalar trait.
 pub fn generate(item: &syn::ItemFn, real: &syn::Path) -> syn::Result<Kernel> {
-    generate_in(item, real, None)
+    match generate_in(item, real, None)? {
+        Some(k) => Ok(k),
+        None => err(item.sig.span(), "a scalar kernel is always generated"),
+    }
 }
+
+/// The most leaves (one branch) a lane kernel may keep: its branches are taken as selects of
+/// every arm, and more would multiply the work, and the code to compile.
+pub const MAX_LANE_LEAVES: usize = 2;
 
 /// [`generate`] as a lane kernel: the models' cases written as selects
 /// ([`model::Cases::Selects`]: Shepperd's method), the body printed in [`emit::LANES`], its
 /// branches taken as selects ([`emit::Body::selects`]), in the form the scalar kernel of the
 /// same spec took — `simplified` is its [`Kernel::simplified`] — so that each lane does the
 /// scalar kernel's operations; the ops are counted (and documented) as for [`generate`].
+/// `None` where the body keeps more than [`MAX_LANE_LEAVES`] leaves (found before any
+/// simplification is spent on it).
+///
+/// ```
+/// use pose_sym::codegen::generate_lanes;
+/// let item = syn::parse_str("pub fn r2q(r: SO3) -> UnitQuaternion { from_matrix(r) }").unwrap();
+/// let lanes: syn::Path = syn::parse_str("crate::Lanes").unwrap();
+/// // Shepperd's four cases as selects: straight-line, one square root and one division.
+/// let k = generate_lanes(&item, &lanes, false).unwrap().unwrap();
+/// assert_eq!((k.body.leaves().len(), k.ops.div), (1, 1));
+/// assert_eq!(k.tokens.to_string().matches(". sqrt ()").count(), 1);
+/// ```
 pub fn generate_lanes(
     item: &syn::ItemFn,
     lanes: &syn::Path,
     simplified: bool,
-) -> syn::Result<Kernel> {
+) -> syn::Result<Option<Kernel>> {
     generate_in(item, lanes, Some((&emit::LANES, simplified)))
 }
 
@@ -497,7 +516,7 @@ fn generate_in(
     item: &syn::ItemFn,
     real: &syn::Path,
     lanes: Option<(&dyn emit::Syntax, bool)>,
-) -> syn::Result<Kernel> {
+) -> syn::Result<Option<Kernel>> {
     let sig = &item.sig;
     if !sig.generics.params.is_empty() {
         return err(
@@ -571,6 +590,9 @@ fn generate_in(
         },
     };
     let (got, raw) = ev.top(body_expr)?;
+    if lanes.is_some() && raw.leaves().len() > MAX_LANE_LEAVES {
+        return Ok(None);
+    }
     if got != parts {
         let names = |v: &[Kind]| {
             let n: Vec<String> = v.iter().map(|k| k.name()).collect();
@@ -736,7 +758,7 @@ fn generate_in(
             #result
         }
     };
-    Ok(Kernel {
+    Ok(Some(Kernel {
         name: sig.ident.to_string(),
         params,
         ret,
@@ -746,7 +768,7 @@ fn generate_in(
         simplified: is_simp,
         ops: c,
         tokens,
-    })
+    }))
 }
 
 /// The op count and the form emitted, as every back end's doc comment states them:
@@ -823,8 +845,8 @@ pub const LANE_FUNCS: &[crate::Func] = {
 /// its result's elements), so any kernel can be run generically — what the C and JavaScript
 /// back ends are tested against.
 ///
-/// With `lanes`, every kernel with at most one branch and no call but [`LANE_FUNCS`] is also
-/// emitted as `NAME_lanes`, straight-line (the branch as selects), generic over that trait
+/// With `lanes`, every kernel with no call but [`LANE_FUNCS`] and at most one branch once its
+/// models' cases are selects ([`generate_lanes`]) is also emitted as `NAME_lanes`, straight-line (the branch as selects), generic over that trait
 /// instead — the
 /// operations a SIMD lane type has (`+ − × ÷`, negation, literals, those functions, and
 /// comparisons to masks that a select takes: [`emit::LANES`]), so a batch can run it on
@@ -849,11 +871,9 @@ pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Resul
                              loop compiled for wider vectors (AVX) must compile it too."]
                 ));
                 lane_item.attrs.push(syn::parse_quote!(#[inline(always)]));
-                let lk = generate_lanes(&lane_item, lanes, k.simplified)?;
-                // At most one branch left once the models' cases are selects (Shepperd's
-                // four are), taken as selects of both arms: more would multiply the work,
-                // and the code to compile.
-                if lk.body.leaves().len() <= 2 {
+                // Left out where more than one branch is left once the models' cases are
+                // selects (Shepperd's four are).
+                if let Some(lk) = generate_lanes(&lane_item, lanes, k.simplified)? {
                     out.extend(lk.tokens);
                 }
             }
