@@ -1215,8 +1215,9 @@ pub(super) fn shepperd_nonneg(r: &[Expr], cases: Cases) -> Body {
 }
 
 /// One case of Shepperd's method: the argument of its square root, and where each of
-/// [s, x, y, z] comes from — `None` for the case's own component (S/4, S = 2·√arg), else the
-/// numerator that is divided by S.
+/// [s, x, y, z] comes from — `None` for the case's own component (arg/S = S/4, S = 2·√arg),
+/// else the numerator that is divided by S. So each component is one product by 1/S, and the
+/// lane form selects the numerators (the argument among them) before one product each.
 type ShepperdCase = (Expr, [Option<Expr>; 4]);
 
 fn shepperd_with(r: &[Expr], nonneg: bool, cases: Cases) -> Body {
@@ -1254,7 +1255,7 @@ fn shepperd_with(r: &[Expr], nonneg: bool, cases: Cases) -> Body {
         let sxyz: Vec<Expr> = from
             .iter()
             .map(|n| match n {
-                None => &big * Expr::frac(1, 4),
+                None => arg * &inv,
                 Some(n) => *n * &inv,
             })
             .collect();
@@ -1315,19 +1316,20 @@ fn shepperd_with(r: &[Expr], nonneg: bool, cases: Cases) -> Body {
                     ),
                 )
             };
-            let arg = pick([0, 1, 2, 3].map(|k| &h[2 * k] + &h[2 * k + 1]));
-            let big = Expr::int(2) * arg.sqrt();
+            let d = [0, 1, 2, 3].map(|k| &h[2 * k] + &h[2 * k + 1]);
+            let big = Expr::int(2) * pick(d.clone()).sqrt();
             let inv = big.recip();
-            let own = &big * Expr::frac(1, 4);
+            // Each component's numerator selected, then one product: 16 selects in all.
             let sxyz: Vec<Expr> = (0..4)
                 .map(|i| {
-                    pick([0, 1, 2, 3].map(|k| match &table[k].1[i] {
-                        None => own.clone(),
-                        Some(n) => n * &inv,
-                    }))
+                    let n = [0, 1, 2, 3].map(|k| match &table[k].1[i] {
+                        None => d[k].clone(),
+                        Some(n) => n.clone(),
+                    });
+                    pick(n) * &inv
                 })
                 .collect();
-            // In the trace case s = S/4 > 0, so the sign is 1 there and the product exact.
+            // In the trace case s = arg/S > 0, so the sign is 1 there and the product exact.
             let out = if nonneg {
                 let sign = signed(&sxyz[0], 1);
                 sxyz.iter().map(|x| x * &sign).collect()
