@@ -15,6 +15,20 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
         .all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
 }
 
+/// Each special input in each position of a group of four (a lane), the other three from
+/// `other`: groups of four, one after another.
+fn in_every_position<T: Copy>(special: &[T], mut other: impl FnMut() -> T) -> Vec<T> {
+    let mut m = Vec::new();
+    for s in special {
+        for pos in 0..4 {
+            for j in 0..4 {
+                m.push(if j == pos { *s } else { other() });
+            }
+        }
+    }
+    m
+}
+
 struct Rng(u64);
 impl Rng {
     fn f(&mut self) -> f64 {
@@ -404,20 +418,8 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
     let mut inf = k::so3_from_rpy_zyx(&[0.3, 0.2, 0.1]);
     inf[0] = f64::INFINITY;
     special.push(inf);
-    let mut m = Vec::new();
-    for s in &special {
-        for pos in 0..4 {
-            for j in 0..4 {
-                m.push(if j == pos {
-                    *s
-                } else {
-                    k::so3_from_rpy_zyx(&[3.0 * r.f(), 1.5 * r.f(), 3.0 * r.f()])
-                });
-            }
-        }
-    }
-    // And the same near the other orders' and ZYZ's singular points.
-    for s in [
+    // And near the other orders' and ZYZ's singular points.
+    special.extend([
         k::so3_from_rpy_xyz(&[0.3, h, 0.2]),
         k::so3_from_rpy_xyz(&[0.3, -h, -0.0]),
         k::so3_from_rpy_yxz(&[0.3, h, pi]),
@@ -426,17 +428,10 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
         k::so3_from_eul(&[0.3, 1e-12, 0.2]),
         k::so3_from_eul(&[0.3, pi, 0.2]),
         k::so3_from_eul(&[-0.0, pi - 1e-10, pi]),
-    ] {
-        for pos in 0..4 {
-            for j in 0..4 {
-                m.push(if j == pos {
-                    s
-                } else {
-                    k::so3_from_rpy_zyx(&[3.0 * r.f(), 1.5 * r.f(), 3.0 * r.f()])
-                });
-            }
-        }
-    }
+    ]);
+    let m = in_every_position(&special, || {
+        k::so3_from_rpy_zyx(&[3.0 * r.f(), 1.5 * r.f(), 3.0 * r.f()])
+    });
     let same = |a: &[f64; 3], b: &[f64; 3]| same_bits(a, b);
     type Angles = (
         fn(&[[f64; 9]], &mut [[f64; 3]]) -> Result<(), b::LengthMismatch>,
@@ -520,18 +515,7 @@ fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
     special.push(odd);
     odd[4] = f64::NAN;
     special.push(odd);
-    let mut m = Vec::new();
-    for s in &special {
-        for pos in 0..4 {
-            for j in 0..4 {
-                m.push(if j == pos {
-                    *s
-                } else {
-                    k::quat_to_matrix(&r.quat())
-                });
-            }
-        }
-    }
+    let mut m = in_every_position(&special, || k::quat_to_matrix(&r.quat()));
     m.extend((0..10_000).map(|_| k::quat_to_matrix(&r.quat())));
     for avx in [false, true] {
         b::set_avx(avx);
