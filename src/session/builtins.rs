@@ -24,6 +24,7 @@ impl Session {
         if super::registry::lookup(name).is_none() {
             if let Some((
                 o @ (Value::Pose(_)
+                | Value::Array(_)
                 | Value::Quat(_)
                 | Value::Twist2(_)
                 | Value::Twist3(_)
@@ -234,11 +235,21 @@ impl Session {
             "tr2eul" => {
                 let flip = a.flag("flip");
                 a.count(&[1])?;
+                if let Value::Array(arr) = a.val(0) {
+                    // One row per rotation, by the batch.
+                    return Ok(super::arrays::to_eul(&arr.rotations(), flip, deg));
+                }
                 let e = c::tr2eul(&a.rot3(0)?, flip);
                 fixed(&(if deg { e.map(f64::to_degrees) } else { e }).transpose())
             }
             "rpy2r" | "rpy2tr" => {
                 let order = rpy_order(a);
+                if a.len() == 1 && super::arrays::angle_rows(a.val(0), false).is_some() {
+                    return a.fail(
+                        0,
+                        format!("{name} takes one (roll, pitch, yaw): for many rows A, SO3.rpy(A) or SE3.rpy(A) makes an array of that many (R.torpy() gives the rows back)"),
+                    );
+                }
                 let v = a.nums(3)?;
                 let r = c::rpy2r(ang(v[0]), ang(v[1]), ang(v[2]), order);
                 if name == "rpy2r" {
@@ -250,6 +261,10 @@ impl Session {
             "tr2rpy" => {
                 let order = rpy_order(a);
                 a.count(&[1])?;
+                if let Value::Array(arr) = a.val(0) {
+                    // One row per rotation, by the batch.
+                    return Ok(super::arrays::to_rpy(&arr.rotations(), order, deg));
+                }
                 let e = c::tr2rpy(&a.rot3(0)?, order);
                 fixed(&(if deg { e.map(f64::to_degrees) } else { e }).transpose())
             }
@@ -481,6 +496,15 @@ impl Session {
                 fixed(&c::qvmul(&q, &a.vec3(1)?).transpose())
             }
             // Objects.
+            "SO3" | "SE3" | "UnitQuaternion" if !a.is_empty() && matches!(a.val(0), Value::Array(_)) => {
+                a.count(&[1])?;
+                let Value::Array(arr) = a.val(0) else {
+                    return a.fail(0, format!("{name} of an array takes the array alone"));
+                };
+                let arr = arr.clone();
+                let mut none = Args::new(name, s, Vec::new());
+                return super::objects::array_method(&arr, name, &mut none, s);
+            }
             "SO3" => match a.len() {
                 0 => pose(PoseKind::SO3, DMatrix::identity(3, 3)),
                 _ => {
@@ -823,6 +847,7 @@ impl Session {
                 let (r, k) = match a.val(0) {
                     Value::Num(m) => m.shape(),
                     Value::Str(t) => (1, t.chars().count()),
+                    Value::Array(v) => (1, v.len()),
                     _ => (1, 1),
                 };
                 if a.len() == 2 {
@@ -842,6 +867,7 @@ impl Session {
                 let (r, k) = match a.val(0) {
                     Value::Num(m) => m.shape(),
                     Value::Str(t) => (1, t.chars().count()),
+                    Value::Array(v) => (1, v.len()),
                     _ => (1, 1),
                 };
                 scalar(match name {

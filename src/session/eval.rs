@@ -187,6 +187,7 @@ impl Session {
                         }
                         Value::Num(m) => self.index(&m, args, e.span),
                         Value::Sym(v) => self.index_sym(&v, args, e.span),
+                        Value::Array(a) => self.index_array(&a, args, e.span),
                         other => err(
                             f.span,
                             format!("a {} cannot be called or indexed", other.type_name()),
@@ -197,6 +198,7 @@ impl Session {
                     Some(Value::Num(m)) => self.index(&m, args, e.span),
                     Some(Value::Sym(v)) => self.index_sym(&v, args, e.span),
                     Some(Value::Complex(m)) => self.index_complex(&m, args, e.span),
+                    Some(Value::Array(a)) => self.index_array(&a, args, e.span),
                     Some(Value::Func(l)) => {
                         let vals = self.eval_args(args)?;
                         self.apply(&l, vals, e.span)
@@ -512,6 +514,30 @@ impl Session {
         ))
     }
 
+    /// `R(i)` of a pose array: one value (the object), or an array of several (`R(2:end)`).
+    pub(super) fn index_array(
+        &mut self,
+        a: &super::arrays::PoseArray,
+        args: &[Ex],
+        s: Span,
+    ) -> R<Value> {
+        if args.len() != 1 {
+            return err(
+                s,
+                format!("a {} is indexed by one list: R(i), R(2:end)", a.type_name()),
+            );
+        }
+        let ix = self.positions(&args[0], a.len())?;
+        if ix.is_empty() {
+            return err(
+                s,
+                format!("the index selects none of the {}", a.type_name()),
+            );
+        }
+        let ix: Vec<usize> = ix.into_iter().map(|i| i - 1).collect();
+        Ok(a.pick(&ix))
+    }
+
     /// Indexing a symbolic matrix: the same positions as a numeric one.
     pub(super) fn index_sym(&mut self, v: &SymValue, args: &[Ex], s: Span) -> R<Value> {
         let Some(m) = v.to_matrix() else {
@@ -531,6 +557,7 @@ impl Session {
             | Value::Complex(_)
             | Value::Quat(_)
             | Value::Pose(_)
+            | Value::Array(_)
             | Value::Twist2(_)
             | Value::Twist3(_)
             | Value::Line(_)

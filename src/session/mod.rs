@@ -22,6 +22,7 @@
 //! ```
 
 mod args;
+pub mod arrays;
 mod builtins;
 mod complex;
 mod eval;
@@ -696,6 +697,12 @@ fn about(name: &str, v: &Value) -> String {
             let (t, size) = p.kind().rust_type();
             format!("{name} [{t}] : 1x1 ({size} bytes)")
         }
+        Value::Array(a) => format!(
+            "{name} [Vec<[f64; {}]>] : 1x{} ({} bytes)",
+            a.width(),
+            a.len(),
+            a.len() * a.width() * 8
+        ),
         Value::Quat(_) => format!(
             "{name} [{}] : 1x1 ({} bytes)",
             std::any::type_name::<pose_runtime::types::UnitQuaternion<f64>>(),

@@ -149,6 +149,13 @@ impl Session {
                 ),
             ),
             (BinOp::Mul, Value::Pose(a), Value::Num(v)) => act(&a, &v, s),
+            (BinOp::Mul, Value::Array(a), Value::Num(v)) => super::arrays::act(&a, &v, s),
+            (BinOp::Mul, x @ Value::Array(_), y) | (BinOp::Mul, x, y @ Value::Array(_))
+                if matches!(y, Value::Array(_) | Value::Pose(_) | Value::Quat(_))
+                    && matches!(x, Value::Array(_) | Value::Pose(_) | Value::Quat(_)) =>
+            {
+                super::arrays::compose(&x, &y, s)
+            }
             (BinOp::Mul, Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qmul(&a, &b))),
             (BinOp::Div, Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qmul(&a, &qinv(&b)))),
             (BinOp::ElMul, Value::Quat(a), Value::Quat(b)) => Ok(Value::Quat(qunit(&qmul(&a, &b)))),
@@ -418,6 +425,7 @@ impl Session {
                     dm(&interp_se3(&m4(&p.m()), &m4(&q.m()), t)),
                 ))
             }
+            (Value::Array(arr), _) => array_method(arr, name, &mut a, s),
             (Value::Func(f), _) => err(
                 s,
                 format!(
@@ -465,6 +473,28 @@ impl Session {
                 ),
             };
         }
+        // The Toolbox's order option, taken once (and only by the rpy constructors).
+        let order = if method == "rpy" {
+            rpy_order(&mut a)
+        } else {
+            c::RpyOrder::Zyx
+        };
+        // Many rows of angles: an array of as many values, by the batch.
+        if matches!(class, "SO3" | "SE3" | "UnitQuaternion")
+            && matches!(method, "rpy" | "eul")
+            && a.len() == 1
+        {
+            if let Some(rows) = super::arrays::angle_rows(a.val(0), deg) {
+                let width = if class == "SE3" { 12 } else { 9 };
+                super::arrays::check_size(rows.len(), width, class, s)?;
+                let r = if method == "rpy" {
+                    super::arrays::from_rpy(&rows, order)
+                } else {
+                    super::arrays::from_eul(&rows)
+                };
+                return Ok(Value::Array(super::arrays::of_rotations(class, r)));
+            }
+        }
         let rot: Option<Matrix3<f64>> = match method {
             "Rx" | "Ry" | "Rz" => {
                 let th = ang(a.nums(1)?[0]);
@@ -479,7 +509,6 @@ impl Session {
                 Some(c::eul2r(ang(v[0]), ang(v[1]), ang(v[2])))
             }
             "rpy" => {
-                let order = rpy_order(&mut a);
                 let v = a.nums(3)?;
                 Some(c::rpy2r(ang(v[0]), ang(v[1]), ang(v[2]), order))
             }
@@ -589,6 +618,59 @@ pub(super) fn oa(a: &Args) -> R<Matrix3<f64>> {
         );
     }
     Ok(c::oa2r(&o, &ap))
+}
+
+/// A method of a pose array: the conversions by the batch (`.torpy`, `.toeul`, `.double`,
+/// `.UnitQuaternion`, `.SO3`, `.SE3`, `.inv`), each giving one value per element.
+pub(super) fn array_method(
+    arr: &super::arrays::PoseArray,
+    name: &str,
+    a: &mut Args,
+    s: Span,
+) -> R<Value> {
+    use super::arrays::{self as ar, PoseArray};
+    use std::rc::Rc;
+    match (arr, name) {
+        (_, "torpy") => {
+            let order = rpy_order(a);
+            a.count(&[0])?;
+            Ok(ar::to_rpy(&arr.rotations(), order, false))
+        }
+        (_, "toeul") => {
+            let flip = a.flag("flip");
+            a.count(&[0])?;
+            Ok(ar::to_eul(&arr.rotations(), flip, false))
+        }
+        (_, "inv") => {
+            a.count(&[0])?;
+            Ok(Value::Array(arr.inverse()))
+        }
+        (PoseArray::Quat(q), "double") => {
+            a.count(&[0])?;
+            Ok(ar::quat_rows(q))
+        }
+        (PoseArray::SO3(_) | PoseArray::SE3(_), "UnitQuaternion") => {
+            a.count(&[0])?;
+            Ok(Value::Array(PoseArray::Quat(Rc::new(arr.quaternions()))))
+        }
+        (PoseArray::Quat(_) | PoseArray::SE3(_), "SO3") => {
+            a.count(&[0])?;
+            Ok(Value::Array(PoseArray::SO3(Rc::new(arr.rotations().into_owned()))))
+        }
+        (PoseArray::SO3(_) | PoseArray::Quat(_), "SE3") => {
+            a.count(&[0])?;
+            Ok(Value::Array(ar::of_rotations("SE3", arr.rotations().into_owned())))
+        }
+        _ => err(
+            s,
+            format!(
+                "a {} of {} has no method '{name}' here (the arrays convert with .torpy, .toeul, .UnitQuaternion, .SO3, .SE3, .inv{}; index one for the rest: R(1).{name})",
+                arr.type_name(),
+                arr.len(),
+                if matches!(arr, PoseArray::Quat(_)) { ", .double" } else { "" }
+            ),
+        ),
+    }
 }
 
 /// `.toeul`, `.torpy`, `.toangvec` of a rotation.

@@ -283,6 +283,8 @@ pub enum Value {
     Line(Plucker),
     /// An SO2/SE2/SO3/SE3 object.
     Pose(Pose),
+    /// Two or more SO3, SE3 or UnitQuaternion values (`SO3.rpy(A)` of an N×3 `A`).
+    Array(super::arrays::PoseArray),
     /// An anonymous function.
     Func(Rc<Lambda>),
     /// The outputs of a call with several (`[th, v] = tr2angvec(R)`).
@@ -368,6 +370,7 @@ impl Value {
             Value::Twist3(_) => "Twist (3D)",
             Value::Line(_) => "Plucker",
             Value::Pose(p) => p.kind().name(),
+            Value::Array(a) => a.type_name(),
             Value::Func(_) => "function_handle",
             Value::List(_) => "list of outputs",
             Value::Nothing => "nothing",
@@ -406,6 +409,7 @@ impl Value {
             Value::Twist3(t) => twist3_text(t),
             Value::Line(l) => l.to_string(),
             Value::Pose(p) => format_short(&mat_rows(&p.m())),
+            Value::Array(a) => a.display(),
             Value::Func(f) => format!(
                 "    @({}) {}",
                 f.params.join(", "),
@@ -463,6 +467,7 @@ impl Value {
             }
             Value::Line(l) => json!({"v": l.moment(), "w": l.direction()}),
             Value::Pose(p) => json!({"type": p.kind().name(), "T": m_json(&p.m())}),
+            Value::Array(a) => a.to_json(),
             Value::Func(_) => json!(self.display().trim()),
             Value::List(v) => Json::Array(v.iter().map(Value::to_json).collect()),
             Value::Nothing => Json::Null,

@@ -1,0 +1,186 @@
+//! Pose arrays in the session: `SO3.rpy(A)`, `SE3.rpy(A)`, `UnitQuaternion.rpy(A)` and
+//! `SO3.eul(A)` of an N×3 `A` make N values at once (the batch path), `R.torpy()`,
+//! `R.toeul()`, `tr2rpy(R)` give N×3 back, `R(i)` is one object, `R * P` acts column by
+//! column and `R * S` composes pairwise — each checked against nalgebra, element by element,
+//! and against the session's own single objects.
+
+use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+use pose::session::arrays::PoseArray;
+use pose::session::value::Value;
+use pose::session::Session;
+
+fn num(s: &Session, name: &str) -> nalgebra::DMatrix<f64> {
+    match s.var(name) {
+        Some(Value::Num(m)) => (**m).clone(),
+        other => panic!("{name} = {other:?}"),
+    }
+}
+
+fn array(s: &Session, name: &str) -> PoseArray {
+    match s.var(name) {
+        Some(Value::Array(a)) => a.clone(),
+        other => panic!("{name} = {other:?}"),
+    }
+}
+
+/// The rotation of roll, pitch, yaw about x, y, z (zyx: R = Rz(yaw)·Ry(pitch)·Rx(roll)).
+fn rpy(a: &nalgebra::DMatrix<f64>, i: usize) -> Rotation3<f64> {
+    Rotation3::from_euler_angles(a[(i, 0)], a[(i, 1)], a[(i, 2)])
+}
+
+#[test]
+fn rows_of_angles_make_arrays_that_agree_with_nalgebra() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run(
+        "rng(3); n = 20000; A = [(rand(n, 1) - 0.5) * 6, (rand(n, 1) - 0.5) * 3, (rand(n, 1) - 0.5) * 6];
+         R = SO3.rpy(A); E = R.torpy(); F = tr2rpy(R, 'deg'); Q = UnitQuaternion.rpy(A);
+         D = Q.double(); T = SE3.rpy(A); G = T.torpy(); P = rand(3, n) - 0.5; RP = R * P;
+         S = SO3.eul(A); Z = S.toeul(); k = numel(R); R7 = R(7); QR = UnitQuaternion(R).double();",
+    )
+    .unwrap();
+    let a = num(&s, "A");
+    let n = a.nrows();
+    assert_eq!(num(&s, "k")[(0, 0)], n as f64);
+    let (PoseArray::SO3(r), PoseArray::SE3(t)) = (array(&s, "R"), array(&s, "T")) else {
+        panic!("classes")
+    };
+    let (e, f, d, g, p, rp) = (
+        num(&s, "E"),
+        num(&s, "F"),
+        num(&s, "D"),
+        num(&s, "G"),
+        num(&s, "P"),
+        num(&s, "RP"),
+    );
+    let qr = num(&s, "QR");
+    for i in 0..n {
+        let want = rpy(&a, i);
+        for (j, w) in want.matrix().transpose().iter().enumerate() {
+            // Row-major: the transpose's column-major order.
+            assert!((r[i][j] - w).abs() < 4e-16, "R({}) entry {j}", i + 1);
+            assert!((t[i][j] - w).abs() < 4e-16, "T({}) entry {j}", i + 1);
+        }
+        assert_eq!(&t[i][9..], &[0.0; 3]);
+        // Pitch within ±1.5 and roll, yaw within ±3: the angles come back.
+        for j in 0..3 {
+            assert!((e[(i, j)] - a[(i, j)]).abs() < 1e-12, "E row {}", i + 1);
+            assert!((g[(i, j)] - a[(i, j)]).abs() < 1e-12, "G row {}", i + 1);
+            assert!((f[(i, j)] - a[(i, j)].to_degrees()).abs() < 1e-10);
+        }
+        let q = UnitQuaternion::from_rotation_matrix(&want);
+        let sign = if q.w < 0.0 { -1.0 } else { 1.0 };
+        for (j, w) in [q.w, q.i, q.j, q.k].iter().enumerate() {
+            assert!((d[(i, j)] - sign * w).abs() < 1e-15, "Q({}) {j}", i + 1);
+            assert!(
+                (qr[(i, j)] - sign * w).abs() < 1e-15,
+                "UnitQuaternion(R)({}) {j}",
+                i + 1
+            );
+        }
+        let x = want * Vector3::new(p[(0, i)], p[(1, i)], p[(2, i)]);
+        for j in 0..3 {
+            assert!((rp[(j, i)] - x[j]).abs() < 1e-15, "R * P column {}", i + 1);
+        }
+    }
+    // One element is the ordinary object, the same as the single constructor's.
+    s.run("one = SO3.rpy(A(7, :)); r7 = R(7); d = norm(r7.R - one.R);")
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(matches!(s.var("r7"), Some(Value::Pose(_))));
+    assert!(num(&s, "d")[(0, 0)] < 1e-15);
+    // ZYZ Euler: θ = pitch + 1.5 ∈ (0, 3) away from the singular θ = 0, π comes back.
+    s.run("A(:, 2) = A(:, 2) + 1.5; S = SO3.eul(A); Z = S.toeul();")
+        .unwrap();
+    let (a, z) = (num(&s, "A"), num(&s, "Z"));
+    for i in 0..n {
+        for j in 0..3 {
+            assert!((z[(i, j)] - a[(i, j)]).abs() < 1e-11, "toeul row {}", i + 1);
+        }
+    }
+}
+
+#[test]
+fn arrays_compose_pairwise_and_with_one_object() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run(
+        "rng(4); A = rand(500, 3) - 0.5; B = rand(500, 3) - 0.5;
+         R = SO3.rpy(A); S = SO3.rpy(B); C = (R * S).torpy(); L = (R * S(1)).torpy();
+         I = (R * R.inv()).torpy(); Q = UnitQuaternion.rpy(A); W = (Q * UnitQuaternion.rpy(B)).double();
+         T = SE3.rpy(A); U = (T * SE3(1, 2, 3)); V = U(5); t5 = transl(V);",
+    )
+    .unwrap();
+    let (a, b, c, l, i, w) = (
+        num(&s, "A"),
+        num(&s, "B"),
+        num(&s, "C"),
+        num(&s, "L"),
+        num(&s, "I"),
+        num(&s, "W"),
+    );
+    for k in 0..500 {
+        let want = rpy(&a, k) * rpy(&b, k);
+        let (x, y, z) = want.euler_angles();
+        let lw = (rpy(&a, k) * rpy(&b, 0)).euler_angles();
+        for (j, v) in [x, y, z].iter().enumerate() {
+            assert!((c[(k, j)] - v).abs() < 1e-12, "R * S row {}", k + 1);
+            assert!(i[(k, j)].abs() < 1e-12);
+        }
+        for (j, v) in [lw.0, lw.1, lw.2].iter().enumerate() {
+            assert!((l[(k, j)] - v).abs() < 1e-12, "R * S(1) row {}", k + 1);
+        }
+        let q = UnitQuaternion::from_rotation_matrix(&want);
+        let dot = w[(k, 0)] * q.w + w[(k, 1)] * q.i + w[(k, 2)] * q.j + w[(k, 3)] * q.k;
+        assert!((dot.abs() - 1.0).abs() < 1e-14, "Q * Q' row {}", k + 1);
+    }
+    // (R, 0)·(I, (1, 2, 3)): the translation is R·(1, 2, 3).
+    let t5 = num(&s, "t5");
+    let x = rpy(&a, 4) * Vector3::new(1.0, 2.0, 3.0);
+    for j in 0..3 {
+        assert!((t5[j] - x[j]).abs() < 1e-14, "{t5}");
+    }
+}
+
+#[test]
+fn bad_uses_of_arrays_are_errors_that_keep_the_session() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run("A = [0.1 0.2 0.3; 0.4 0.5 0.6; 0 0 0]; R = SO3.rpy(A);")
+        .unwrap();
+    for (src, want) in [
+        (
+            "R * ones(3, 2)",
+            "acts on a 3x3 matrix (a column each) or on one 3-vector, got 3x2",
+        ),
+        (
+            "R * SO3.rpy(A(1:2, :))",
+            "needs one length (or one object), got 3 and 2",
+        ),
+        ("R(4)", "index 4 is out of range 1..3"),
+        ("R(1, 2)", "is indexed by one list"),
+        ("R(1) = 3", "it cannot be indexed"),
+        ("R.plot()", "index one for the rest: R(1).plot"),
+        ("rpy2r(A)", "SO3.rpy(A) or SE3.rpy(A) makes an array"),
+        ("R * UnitQuaternion()", "needs poses of one class"),
+        (
+            "x = SE3.rpy(zeros(1e6, 3))",
+            "1000000 SE3 values take 12 doubles each",
+        ),
+    ] {
+        let e = s.run(src).unwrap_err();
+        assert!(e.message.contains(want), "{src}: {e}");
+        // Nothing typed is lost.
+        assert!(
+            matches!(s.var("R"), Some(Value::Array(a)) if a.len() == 3),
+            "{src}"
+        );
+    }
+    // Printed: each value under its index; past the print limit, a note.
+    s.run("R(2:3)").unwrap();
+    let out = s.take_output();
+    assert!(
+        out.starts_with("ans =\n  (1) =\n") && out.contains("  (2) =\n    1    0    0"),
+        "{out}"
+    );
+    s.run("B = SO3.rpy(zeros(200000, 3))").unwrap();
+    assert!(s
+        .take_output()
+        .contains("a SO3 array of 200000: more than 1000000 elements"));
+}
