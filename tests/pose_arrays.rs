@@ -105,7 +105,7 @@ fn arrays_compose_pairwise_and_with_one_object() {
         "rng(4); A = rand(500, 3) - 0.5; B = rand(500, 3) - 0.5;
          R = SO3.rpy(A); S = SO3.rpy(B); C = (R * S).torpy(); L = (R * S(1)).torpy();
          I = (R * R.inv()).torpy(); Q = UnitQuaternion.rpy(A); W = (Q * UnitQuaternion.rpy(B)).double();
-         T = SE3.rpy(A); U = (T * SE3(1, 2, 3)); V = U(5); t5 = transl(V);",
+         T = SE3.rpy(A); U = (T * SE3(1, 2, 3)); V = U(5); t5 = transl(V); ts = U.t;",
     )
     .unwrap();
     let (a, b, c, l, i, w) = (
@@ -131,11 +131,13 @@ fn arrays_compose_pairwise_and_with_one_object() {
         let dot = w[(k, 0)] * q.w + w[(k, 1)] * q.i + w[(k, 2)] * q.j + w[(k, 3)] * q.k;
         assert!((dot.abs() - 1.0).abs() < 1e-14, "Q * Q' row {}", k + 1);
     }
-    // (R, 0)·(I, (1, 2, 3)): the translation is R·(1, 2, 3).
-    let t5 = num(&s, "t5");
+    // (R, 0)·(I, (1, 2, 3)): the translation is R·(1, 2, 3), in U(5) and in row 5 of U.t.
+    let (t5, ts) = (num(&s, "t5"), num(&s, "ts"));
+    assert_eq!(ts.shape(), (500, 3));
     let x = rpy(&a, 4) * Vector3::new(1.0, 2.0, 3.0);
     for j in 0..3 {
         assert!((t5[j] - x[j]).abs() < 1e-14, "{t5}");
+        assert_eq!(ts[(4, j)], t5[j]);
     }
 }
 
@@ -172,6 +174,11 @@ fn bad_uses_of_arrays_are_errors_that_keep_the_session() {
             "{src}"
         );
     }
+    // As JSON (`pose eval --json`): each value as the object's JSON.
+    let j = s.var("R").unwrap().to_json();
+    assert_eq!(j["type"], "SO3 array");
+    assert_eq!(j["values"].as_array().map(Vec::len), Some(3));
+    assert_eq!(j["values"][2]["T"][0][0], 1.0);
     // Printed: each value under its index; past the print limit, a note.
     s.run("R(2:3)").unwrap();
     let out = s.take_output();

@@ -645,6 +645,11 @@ pub(super) fn array_method(
             a.count(&[0])?;
             Ok(Value::Array(arr.inverse()))
         }
+        (PoseArray::SE3(v), "t") => {
+            a.count(&[0])?;
+            let t: Vec<[f64; 3]> = v.iter().map(|x| [x[9], x[10], x[11]]).collect();
+            Ok(ar::rows3(&t, false))
+        }
         (PoseArray::Quat(q), "double") => {
             a.count(&[0])?;
             Ok(ar::quat_rows(q))
@@ -667,7 +672,11 @@ pub(super) fn array_method(
                 "a {} of {} has no method '{name}' here (the arrays convert with .torpy, .toeul, .UnitQuaternion, .SO3, .SE3, .inv{}; index one for the rest: R(1).{name})",
                 arr.type_name(),
                 arr.len(),
-                if matches!(arr, PoseArray::Quat(_)) { ", .double" } else { "" }
+                match arr {
+                    PoseArray::Quat(_) => ", .double",
+                    PoseArray::SE3(_) => ", .t",
+                    PoseArray::SO3(_) => "",
+                }
             ),
         ),
     }
