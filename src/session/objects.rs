@@ -664,6 +664,7 @@ pub(super) fn array_method(
         }
         (PoseArray::SO3(_) | PoseArray::Quat(_), "SE3") => {
             a.count(&[0])?;
+            ar::check_size(arr.len(), 12, "SE3", s)?;
             Ok(Value::Array(ar::of_rotations("SE3", arr.rotations().into_owned())))
         }
         _ => err(
