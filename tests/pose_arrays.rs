@@ -99,6 +99,55 @@ fn rows_of_angles_make_arrays_that_agree_with_nalgebra() {
 }
 
 #[test]
+fn vectors_of_angles_and_rows_of_rotation_vectors_make_arrays() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run(
+        "th = linspace(-3, 3, 301); X = SO3.Rx(th); Y = SE3.Ry(th, 'deg'); Z = UnitQuaternion.Rz(th');
+         rng(5); W = (rand(1000, 3) - 0.5) * 2 * pi / sqrt(3); E = SO3.exp(W); n = numel(Z);",
+    )
+    .unwrap();
+    assert_eq!(num(&s, "n")[(0, 0)], 301.0);
+    let th = num(&s, "th");
+    let (PoseArray::SO3(x), PoseArray::SE3(y), PoseArray::Quat(z)) =
+        (array(&s, "X"), array(&s, "Y"), array(&s, "Z"))
+    else {
+        panic!("classes")
+    };
+    for (i, &t) in th.iter().enumerate() {
+        let close = |a: &[f64], r: Rotation3<f64>, what: &str| {
+            for (j, w) in r.matrix().transpose().iter().enumerate() {
+                assert!((a[j] - w).abs() < 4e-16, "{what}({}) entry {j}", i + 1);
+            }
+        };
+        close(
+            &x[i],
+            Rotation3::from_axis_angle(&Vector3::x_axis(), t),
+            "Rx",
+        );
+        close(
+            &y[i][..9],
+            Rotation3::from_axis_angle(&Vector3::y_axis(), t.to_radians()),
+            "Ry",
+        );
+        let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), t);
+        let sign = if q.w < 0.0 { -1.0 } else { 1.0 };
+        for (j, w) in [q.w, q.i, q.j, q.k].iter().enumerate() {
+            assert!((z[i][j] - sign * w).abs() < 4e-16, "Rz({}) {j}", i + 1);
+        }
+    }
+    // exp of rotation vectors up to |ω| = π: Rodrigues' formula, nalgebra's.
+    let (w, PoseArray::SO3(e)) = (num(&s, "W"), array(&s, "E")) else {
+        panic!("class")
+    };
+    for i in 0..w.nrows() {
+        let r = Rotation3::new(Vector3::new(w[(i, 0)], w[(i, 1)], w[(i, 2)]));
+        for (j, v) in r.matrix().transpose().iter().enumerate() {
+            assert!((e[i][j] - v).abs() < 1e-15, "exp row {} entry {j}", i + 1);
+        }
+    }
+}
+
+#[test]
 fn arrays_compose_pairwise_and_with_one_object() {
     let mut s = Session::with_plot_dir(std::env::temp_dir());
     s.run(

@@ -212,6 +212,16 @@ pub fn from_eul(eul: &[[f64; 3]]) -> Vec<[f64; 9]> {
     r
 }
 
+/// The rotations of each rotation vector (`SO3.exp` of rows): the exponential's batch to
+/// unit quaternions (Eq. 2.22), then their matrices.
+pub fn exp_rows(w: &[[f64; 3]]) -> PoseArray {
+    let mut q = vec![[0.0; 4]; w.len()];
+    b::quat_exp(w, &mut q).expect(SIZED);
+    let mut r = vec![[0.0; 9]; w.len()];
+    b::quat_to_matrix(&q, &mut r).expect(SIZED);
+    PoseArray::SO3(Rc::new(r))
+}
+
 /// An array of `class` from rotations: SO3, SE3 (zero translation) or unit quaternions.
 pub fn of_rotations(class: &str, r: Vec<[f64; 9]>) -> PoseArray {
     match class {

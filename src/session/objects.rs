@@ -479,6 +479,32 @@ impl Session {
         } else {
             c::RpyOrder::Zyx
         };
+        // A vector of angles about one axis (the Toolbox's SO3.Rx(θ) of a vector θ): an
+        // array, through the rpy batch with the other two angles zero.
+        if matches!(class, "SO3" | "SE3" | "UnitQuaternion")
+            && matches!(method, "Rx" | "Ry" | "Rz")
+            && a.len() == 1
+        {
+            if let Value::Num(m) = a.val(0) {
+                if m.len() >= 2 && (m.nrows() == 1 || m.ncols() == 1) {
+                    let width = if class == "SE3" { 12 } else { 9 };
+                    super::arrays::check_size(m.len(), width, class, s)?;
+                    let rows: Vec<[f64; 3]> = m
+                        .iter()
+                        .map(|&t| {
+                            let t = ang(t);
+                            match method {
+                                "Rx" => [t, 0.0, 0.0],
+                                "Ry" => [0.0, t, 0.0],
+                                _ => [0.0, 0.0, t],
+                            }
+                        })
+                        .collect();
+                    let r = super::arrays::from_rpy(&rows, c::RpyOrder::Zyx);
+                    return Ok(Value::Array(super::arrays::of_rotations(class, r)));
+                }
+            }
+        }
         // Many rows of angles: an array of as many values, by the batch.
         if matches!(class, "SO3" | "SE3" | "UnitQuaternion")
             && matches!(method, "rpy" | "eul")
@@ -559,6 +585,14 @@ impl Session {
             ("SO3", "exp") => {
                 a.count(&[1])?;
                 let m = a.mat(0)?;
+                if m.nrows() >= 2 && m.ncols() == 3 {
+                    // One rotation vector a row: an array, by the exp and q → R batches.
+                    super::arrays::check_size(m.nrows(), 9, class, s)?;
+                    let w: Vec<[f64; 3]> = (0..m.nrows())
+                        .map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
+                        .collect();
+                    return Ok(Value::Array(super::arrays::exp_rows(&w)));
+                }
                 let w = if m.len() == 3 {
                     a.vec3(0)?
                 } else {

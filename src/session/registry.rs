@@ -155,7 +155,7 @@ pub static FUNCTIONS: &[Function] = &[
     f!(QUAT, "conj", "conj(q) | conj(z)", "the conjugate of a quaternion or complex value", "Sect. 2.2.1.7", true),
     f!(OBJ, "SO2", "R = SO2(theta) | SO2(R)", "a 2D rotation object", "Sect. 2.1.1", deg, true),
     f!(OBJ, "SE2", "T = SE2(x, y, theta) | SE2(T)", "a 2D pose object", "Sect. 2.1.2", deg, true),
-    f!(OBJ, "SO3", "R = SO3(R) | SO3.Rx(theta) | SO3.rpy(r, p, y) | SO3.eul(…) | SO3.rpy(A)", "a 3D rotation object; of an Nx3 A, an array of N (R(i), R.torpy(), R * P)", "Sect. 2.2.1", deg, true),
+    f!(OBJ, "SO3", "R = SO3(R) | SO3.Rx(theta) | SO3.rpy(r, p, y) | SO3.eul(…) | SO3.rpy(A)", "a 3D rotation object; of an Nx3 A (or SO3.Rx of a vector, SO3.exp of rows), an array of N (R(i), R.torpy(), R * P)", "Sect. 2.2.1", deg, true),
     f!(OBJ, "SE3", "T = SE3(x, y, z) | SE3(T) | SE3(R, t) | SE3.Rx(theta) | SE3.exp(S)", "a 3D pose object", "Sect. 2.2.2", deg, true),
     f!(OBJ, "UnitQuaternion", "q = UnitQuaternion(R) | UnitQuaternion([s vx vy vz]) | UnitQuaternion.rpy(…)", "a unit quaternion object (s >= 0 at construction); symbolic over symbols", "Eq. 2.22", deg, true),
     f!(OBJ, "Quaternion", "q = Quaternion([s vx vy vz]) | Quaternion(s, v)", "a general quaternion", "Eq. 2.20", true),
