@@ -116,6 +116,14 @@ pub(super) fn lift(v: &Value, s: Span) -> R<SymValue> {
             )))
         }
         Value::Pose(p) => lift(&Value::Num(p.m().into()), s),
+        Value::Array(a) => err(
+            s,
+            format!(
+                "a {} of {} cannot be combined with symbols: index one first, R(1)",
+                a.type_name(),
+                a.len()
+            ),
+        ),
         other => err(
             s,
             format!(
