@@ -348,3 +348,25 @@ fn a_static_renderer_shows_the_animations_final_picture() {
     );
     assert!(r1 < r && g1 < g && b1 < b);
 }
+
+#[test]
+fn a_pose_array_plots_every_frame_in_one_figure() {
+    let f = figures(
+        "array",
+        "T = SE3.rpy([0 0 0; 0.5 0.2 0.1; 1 0.4 0.2]) * SE3(1, 0, 0);\nT.plot('frame', 'B')",
+    );
+    assert_eq!(f.len(), 1);
+    well_formed(&f[0]);
+    // Three frames of three axes, each labelled.
+    assert_eq!(count(&f[0], r#"class="axis" "#), 9);
+    assert_eq!(count(&f[0], r#"<tspan font-size="10" dy="3">B</tspan>"#), 9);
+    let mut s = Session::with_plot_dir(dir("array-many"));
+    let e = s
+        .run("R = SO3.Rx(linspace(0, 1, 2000)); R.plot()")
+        .unwrap_err();
+    assert!(
+        e.message
+            .contains("2000 frames are too many to plot (at most 1000)"),
+        "{e}"
+    );
+}

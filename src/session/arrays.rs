@@ -91,6 +91,26 @@ impl PoseArray {
         }
     }
 
+    /// The `i`th value's 4×4 homogeneous matrix (a rotation's with zero translation).
+    pub fn homogeneous(&self, i: usize) -> nalgebra::DMatrix<f64> {
+        let mut m = nalgebra::DMatrix::identity(4, 4);
+        let (r, t) = match self {
+            PoseArray::SO3(v) => (v[i], [0.0; 3]),
+            PoseArray::SE3(v) => (
+                std::array::from_fn(|j| v[i][j]),
+                [v[i][9], v[i][10], v[i][11]],
+            ),
+            PoseArray::Quat(v) => (k::quat_to_matrix(&v[i]), [0.0; 3]),
+        };
+        for row in 0..3 {
+            for col in 0..3 {
+                m[(row, col)] = r[row * 3 + col];
+            }
+            m[(row, 3)] = t[row];
+        }
+        m
+    }
+
     /// The values at `idx` (from 0): an array, or the object for one index.
     pub fn pick(&self, idx: &[usize]) -> Value {
         fn sub<const N: usize>(v: &[[f64; N]], idx: &[usize]) -> Rc<Vec<[f64; N]>> {

@@ -5,6 +5,7 @@
 //! |---|---|
 //! | elements of one matrix, however it is made | [`MAX_ELEMENTS`] (10 million, 80 MB of doubles) |
 //! | doubles of one pose array (9 an SO3, 12 an SE3) | [`MAX_ELEMENTS`] |
+//! | frames one plot draws (a pose array's `.plot`) | [`super::plot::MAX_FRAMES`] |
 //! | nesting of brackets, calls, prefix operators and blocks | `pose_sym::lang::parser::MAX_NESTING` |
 //! | operands of one operator chain | `pose_sym::lang::parser::MAX_CHAIN` |
 //! | loop iterations and calls of one top-level statement | [`super::MAX_STEPS`] |

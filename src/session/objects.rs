@@ -425,6 +425,10 @@ impl Session {
                     dm(&interp_se3(&m4(&p.m()), &m4(&q.m()), t)),
                 ))
             }
+            (Value::Array(arr), "plot") => {
+                let ms = (0..arr.len()).map(|i| arr.homogeneous(i)).collect();
+                self.plot_frames(ms, a)
+            }
             (Value::Array(arr), _) => array_method(arr, name, &mut a, s),
             (Value::Func(f), _) => err(
                 s,

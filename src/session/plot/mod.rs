@@ -313,6 +313,9 @@ pub fn index_page(title: &str, files: &[PathBuf]) -> String {
     )
 }
 
+/// The most frames one plot call draws (a pose array's `.plot`).
+pub const MAX_FRAMES: usize = 1000;
+
 impl Session {
     /// Writes `index.html` of the figures and pages written so far into the plot directory.
     pub fn write_index(&mut self, title: &str) -> std::io::Result<PathBuf> {
@@ -520,6 +523,29 @@ impl Session {
         f.t = m4(&m);
         let i = self.plots.figure(!two_d);
         self.plots.figures[i].items.push(Item::Frame(f));
+        self.saved(i)
+    }
+
+    /// The frames of many poses in one figure (a pose array's `.plot`), each with the same
+    /// style; at most [`MAX_FRAMES`] (a figure of more is unreadable, and its SVG huge).
+    pub(super) fn plot_frames(&mut self, ms: Vec<DMatrix<f64>>, mut a: Args) -> R<Value> {
+        if ms.len() > MAX_FRAMES {
+            return err(
+                a.span,
+                format!(
+                    "{} frames are too many to plot (at most {MAX_FRAMES}): plot part of the array, R(1:100:end).plot()",
+                    ms.len()
+                ),
+            );
+        }
+        let f = self.frame_style(&mut a, 1.0)?;
+        a.count(&[0])?;
+        let i = self.plots.figure(true);
+        for m in ms {
+            let mut g = f.clone();
+            g.t = m4(&m);
+            self.plots.figures[i].items.push(Item::Frame(g));
+        }
         self.saved(i)
     }
 
