@@ -259,20 +259,11 @@ pub fn of_rotations(class: &str, r: Vec<[f64; 9]>) -> PoseArray {
     }
 }
 
-/// The N×3 matrix of rows (angles in degrees with `deg`).
-pub fn rows3(v: &[[f64; 3]], deg: bool) -> Value {
-    let m =
-        nalgebra::DMatrix::from_fn(
-            v.len(),
-            3,
-            |i, j| {
-                if deg {
-                    v[i][j].to_degrees()
-                } else {
-                    v[i][j]
-                }
-            },
-        );
+/// The N×M matrix of N rows (angles in degrees with `deg`): N×3 angles or translations,
+/// N×4 quaternions [s, x, y, z] (the Toolbox's `q.double`).
+pub fn rows<const M: usize>(v: &[[f64; M]], deg: bool) -> Value {
+    let scale = |x: f64| if deg { x.to_degrees() } else { x };
+    let m = nalgebra::DMatrix::from_fn(v.len(), M, |i, j| scale(v[i][j]));
     Value::Num(m.into())
 }
 
@@ -286,7 +277,7 @@ pub fn to_rpy(r: &[[f64; 9]], order: pose_runtime::classic::RpyOrder, deg: bool)
         RpyOrder::Yxz => b::so3_to_rpy_yxz(r, &mut e),
     }
     .expect(SIZED);
-    rows3(&e, deg)
+    rows(&e, deg)
 }
 
 /// The ZYZ Euler angles of each rotation as N×3: by the batch (θ ≥ 0), or with `flip`
@@ -301,13 +292,7 @@ pub fn to_eul(r: &[[f64; 9]], flip: bool, deg: bool) -> Value {
     } else {
         b::so3_to_eul(r, &mut e).expect(SIZED);
     }
-    rows3(&e, deg)
-}
-
-/// The quaternions as N×4 rows [s, x, y, z] (the Toolbox's `q.double`).
-pub fn quat_rows(q: &[[f64; 4]]) -> Value {
-    let m = nalgebra::DMatrix::from_fn(q.len(), 4, |i, j| q[i][j]);
-    Value::Num(m.into())
+    rows(&e, deg)
 }
 
 /// `a * b` where one side or both are arrays of one class: pairwise for two arrays of one

@@ -686,11 +686,11 @@ pub(super) fn array_method(
         (PoseArray::SE3(v), "t") => {
             a.count(&[0])?;
             let t: Vec<[f64; 3]> = v.iter().map(|x| [x[9], x[10], x[11]]).collect();
-            Ok(ar::rows3(&t, false))
+            Ok(ar::rows(&t, false))
         }
         (PoseArray::Quat(q), "double") => {
             a.count(&[0])?;
-            Ok(ar::quat_rows(q))
+            Ok(ar::rows(q, false))
         }
         (PoseArray::SO3(_) | PoseArray::SE3(_), "UnitQuaternion") => {
             a.count(&[0])?;
