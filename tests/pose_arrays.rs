@@ -207,12 +207,20 @@ fn bad_uses_of_arrays_are_errors_that_keep_the_session() {
         ("R(4)", "index 4 is out of range 1..3"),
         ("R(1, 2)", "is indexed by one list"),
         ("R(1) = 3", "it cannot be indexed"),
-        ("R.plot()", "index one for the rest: R(1).plot"),
+        ("R.log()", "index one for the rest: R(1).log"),
         ("rpy2r(A)", "SO3.rpy(A) or SE3.rpy(A) makes an array"),
         ("R * UnitQuaternion()", "needs poses of one class"),
         (
             "x = SE3.rpy(zeros(1e6, 3))",
             "1000000 SE3 values take 12 doubles each",
+        ),
+        (
+            "x = R(ones(1, 2e6))",
+            "2000000 SO3 values take 9 doubles each",
+        ),
+        (
+            "syms x; R * [x; 0; 0]",
+            "cannot be combined with symbols: index one first, R(1)",
         ),
     ] {
         let e = s.run(src).unwrap_err();
