@@ -560,7 +560,10 @@ fn soa_out<const O: usize>(n: usize, run: impl FnOnce([&mut [f64]; O])) -> Vec<[
 #[test]
 fn structure_of_arrays_batches_equal_the_scalar_kernels() {
     let mut r = Rng(5);
-    for n in [0, 1, 2, 3, 4, 5, 7, 1001] {
+    // And 100,003: past PARALLEL_MIN, so split over the cores with rayon, its last chunk
+    // three elements past a multiple of four.
+    const { assert!(100_003 >= b::PARALLEL_MIN && 100_003 % b::CHUNK % 4 == 3) };
+    for n in [0, 1, 2, 3, 4, 5, 7, 1001, 100_003] {
         let qs: Vec<[f64; 4]> = (0..n).map(|_| r.quat()).collect();
         let qs2: Vec<[f64; 4]> = (0..n).map(|_| r.quat()).collect();
         let ws: Vec<[f64; 3]> = (0..n)

@@ -57,8 +57,10 @@ macro_rules! act_soa {
             // there 32-byte stores that split cache lines measured slower (1M points by one
             // SE3: 0.81× nalgebra's time against 0.93×).
             let in_cache = 3 * n * core::mem::size_of::<T>() < STREAM_MIN_BYTES;
-            avx_or_portable!(if in_cache; (a: &[T; $n], p: [&[T]; 3], out: [&mut [T]; 3]) {
-                soa_loop!(a, p, out, $lanes, $kernel, $n)
+            over_cores(n, p, out, |p, out| {
+                avx_or_portable!(if in_cache; (a: &[T; $n], p: [&[T]; 3], out: [&mut [T]; 3]) {
+                    soa_loop!(a, p, out, $lanes, $kernel, $n)
+                });
             });
             Ok(())
         }
@@ -67,7 +69,8 @@ macro_rules! act_soa {
 
 act_soa! {
     /// `R·p + t` on points given as three coordinate slices (structure of arrays), written
-    /// to three output slices, four points at a time through `se3_act_lanes` (one core).
+    /// to three output slices, four points at a time through `se3_act_lanes` (over the cores with `rayon`, as the
+    /// arrays-of-structures batches).
     ///
     /// ```
     /// use pose_runtime::batch::se3_act_soa;
@@ -118,6 +121,43 @@ macro_rules! soa_lanes_loop {
     }};
 }
 
+/// Runs `run` over the `n` elements: with the `rayon` feature and at least
+/// [`PARALLEL_MIN`](super::PARALLEL_MIN) of them, on chunks of [`CHUNK`](super::CHUNK) spread
+/// over the cores (the chunk of every input and output slice at the same positions), and
+/// otherwise once on the whole. A chunk is a multiple of four long, and each lane's result
+/// depends on its element alone, so the bits do not depend on the split.
+fn over_cores<'a, T: Wide, const A: usize, const O: usize>(
+    n: usize,
+    input: [&'a [T]; A],
+    out: [&'a mut [T]; O],
+    run: impl Fn([&[T]; A], [&mut [T]; O]) + Sync,
+) {
+    #[cfg(feature = "rayon")]
+    if super::parallel(n) {
+        use rayon::prelude::*;
+        const { assert!(super::CHUNK.is_multiple_of(4)) };
+        let mut rest = out;
+        let mut pieces = Vec::with_capacity(n.div_ceil(super::CHUNK));
+        let mut lo = 0;
+        while lo < n {
+            let len = super::CHUNK.min(n - lo);
+            let head: [&mut [T]; O] = core::array::from_fn(|j| {
+                let (h, t) = core::mem::take(&mut rest[j]).split_at_mut(len);
+                rest[j] = t;
+                h
+            });
+            pieces.push((lo, len, head));
+            lo += len;
+        }
+        pieces
+            .into_par_iter()
+            .for_each(|(lo, len, o)| run(core::array::from_fn(|j| &input[j][lo..lo + len]), o));
+        return;
+    }
+    let _ = n;
+    run(input, out);
+}
+
 /// Every slice of `s` has length `n`.
 fn check_all<T>(n: usize, s: &[&[T]]) -> Result<(), LengthMismatch> {
     s.iter().try_for_each(|s| check(n, s.len()))
@@ -128,14 +168,16 @@ macro_rules! map_soa {
         $(#[$m])*
         pub fn $name<T: Wide>(
             input: [&[T]; $a],
-            mut out: [&mut [T]; $o],
+            out: [&mut [T]; $o],
         ) -> Result<(), LengthMismatch> {
             let n = input[0].len();
             check_all(n, &input)?;
             out.iter().try_for_each(|s| check(n, s.len()))?;
-            let out = &mut out;
-            avx_or_portable!((input: [&[T]; $a], out: &mut [&mut [T]; $o], n: usize) {
-                soa_lanes_loop!(n, out, |ld| k::$lanes(&core::array::from_fn(|j| ld(input[j]))))
+            over_cores(n, input, out, |input, mut out| {
+                let (n, out) = (input[0].len(), &mut out);
+                avx_or_portable!((input: [&[T]; $a], out: &mut [&mut [T]; $o], n: usize) {
+                    soa_lanes_loop!(n, out, |ld| k::$lanes(&core::array::from_fn(|j| ld(input[j]))))
+                });
             });
             Ok(())
         }
@@ -146,7 +188,7 @@ map_soa! {
     /// The unit quaternion of each rotation vector, structure of arrays: three slices
     /// (ωx, ωy, ωz) in, four (s, x, y, z) out, four elements at a time through
     /// `quat_exp_lanes` — each the scalar kernel's bits, as [`quat_exp`](super::quat_exp)
-    /// (one core).
+    /// (over the cores with `rayon`).
     ///
     /// ```
     /// use pose_runtime::{batch, kernels};
@@ -201,18 +243,23 @@ macro_rules! pairwise_soa {
         pub fn $name<T: Wide>(
             a: [&[T]; $n],
             b: [&[T]; $n],
-            mut out: [&mut [T]; $n],
+            out: [&mut [T]; $n],
         ) -> Result<(), LengthMismatch> {
             let n = a[0].len();
             check_all(n, &a)?;
             check_all(n, &b)?;
             out.iter().try_for_each(|s| check(n, s.len()))?;
-            let out = &mut out;
-            avx_or_portable!((a: [&[T]; $n], b: [&[T]; $n], out: &mut [&mut [T]; $n], n: usize) {
-                soa_lanes_loop!(n, out, |ld| k::$lanes(
-                    &core::array::from_fn(|j| ld(a[j])),
-                    &core::array::from_fn(|j| ld(b[j]))
-                ))
+            let ab: [&[T]; 2 * $n] = core::array::from_fn(|j| if j < $n { a[j] } else { b[j - $n] });
+            over_cores(n, ab, out, |ab, mut out| {
+                let a: [&[T]; $n] = core::array::from_fn(|j| ab[j]);
+                let b: [&[T]; $n] = core::array::from_fn(|j| ab[$n + j]);
+                let (n, out) = (a[0].len(), &mut out);
+                avx_or_portable!((a: [&[T]; $n], b: [&[T]; $n], out: &mut [&mut [T]; $n], n: usize) {
+                    soa_lanes_loop!(n, out, |ld| k::$lanes(
+                        &core::array::from_fn(|j| ld(a[j])),
+                        &core::array::from_fn(|j| ld(b[j]))
+                    ))
+                });
             });
             Ok(())
         }
@@ -222,7 +269,7 @@ macro_rules! pairwise_soa {
 pairwise_soa! {
     /// `aᵢ·bᵢ` for (R, t) poses, structure of arrays: each pose's twelve fields (R row-major,
     /// then t) as twelve slices, four compositions at a time through `se3_compose_lanes` —
-    /// each the scalar kernel's bits (one core).
+    /// each the scalar kernel's bits (over the cores with `rayon`).
     ///
     /// ```
     /// use pose_runtime::{batch, kernels};
