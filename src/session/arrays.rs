@@ -6,6 +6,18 @@
 //!
 //! An array holds two or more values: one is the ordinary object (`SO3.rpy([0.1 0.2 0.3])`,
 //! `R(2)`), so nothing that works on one object changes.
+//!
+//! ```
+//! use pose::session::{value::Value, Session};
+//! let mut s = Session::new();
+//! s.run("R = SO3.rpy([0.1 0.2 0.3; 0 0 0.5]); E = R.torpy(); n = numel(R); R2 = R(2);")
+//!     .unwrap();
+//! let Some(Value::Num(e)) = s.var("E") else { panic!("E is N×3") };
+//! assert_eq!(e.shape(), (2, 3));
+//! assert!((e[(1, 2)] - 0.5).abs() < 1e-15);
+//! assert!(matches!(s.var("R"), Some(Value::Array(a)) if a.len() == 2));
+//! assert!(matches!(s.var("R2"), Some(Value::Pose(_))));
+//! ```
 
 use super::value::{Pose, Value};
 use super::{err, R};
