@@ -404,6 +404,25 @@ pub fn act(a: &PoseArray, p: &nalgebra::DMatrix<f64>, at: Span) -> R<Value> {
     Ok(Value::Num(out.into()))
 }
 
+/// The (roll, pitch, yaw) rows of a vector of two or more angles about the x (`Rx`), y
+/// (`Ry`) or z axis (`Rz`), in radians (`deg`: converted), or `None` where the argument is
+/// not such a vector.
+pub fn axis_rows(v: &Value, method: &str, deg: bool) -> Option<Vec<[f64; 3]>> {
+    let Value::Num(m) = v else { return None };
+    (m.len() >= 2 && (m.nrows() == 1 || m.ncols() == 1)).then(|| {
+        m.iter()
+            .map(|&t| {
+                let t = if deg { t.to_radians() } else { t };
+                match method {
+                    "Rx" => [t, 0.0, 0.0],
+                    "Ry" => [0.0, t, 0.0],
+                    _ => [0.0, 0.0, t],
+                }
+            })
+            .collect()
+    })
+}
+
 /// The rows of an N×3 matrix (N ≥ 2) given as one argument, in radians (`deg`: converted),
 /// or `None` where the argument is not one (the single-object forms take it).
 pub fn angle_rows(v: &Value, deg: bool) -> Option<Vec<[f64; 3]>> {

@@ -483,44 +483,22 @@ impl Session {
         } else {
             c::RpyOrder::Zyx
         };
-        // A vector of angles about one axis (the Toolbox's SO3.Rx(θ) of a vector θ): an
-        // array, through the rpy batch with the other two angles zero.
-        if matches!(class, "SO3" | "SE3" | "UnitQuaternion")
-            && matches!(method, "Rx" | "Ry" | "Rz")
-            && a.len() == 1
-        {
-            if let Value::Num(m) = a.val(0) {
-                if m.len() >= 2 && (m.nrows() == 1 || m.ncols() == 1) {
-                    let width = if class == "SE3" { 12 } else { 9 };
-                    super::arrays::check_size(m.len(), width, class, s)?;
-                    let rows: Vec<[f64; 3]> = m
-                        .iter()
-                        .map(|&t| {
-                            let t = ang(t);
-                            match method {
-                                "Rx" => [t, 0.0, 0.0],
-                                "Ry" => [0.0, t, 0.0],
-                                _ => [0.0, 0.0, t],
-                            }
-                        })
-                        .collect();
-                    let r = super::arrays::from_rpy(&rows, c::RpyOrder::Zyx);
-                    return Ok(Value::Array(super::arrays::of_rotations(class, r)));
-                }
-            }
-        }
-        // Many rows of angles: an array of as many values, by the batch.
-        if matches!(class, "SO3" | "SE3" | "UnitQuaternion")
-            && matches!(method, "rpy" | "eul")
-            && a.len() == 1
-        {
-            if let Some(rows) = super::arrays::angle_rows(a.val(0), deg) {
+        // Many rows of angles, or a vector of angles about one axis (the Toolbox's SO3.Rx(θ)
+        // of a vector θ: rpy rows with the other two zero): an array of as many values, by
+        // the batch.
+        if matches!(class, "SO3" | "SE3" | "UnitQuaternion") && a.len() == 1 {
+            let rows = match method {
+                "rpy" | "eul" => super::arrays::angle_rows(a.val(0), deg),
+                "Rx" | "Ry" | "Rz" => super::arrays::axis_rows(a.val(0), method, deg),
+                _ => None,
+            };
+            if let Some(rows) = rows {
                 let width = if class == "SE3" { 12 } else { 9 };
                 super::arrays::check_size(rows.len(), width, class, s)?;
-                let r = if method == "rpy" {
-                    super::arrays::from_rpy(&rows, order)
-                } else {
+                let r = if method == "eul" {
                     super::arrays::from_eul(&rows)
+                } else {
+                    super::arrays::from_rpy(&rows, order)
                 };
                 return Ok(Value::Array(super::arrays::of_rotations(class, r)));
             }
