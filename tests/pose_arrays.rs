@@ -180,6 +180,15 @@ fn arrays_compose_pairwise_and_with_one_object() {
         let dot = w[(k, 0)] * q.w + w[(k, 1)] * q.i + w[(k, 2)] * q.j + w[(k, 3)] * q.k;
         assert!((dot.abs() - 1.0).abs() < 1e-14, "Q * Q' row {}", k + 1);
     }
+    // SE3 of rows of translations (the Toolbox's SE3(XYZ)) composed with the rotations:
+    // (I, tᵢ)·(Rᵢ, 0) = (Rᵢ, tᵢ), so transl gives the rows back and torpy the angles; a 3×3
+    // is still a rotation.
+    s.run("P = rand(500, 3); X = SE3(P) * T; XP = transl(X); XA = X.torpy(); E = SE3(eye(3));")
+        .unwrap();
+    assert_eq!(num(&s, "XP"), num(&s, "P"));
+    let xa = num(&s, "XA");
+    assert!((0..500).all(|k| (0..3).all(|j| (xa[(k, j)] - a[(k, j)]).abs() < 1e-12)));
+    assert!(matches!(s.var("E"), Some(Value::Pose(_))));
     // (R, 0)·(I, (1, 2, 3)): the translation is R·(1, 2, 3), in U(5) and in row 5 of U.t.
     let (t5, ts) = (num(&s, "t5"), num(&s, "ts"));
     assert_eq!(ts.shape(), (500, 3));

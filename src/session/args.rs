@@ -14,6 +14,11 @@ pub(super) struct Args {
 }
 
 impl Args {
+    /// The first argument, if there is one.
+    pub fn vals_first(&self) -> Option<&Value> {
+        self.items.first().map(|(v, _)| v)
+    }
+
     pub fn new(name: &str, span: Span, items: Vec<(Value, Span)>) -> Args {
         Args {
             name: name.to_string(),

@@ -380,6 +380,12 @@ impl Session {
                 Value::Num(m.view((0, 0), (n, n)).into_owned().into())
             }
             "transl" => {
+                if let (1, Some(Value::Array(arr))) = (a.len(), a.vals_first()) {
+                    // The translations of an SE3 array, one row each (the Toolbox's
+                    // transl of 4×4×N).
+                    let mut none = Args::new(name, s, Vec::new());
+                    return super::objects::array_method(&arr.clone(), "t", &mut none, s);
+                }
                 if a.len() == 1 && a.mat(0)?.shape() == (4, 4) {
                     let t = a.square(0, &[4])?;
                     a.check_bottom(0, &t)?;
@@ -525,6 +531,20 @@ impl Session {
                         match m.shape() {
                             (4, 4) => pose(PoseKind::SE3, dm(&a.transform3(0)?)),
                             (3, 3) => pose(PoseKind::SE3, dm(&c::r2t(&a.rot3(0)?))),
+                            (r, 3) if r >= 2 => {
+                                // One translation a row: an SE3 array (the Toolbox's SE3(XYZ); a
+                                // 3×3 is a rotation, as there).
+                                super::arrays::check_size(r, 12, "SE3", s)?;
+                                let t: Vec<[f64; 12]> = (0..r)
+                                    .map(|i| {
+                                        let mut p = [0.0; 12];
+                                        (p[0], p[4], p[8]) = (1.0, 1.0, 1.0);
+                                        p[9..].copy_from_slice(&[m[(i, 0)], m[(i, 1)], m[(i, 2)]]);
+                                        p
+                                    })
+                                    .collect();
+                                Value::Array(super::arrays::PoseArray::SE3(std::rc::Rc::new(t)))
+                            }
                             _ => {
                                 let v = a.vec3(0)?;
                                 pose(PoseKind::SE3, dm(&c::transl(v[0], v[1], v[2])))
