@@ -180,19 +180,25 @@ impl PoseArray {
         }
     }
 
+    /// The note shown for an array too large to print (the value is kept), if it is one.
+    fn too_many_to_print(&self) -> Option<String> {
+        let max = super::limits::MAX_PRINT_ELEMENTS;
+        (self.len().saturating_mul(self.width()) > max).then(|| {
+            format!(
+                "a {} of {}: more than {max} elements, too large to print (index part of it, or end the statement with ;)",
+                self.type_name(),
+                self.len()
+            )
+        })
+    }
+
     /// The text displayed after `name =`: each value under its index, `(1) =`, as the
     /// object prints; past the session's print limit a note (the value is kept).
     pub fn display(&self) -> String {
-        let n = self.len();
-        let total = n.saturating_mul(self.width());
-        if total > super::limits::MAX_PRINT_ELEMENTS {
-            return format!(
-                "    (a {} of {n}: more than {} elements, too large to print (index part of it, or end the statement with ;))",
-                self.type_name(),
-                super::limits::MAX_PRINT_ELEMENTS
-            );
+        if let Some(note) = self.too_many_to_print() {
+            return format!("    ({note})");
         }
-        (0..n)
+        (0..self.len())
             .map(|i| format!("  ({}) =\n{}", i + 1, self.element(i).display()))
             .collect::<Vec<_>>()
             .join("\n")
@@ -200,27 +206,12 @@ impl PoseArray {
 
     /// The value as JSON: `{"type", "values"}`, each value as the object's JSON.
     pub fn to_json(&self) -> serde_json::Value {
-        let total = self.len().saturating_mul(self.width());
-        if total > super::limits::MAX_PRINT_ELEMENTS {
-            return serde_json::json!({ "error": self.display().trim().trim_matches(['(', ')']) });
+        if let Some(note) = self.too_many_to_print() {
+            return serde_json::json!({ "error": note });
         }
         let values: Vec<serde_json::Value> =
             (0..self.len()).map(|i| self.element(i).to_json()).collect();
         serde_json::json!({ "type": self.type_name(), "values": values })
-    }
-}
-
-/// Fails unless `n` values of `width` doubles are within the session's element limit.
-pub fn check_size(n: usize, width: usize, class: &str, at: Span) -> R<()> {
-    match n.checked_mul(width) {
-        Some(e) if e <= super::limits::MAX_ELEMENTS => Ok(()),
-        _ => err(
-            at,
-            format!(
-                "{n} {class} values take {width} doubles each: more than the session's limit of {} elements",
-                super::limits::MAX_ELEMENTS
-            ),
-        ),
     }
 }
 
@@ -254,14 +245,15 @@ pub fn exp_rows(w: &[[f64; 3]]) -> PoseArray {
     PoseArray::SO3(Rc::new(r))
 }
 
+/// An SE3 value in the kernels' layout: R row-major, then t.
+pub fn se3(r: &[f64; 9], t: [f64; 3]) -> [f64; 12] {
+    std::array::from_fn(|j| if j < 9 { r[j] } else { t[j - 9] })
+}
+
 /// An array of `class` from rotations: SO3, SE3 (zero translation) or unit quaternions.
 pub fn of_rotations(class: &str, r: Vec<[f64; 9]>) -> PoseArray {
     match class {
-        "SE3" => PoseArray::SE3(Rc::new(
-            r.iter()
-                .map(|m| std::array::from_fn(|j| if j < 9 { m[j] } else { 0.0 }))
-                .collect(),
-        )),
+        "SE3" => PoseArray::SE3(Rc::new(r.iter().map(|m| se3(m, [0.0; 3])).collect())),
         "UnitQuaternion" => {
             let mut q = vec![[0.0; 4]; r.len()];
             b::quat_from_matrix(&r, &mut q).expect(SIZED);

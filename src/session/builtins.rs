@@ -534,13 +534,11 @@ impl Session {
                             (r, 3) if r >= 2 => {
                                 // One translation a row: an SE3 array (the Toolbox's SE3(XYZ); a
                                 // 3×3 is a rotation, as there).
-                                super::arrays::check_size(r, 12, "SE3", s)?;
+                                super::limits::check_array(r, 12, "SE3", s)?;
+                                let eye = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
                                 let t: Vec<[f64; 12]> = (0..r)
                                     .map(|i| {
-                                        let mut p = [0.0; 12];
-                                        (p[0], p[4], p[8]) = (1.0, 1.0, 1.0);
-                                        p[9..].copy_from_slice(&[m[(i, 0)], m[(i, 1)], m[(i, 2)]]);
-                                        p
+                                        super::arrays::se3(&eye, [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
                                     })
                                     .collect();
                                 Value::Array(super::arrays::PoseArray::SE3(std::rc::Rc::new(t)))

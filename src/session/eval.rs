@@ -534,7 +534,7 @@ impl Session {
                 format!("the index selects none of the {}", a.type_name()),
             );
         }
-        super::arrays::check_size(ix.len(), a.width(), a.class(), s)?;
+        super::limits::check_array(ix.len(), a.width(), a.class(), s)?;
         let ix: Vec<usize> = ix.into_iter().map(|i| i - 1).collect();
         Ok(a.pick(&ix))
     }

@@ -4,7 +4,7 @@
 //! | what | limit |
 //! |---|---|
 //! | elements of one matrix, however it is made | [`MAX_ELEMENTS`] (10 million, 80 MB of doubles) |
-//! | doubles of one pose array (9 an SO3, 12 an SE3) | [`MAX_ELEMENTS`] |
+//! | doubles of one pose array (9 an SO3, 12 an SE3) | [`MAX_ELEMENTS`] ([`check_array`]) |
 //! | frames one plot draws (a pose array's `.plot`) | [`super::plot::MAX_FRAMES`] |
 //! | nesting of brackets, calls, prefix operators and blocks | `pose_sym::lang::parser::MAX_NESTING` |
 //! | operands of one operator chain | `pose_sym::lang::parser::MAX_CHAIN` |
@@ -75,6 +75,20 @@ pub fn check(rows: usize, cols: usize, at: Span) -> R<()> {
             at,
             format!(
                 "a {rows}x{cols} matrix has too many elements (the session's limit is {MAX_ELEMENTS})"
+            ),
+        ),
+    }
+}
+
+/// Fails unless `n` values of `class`, `width` doubles each (a pose array), are within
+/// [`MAX_ELEMENTS`] doubles.
+pub fn check_array(n: usize, width: usize, class: &str, at: Span) -> R<()> {
+    match n.checked_mul(width) {
+        Some(e) if e <= MAX_ELEMENTS => Ok(()),
+        _ => err(
+            at,
+            format!(
+                "{n} {class} values take {width} doubles each: more than the session's limit of {MAX_ELEMENTS} elements"
             ),
         ),
     }

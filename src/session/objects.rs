@@ -494,7 +494,7 @@ impl Session {
             };
             if let Some(rows) = rows {
                 let width = if class == "SE3" { 12 } else { 9 };
-                super::arrays::check_size(rows.len(), width, class, s)?;
+                super::limits::check_array(rows.len(), width, class, s)?;
                 let r = if method == "eul" {
                     super::arrays::from_eul(&rows)
                 } else {
@@ -569,7 +569,7 @@ impl Session {
                 let m = a.mat(0)?;
                 if m.nrows() >= 2 && m.ncols() == 3 {
                     // One rotation vector a row: an array, by the exp and q → R batches.
-                    super::arrays::check_size(m.nrows(), 9, class, s)?;
+                    super::limits::check_array(m.nrows(), 9, class, s)?;
                     let w: Vec<[f64; 3]> = (0..m.nrows())
                         .map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
                         .collect();
@@ -680,7 +680,7 @@ pub(super) fn array_method(
         }
         (PoseArray::SO3(_) | PoseArray::Quat(_), "SE3") => {
             a.count(&[0])?;
-            ar::check_size(arr.len(), 12, "SE3", s)?;
+            super::limits::check_array(arr.len(), 12, "SE3", s)?;
             Ok(Value::Array(ar::of_rotations("SE3", arr.rotations().into_owned())))
         }
         _ => err(
