@@ -15,18 +15,43 @@ fn same_bits(a: &[f64], b: &[f64]) -> bool {
         .all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
 }
 
-/// Each special input in each position of a group of four (a lane), the other three from
-/// `other`: groups of four, one after another.
+/// Each special input in each position of a group of eight (a lane of the AVX-512 loops;
+/// of the four-lane loops too, each group two of theirs), the other seven from `other`:
+/// groups of eight, one after another.
 fn in_every_position<T: Copy>(special: &[T], mut other: impl FnMut() -> T) -> Vec<T> {
     let mut m = Vec::new();
     for s in special {
-        for pos in 0..4 {
-            for j in 0..4 {
+        for pos in 0..8 {
+            for j in 0..8 {
                 m.push(if j == pos { *s } else { other() });
             }
         }
     }
     m
+}
+
+/// The loops a batch can take: ordinary code (SSE2), the AVX copies, and the AVX-512 ones
+/// (each taken only where this processor has it: elsewhere the narrower one runs again).
+const PATHS: [(&str, bool, bool); 3] = [
+    ("SSE2", false, false),
+    ("AVX", true, false),
+    ("AVX-512", true, true),
+];
+
+/// Held by each test that chooses the path: the choice is global, and tests run on threads
+/// side by side (each would still see equal bits, but not the path it asked for).
+fn exclusive() -> std::sync::MutexGuard<'static, ()> {
+    static PATH: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    PATH.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Makes the batches take `path` (one of [`PATHS`]), and returns its name.
+fn take(path: (&'static str, bool, bool)) -> &'static str {
+    let (name, avx, avx512) = path;
+    b::set_avx(avx);
+    let on = b::set_avx512(avx512);
+    assert!(avx512 || !on, "AVX-512 forbidden but taken");
+    name
 }
 
 struct Rng(u64);
@@ -55,6 +80,7 @@ impl Rng {
 
 #[test]
 fn batches_equal_the_scalar_kernels_bit_for_bit() {
+    let _path = exclusive();
     let mut r = Rng(1);
     // 10,000 elements, and 100,000 (past PARALLEL_MIN: split over the cores with rayon).
     const { assert!(10_000 < b::PARALLEL_MIN && 100_000 >= b::PARALLEL_MIN) };
@@ -143,9 +169,10 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
         );
         let (mut ox, mut oy, mut oz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         // Both paths: in SSE2 halves, and on AVX vectors where this machine has them.
-        for avx in [false, true] {
-            let on = b::set_avx(avx);
-            assert!(avx || !on, "AVX forbidden but taken");
+        for path in PATHS {
+            let on = b::set_avx(path.1);
+            assert!(path.1 || !on, "AVX forbidden but taken");
+            take(path);
             b::se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
             assert!((0..n).all(|i| [ox[i], oy[i], oz[i]] == k::se3_act(&t, &pts[i])));
             b::vq_act_soa(&v, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
@@ -183,6 +210,91 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
         b::se3_act(&t, cols, &mut o).unwrap();
         assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::se3_act(&t, p)));
     }
+}
+
+/// The actions on points equal the scalar kernels bit for bit on every path (the AVX-512
+/// loops are the scalar kernel vectorized by the compiler, eight points at a time): special
+/// points (zeros of both signs, infinities, NaN, subnormals, huge and tiny values) in every
+/// position of a group of eight, every length from 0 to 17 (the loop's tail), and 10,000
+/// random points, in f64 and f32 — for every group.
+#[test]
+fn actions_on_points_equal_the_scalar_kernels_on_every_path() {
+    let _path = exclusive();
+    let mut r = Rng(31);
+    let t = r.se3();
+    let q = r.quat();
+    let v: [f64; 7] = k::vq_from_se3(&t);
+    let u = k::udq_exp(&[0.3, -0.2, 0.1, 1.0, 2.0, 3.0]);
+    let rot: [f64; 9] = t[..9].try_into().unwrap();
+    let (inf, nan, tiny) = (f64::INFINITY, f64::NAN, f64::MIN_POSITIVE / 8.0);
+    let special = [
+        [0.0, -0.0, 0.0],
+        [-0.0, -0.0, -0.0],
+        [inf, 1.0, 2.0],
+        [1.0, -inf, 2.0],
+        [nan, 0.0, 1.0],
+        [1.0, 2.0, nan],
+        [tiny, -tiny, tiny],
+        [1e300, -1e300, 1e300],
+        [1e-300, 3.0, -1e-300],
+    ];
+    let mut pts = in_every_position(&special, || [r.f(), r.f(), r.f()]);
+    pts.extend((0..10_000).map(|_| [r.f(), r.f(), r.f()].map(|x| 10.0 * x)));
+    let c = 0.7f64;
+    let plane = [c.cos(), c.sin()];
+    let se2 = [c.cos(), c.sin(), 1.5, -2.0];
+    let p2: Vec<[f64; 2]> = pts.iter().map(|p| [p[0], p[1]]).collect();
+    for path in PATHS {
+        let name = take(path);
+        for n in (0..=17).chain([pts.len()]) {
+            let (p, p2) = (&pts[..n], &p2[..n]);
+            let mut o = vec![[0.0; 3]; n];
+            macro_rules! check {
+                ($batch:ident, $a:expr) => {{
+                    b::$batch($a, p, &mut o).unwrap();
+                    for (o, x) in o.iter().zip(p) {
+                        let want = k::$batch($a, x);
+                        assert!(
+                            same_bits(o, &want),
+                            "{} {x:?} ({name}, {n})",
+                            stringify!($batch)
+                        );
+                    }
+                }};
+            }
+            check!(so3_act, &rot);
+            check!(se3_act, &t);
+            check!(quat_act, &q);
+            check!(vq_act, &v);
+            check!(udq_act, &u);
+            let mut o2 = vec![[0.0; 2]; n];
+            b::so2_act(&plane, p2, &mut o2).unwrap();
+            assert!(o2
+                .iter()
+                .zip(p2)
+                .all(|(o, x)| same_bits(o, &k::so2_act(&plane, x))));
+            b::se2_act(&se2, p2, &mut o2).unwrap();
+            assert!(o2
+                .iter()
+                .zip(p2)
+                .all(|(o, x)| same_bits(o, &k::se2_act(&se2, x))));
+            // f32: sixteen points a vector on AVX-512.
+            let p32: Vec<[f32; 3]> = p.iter().map(|x| x.map(|v| v as f32)).collect();
+            let (t32, v32) = (t.map(|x| x as f32), v.map(|x| x as f32));
+            let mut o32 = vec![[0.0f32; 3]; n];
+            b::se3_act(&t32, &p32, &mut o32).unwrap();
+            assert!(o32.iter().zip(&p32).all(|(o, x)| {
+                let w = k::se3_act(&t32, x);
+                (0..3).all(|j| o[j].to_bits() == w[j].to_bits() || (o[j].is_nan() && w[j].is_nan()))
+            }));
+            b::vq_act(&v32, &p32, &mut o32).unwrap();
+            assert!(o32.iter().zip(&p32).all(|(o, x)| {
+                let w = k::vq_act(&v32, x);
+                (0..3).all(|j| o[j].to_bits() == w[j].to_bits() || (o[j].is_nan() && w[j].is_nan()))
+            }));
+        }
+    }
+    take(PATHS[2]);
 }
 
 #[test]
@@ -297,6 +409,7 @@ fn streamed_outputs_equal_the_scalar_kernels() {
 /// quaternion — in every position of a group of four, on SSE2 halves and on AVX.
 #[test]
 fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
+    let _path = exclusive();
     let mut r = Rng(99);
     // |ω| = 2√x: the seam x = 2.2 (θ ≈ 2.966), the end x = 5.6 (θ ≈ 4.733), and beyond.
     let seam = 2.0 * 2.2f64.sqrt();
@@ -367,26 +480,26 @@ fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
     }
     q.push([0.0; 4]);
     q.push([2.0, 0.0, 0.0, 0.0]);
-    for avx in [false, true] {
-        b::set_avx(avx);
+    for path in PATHS {
+        let avx = take(path);
         let mut e = vec![[0.0; 4]; w.len()];
         b::quat_exp(&w, &mut e).unwrap();
         for (e, w) in e.iter().zip(&w) {
-            assert!(same(e, &k::quat_exp(w)), "exp {w:?} (AVX {avx})");
+            assert!(same(e, &k::quat_exp(w)), "exp {w:?} ({avx})");
         }
         let mut l = vec![[0.0; 3]; q.len()];
         b::quat_log(&q, &mut l).unwrap();
         for (l, q) in l.iter().zip(&q) {
-            assert!(same(l, &k::quat_log(q)), "log {q:?} (AVX {avx})");
+            assert!(same(l, &k::quat_log(q)), "log {q:?} ({avx})");
         }
         // And the logarithms of the exponentials (unit quaternions of every angle).
         let mut l = vec![[0.0; 3]; e.len()];
         b::quat_log(&e, &mut l).unwrap();
         for (l, q) in l.iter().zip(&e) {
-            assert!(same(l, &k::quat_log(q)), "log {q:?} (AVX {avx})");
+            assert!(same(l, &k::quat_log(q)), "log {q:?} ({avx})");
         }
     }
-    b::set_avx(true);
+    take(PATHS[2]);
 }
 
 /// R → rpy (zyx, xyz, yxz) and R → ZYZ Euler run on lanes (`so3_to_rpy_zyx_lanes` …: the
@@ -397,6 +510,7 @@ fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
 /// of a group of four, on SSE2 halves and on AVX.
 #[test]
 fn rpy_lanes_are_the_scalar_kernels_bits() {
+    let _path = exclusive();
     let mut r = Rng(17);
     let h = core::f64::consts::FRAC_PI_2;
     let pi = core::f64::consts::PI;
@@ -443,17 +557,17 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
         (b::so3_to_rpy_yxz, k::so3_to_rpy_yxz),
         (b::so3_to_eul, k::so3_to_eul),
     ];
-    for avx in [false, true] {
-        b::set_avx(avx);
+    for path in PATHS {
+        let avx = take(path);
         for (i, (batch, scalar)) in all.iter().enumerate() {
             let mut o = vec![[0.0; 3]; m.len()];
             batch(&m, &mut o).unwrap();
             for (o, m) in o.iter().zip(&m) {
-                assert!(same(o, &scalar(m)), "order {i}: {m:?} (AVX {avx})");
+                assert!(same(o, &scalar(m)), "order {i}: {m:?} ({avx})");
             }
         }
     }
-    b::set_avx(true);
+    take(PATHS[2]);
 }
 
 /// R → q over structure of arrays runs on lanes (`quat_from_matrix_lanes`: Shepperd's case
@@ -464,6 +578,7 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
 /// entry — each in every position of a group of four, on SSE2 halves and on AVX.
 #[test]
 fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
+    let _path = exclusive();
     let mut r = Rng(23);
     let pi = core::f64::consts::PI;
     let mut special: Vec<[f64; 9]> = Vec::new();
@@ -517,18 +632,18 @@ fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
     special.push(odd);
     let mut m = in_every_position(&special, || k::quat_to_matrix(&r.quat()));
     m.extend((0..10_000).map(|_| k::quat_to_matrix(&r.quat())));
-    for avx in [false, true] {
-        b::set_avx(avx);
+    for path in PATHS {
+        let avx = take(path);
         let f = fields(&m);
         let o = soa_out(m.len(), |o| b::quat_from_matrix_soa(ins(&f), o).unwrap());
         for (o, m) in o.iter().zip(&m) {
             assert!(
                 same_bits(o, &k::quat_from_matrix(m)),
-                "{m:?} (AVX {avx}): {o:?}"
+                "{m:?} ({avx}): {o:?}"
             );
         }
     }
-    b::set_avx(true);
+    take(PATHS[2]);
 }
 
 /// Structure of arrays from an array of structures: one slice a field.
@@ -559,6 +674,7 @@ fn soa_out<const O: usize>(n: usize, run: impl FnOnce([&mut [f64]; O])) -> Vec<[
 /// four, on SSE2 halves and on AVX; a field of the wrong length is an error.
 #[test]
 fn structure_of_arrays_batches_equal_the_scalar_kernels() {
+    let _path = exclusive();
     let mut r = Rng(5);
     // And 100,003: past PARALLEL_MIN, so split over the cores with rayon, its last chunk
     // three elements past a multiple of four.
@@ -591,8 +707,8 @@ fn structure_of_arrays_batches_equal_the_scalar_kernels() {
             .collect();
         let se2: Vec<[f64; 4]> = ws.iter().map(k::se2_exp).collect();
         let se2b: Vec<[f64; 4]> = ws.iter().map(|w| k::se2_exp(&[w[1], w[2], w[0]])).collect();
-        for avx in [false, true] {
-            b::set_avx(avx);
+        for path in PATHS {
+            take(path);
             let (fq, fw, ft, fv) = (fields(&qs), fields(&ws), fields(&ts), fields(&vs));
             let e = soa_out(n, |o| b::quat_exp_soa(ins(&fw), o).unwrap());
             assert!(e.iter().zip(&ws).all(|(e, w)| *e == k::quat_exp(w)));
@@ -631,7 +747,7 @@ fn structure_of_arrays_batches_equal_the_scalar_kernels() {
             pair!(se2_compose_soa, se2_compose, &se2, &se2b);
         }
     }
-    b::set_avx(true);
+    take(PATHS[2]);
     // A field of the wrong length, in and out.
     let (x, short) = (vec![0.0; 5], vec![0.0; 4]);
     let mut o: [Vec<f64>; 4] = core::array::from_fn(|_| vec![0.0; 5]);

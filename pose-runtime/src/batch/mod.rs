@@ -38,39 +38,12 @@ use crate::lanes::Wide;
 use crate::Real;
 use core::fmt;
 
-/// Runs `$body` (a batch's loop over lanes, its parameters `$p`) in a copy compiled for AVX
-/// when the processor has it and `$also` holds, else as ordinary code (SSE2 halves): the
-/// lane kernel, always inlined, is compiled with the features of the function it is in.
-macro_rules! avx_or_portable {
-    (if $also:expr; ($($p:ident: $t:ty),*) $body:block) => {{
-        /// The loop compiled for AVX (the lane kernel inlined into it).
-        ///
-        /// # Safety
-        /// The processor must have AVX.
-        #[cfg(all(feature = "std", target_arch = "x86_64"))]
-        #[target_feature(enable = "avx")]
-        unsafe fn with_avx<T: Wide>($($p: $t),*) $body
-        #[cfg(all(feature = "std", target_arch = "x86_64"))]
-        let on = avx() && $also;
-        #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
-        let on = {
-            let _ = $also;
-            false
-        };
-        if on {
-            // SAFETY: `avx()` detected AVX on this processor.
-            #[cfg(all(feature = "std", target_arch = "x86_64"))]
-            unsafe {
-                with_avx($($p),*)
-            };
-        } else $body
-    }};
-    (($($p:ident: $t:ty),*) $body:block) => {
-        avx_or_portable!(if true; ($($p: $t),*) $body)
-    };
-}
-
+#[macro_use]
+mod paths;
 mod soa;
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+use paths::avx;
+pub use paths::{set_avx, set_avx512};
 pub use soa::*;
 
 /// nalgebra points as the arrays every batch takes, without a copy: a `Point3<T>` is laid out
@@ -149,17 +122,17 @@ fn check(input: usize, output: usize) -> Result<(), LengthMismatch> {
     }
 }
 
-/// `f` on each (input, output) pair, over the cores for a long batch.
-fn each<A: Sync, O: Send>(a: &[A], out: &mut [O], f: impl Fn(&A, &mut O) + Sync) {
+/// `run` on the whole of (input, output), or, for a long batch, on its chunks over the cores.
+fn chunks<A: Sync, O: Send>(a: &[A], out: &mut [O], run: impl Fn(&[A], &mut [O]) + Sync) {
     #[cfg(feature = "rayon")]
     if parallel(a.len()) {
         use rayon::prelude::*;
         a.par_chunks(CHUNK)
             .zip(out.par_chunks_mut(CHUNK))
-            .for_each(|(a, o)| a.iter().zip(o).for_each(|(x, y)| f(x, y)));
+            .for_each(|(a, o)| run(a, o));
         return;
     }
-    a.iter().zip(out).for_each(|(x, y)| f(x, y));
+    run(a, out);
 }
 
 /// `f` on each (input, input, output) triple, over the cores for a long batch.
@@ -362,8 +335,25 @@ fn map_run<T: Real, const A: usize, const O: usize>(
     }
 }
 
+/// An action's loop over points: the scalar kernel on each, and where the batch is marked
+/// `avx512`, first in that loop's AVX-512 copy — vectorized by LLVM eight points at a time
+/// (4,096 points by one SE3: 2.0× the ordinary loop, by one VQPose 2.3×; in the plane, an
+/// SE(2) pose measured 0.8×, so it is not marked).
+macro_rules! act_loop {
+    ($a:ident, $points:ident, $out:ident, $kernel:ident, $n:literal, $p:literal) => {
+        $points.iter().zip($out).for_each(|(p, o)| *o = k::$kernel($a, p))
+    };
+    (avx512 $a:ident, $points:ident, $out:ident, $kernel:ident, $n:literal, $p:literal) => {
+        avx512_or!(<T: Real> ($a: &[T; $n], $points: &[[T; $p]], $out: &mut [[T; $p]]) {
+            act_loop!($a, $points, $out, $kernel, $n, $p)
+        } else {
+            act_loop!($a, $points, $out, $kernel, $n, $p)
+        })
+    };
+}
+
 macro_rules! act {
-    ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal, $p:literal;)*) => {$(
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $n:literal, $p:literal $(, $wide:ident)?;)*) => {$(
         $(#[$m])*
         pub fn $name<T: Real + Send + Sync>(
             a: &[T; $n],
@@ -376,7 +366,7 @@ macro_rules! act {
                 stream_act(a, points, out, k::$kernel::<T>);
                 return Ok(());
             }
-            each(points, out, |p, o| *o = k::$kernel(a, p));
+            chunks(points, out, |points, out| act_loop!($($wide)? a, points, out, $kernel, $n, $p));
             Ok(())
         }
     )*};
@@ -384,17 +374,17 @@ macro_rules! act {
 
 act! {
     /// `R·p` for each point (`so3_act`).
-    so3_act, so3_act, 9, 3;
+    so3_act, so3_act, 9, 3, avx512;
     /// `R·p + t` for each point (`se3_act`).
-    se3_act, se3_act, 12, 3;
+    se3_act, se3_act, 12, 3, avx512;
     /// `q·p·q⁻¹` for each point (`quat_act`).
-    quat_act, quat_act, 4, 3;
+    quat_act, quat_act, 4, 3, avx512;
     /// `q·p·q⁻¹ + t` for each point (`vq_act`).
-    vq_act, vq_act, 7, 3;
+    vq_act, vq_act, 7, 3, avx512;
     /// The unit dual quaternion's action on each point (`udq_act`).
-    udq_act, udq_act, 8, 3;
+    udq_act, udq_act, 8, 3, avx512;
     /// `R·p` in the plane for each point (`so2_act`).
-    so2_act, so2_act, 2, 2;
+    so2_act, so2_act, 2, 2, avx512;
     /// `R·p + t` in the plane for each point (`se2_act`).
     se2_act, se2_act, 4, 2;
 }
@@ -597,45 +587,4 @@ map_lanes! {
     /// The ZYZ Euler angles (φ, θ, ψ) of each rotation matrix (the inverse of Eq. 2.14, θ ≥ 0;
     /// `tr2eul`), as [`so3_to_rpy_zyx`].
     so3_to_eul, so3_to_eul_lanes, 9, 3;
-}
-
-/// Whether the structure-of-arrays actions may use 256-bit AVX lanes where the processor has
-/// them (true unless [`set_avx`] said otherwise).
-static AVX: core::sync::atomic::AtomicBool = core::sync::atomic::AtomicBool::new(true);
-
-/// Allows (the default) or forbids the AVX path of the structure-of-arrays actions
-/// (`*_soa`, for outputs below [`STREAM_MIN_BYTES`]), for comparing the two: both give the
-/// same bits. Returns whether the path is taken on this machine now (AVX present, allowed,
-/// and the `std` feature to detect it).
-///
-/// ```
-/// use pose_runtime::batch;
-/// let t = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
-/// let x = vec![1.0; 9];
-/// let run = || {
-///     let (mut ox, mut oy, mut oz) = (vec![0.0; 9], vec![0.0; 9], vec![0.0; 9]);
-///     batch::se3_act_soa(&t, [&x, &x, &x], [&mut ox, &mut oy, &mut oz]).unwrap();
-///     (ox, oy, oz)
-/// };
-/// batch::set_avx(false);
-/// let portable = run();
-/// batch::set_avx(true);
-/// assert_eq!(run(), portable);
-/// ```
-pub fn set_avx(allow: bool) -> bool {
-    AVX.store(allow, core::sync::atomic::Ordering::Relaxed);
-    avx()
-}
-
-/// Whether this call of a structure-of-arrays action takes the AVX path.
-#[inline]
-fn avx() -> bool {
-    #[cfg(all(feature = "std", target_arch = "x86_64"))]
-    {
-        AVX.load(core::sync::atomic::Ordering::Relaxed) && std::is_x86_feature_detected!("avx")
-    }
-    #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
-    {
-        false
-    }
 }

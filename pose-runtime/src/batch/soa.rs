@@ -18,6 +18,7 @@ macro_rules! soa_loop {
     ($a:ident, $p:ident, $out:ident, $lanes:ident, $kernel:ident, $n:literal) => {{
         let n = $p[0].len();
         let [ox, oy, oz] = $out;
+        let (ox, oy, oz) = (&mut **ox, &mut **oy, &mut **oz);
         let al: [T::X4; $n] = core::array::from_fn(|i| T::splat($a[i]));
         let four = n - n % 4;
         for i in (0..four).step_by(4) {
@@ -36,8 +37,49 @@ macro_rules! soa_loop {
     }};
 }
 
+/// A structure-of-arrays loop one element at a time: each input field's value loaded by
+/// `$ld`, through `$call` (a lane kernel at the scalar type: its selects the scalar's `if`),
+/// each output field's stored — the loop of a batch's AVX-512 copy (`avx512_or!`), which
+/// LLVM's loop vectorizer runs eight elements at a time, with no tail of its own to pad.
+#[cfg_attr(
+    not(all(feature = "std", target_arch = "x86_64")),
+    allow(unused_macros)
+)]
+macro_rules! elements_loop {
+    ($n:expr, $out:ident, |$ld:ident| $call:expr) => {{
+        for i in 0..$n {
+            // SAFETY: i < n, and every slice has length n (checked by the caller).
+            let $ld = |s: &[T]| unsafe { *s.get_unchecked(i) };
+            let r = $call;
+            for j in 0..r.len() {
+                // SAFETY: as for the loads.
+                unsafe { *$out[j].get_unchecked_mut(i) = r[j] };
+            }
+        }
+    }};
+}
+
+/// A structure-of-arrays action's loop: its lane loop (on AVX in the cache, or in SSE2
+/// halves), and where the batch is marked `avx512`, first the element loop's AVX-512 copy
+/// (4,096 points by one VQPose 1.5× the AVX lane loop; by one SE3, bound by the L2 cache,
+/// 1.0×, so it is not marked).
+macro_rules! act_soa_loop {
+    ($in_cache:ident, $a:ident, $p:ident, $out:ident, $kernel:ident, $lanes:ident, $n:literal) => {
+        avx_or_portable!(if $in_cache; ($a: &[T; $n], $p: [&[T]; 3], $out: &mut [&mut [T]; 3]) {
+            soa_loop!($a, $p, $out, $lanes, $kernel, $n)
+        })
+    };
+    (avx512 $in_cache:ident, $a:ident, $p:ident, $out:ident, $kernel:ident, $lanes:ident, $n:literal) => {
+        avx512_or!(<T: Wide> ($a: &[T; $n], $p: [&[T]; 3], $out: &mut [&mut [T]; 3]) {
+            elements_loop!($p[0].len(), $out, |ld| k::$lanes($a, &[ld($p[0]), ld($p[1]), ld($p[2])]))
+        } else {
+            act_soa_loop!($in_cache, $a, $p, $out, $kernel, $lanes, $n)
+        })
+    };
+}
+
 macro_rules! act_soa {
-    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal;)*) => {$(
+    ($($(#[$m:meta])* $name:ident, $kernel:ident, $lanes:ident, $n:literal $(, $wide:ident)?;)*) => {$(
         $(#[$m])*
         pub fn $name<T: Wide>(
             a: &[T; $n],
@@ -57,10 +99,9 @@ macro_rules! act_soa {
             // there 32-byte stores that split cache lines measured slower (1M points by one
             // SE3: 0.81× nalgebra's time against 0.93×).
             let in_cache = 3 * n * core::mem::size_of::<T>() < STREAM_MIN_BYTES;
-            over_cores(n, p, out, |p, out| {
-                avx_or_portable!(if in_cache; (a: &[T; $n], p: [&[T]; 3], out: [&mut [T]; 3]) {
-                    soa_loop!(a, p, out, $lanes, $kernel, $n)
-                });
+            over_cores(n, p, out, |p, mut out| {
+                let out = &mut out;
+                act_soa_loop!($($wide)? in_cache, a, p, out, $kernel, $lanes, $n)
             });
             Ok(())
         }
@@ -84,9 +125,9 @@ act_soa! {
     /// `R·p` on points as three coordinate slices.
     so3_act_soa, so3_act, so3_act_lanes, 9;
     /// `q·p·q⁻¹` on points as three coordinate slices.
-    quat_act_soa, quat_act, quat_act_lanes, 4;
+    quat_act_soa, quat_act, quat_act_lanes, 4, avx512;
     /// `q·p·q⁻¹ + t` on points as three coordinate slices.
-    vq_act_soa, vq_act, vq_act_lanes, 7;
+    vq_act_soa, vq_act, vq_act_lanes, 7, avx512;
 }
 
 /// A structure-of-arrays loop over `n` elements: four at a time, each input field loaded
@@ -163,8 +204,25 @@ fn check_all<T>(n: usize, s: &[&[T]]) -> Result<(), LengthMismatch> {
     s.iter().try_for_each(|s| check(n, s.len()))
 }
 
+/// A structure-of-arrays map's loop: its lane loop (on AVX, or in SSE2 halves), and where
+/// the batch is marked `avx512`, first the element loop's AVX-512 copy.
+macro_rules! map_soa_loop {
+    ($input:ident, $out:ident, $n:ident, $lanes:ident, $a:literal, $o:literal) => {
+        avx_or_portable!(($input: [&[T]; $a], $out: &mut [&mut [T]; $o], $n: usize) {
+            soa_lanes_loop!($n, $out, |ld| k::$lanes(&core::array::from_fn(|j| ld($input[j]))))
+        })
+    };
+    (avx512 $input:ident, $out:ident, $n:ident, $lanes:ident, $a:literal, $o:literal) => {
+        avx512_or!(<T: Wide> ($input: [&[T]; $a], $out: &mut [&mut [T]; $o], $n: usize) {
+            elements_loop!($n, $out, |ld| k::$lanes(&core::array::from_fn(|j| ld($input[j]))))
+        } else {
+            map_soa_loop!($input, $out, $n, $lanes, $a, $o)
+        })
+    };
+}
+
 macro_rules! map_soa {
-    ($($(#[$m:meta])* $name:ident, $lanes:ident, $a:literal, $o:literal;)*) => {$(
+    ($($(#[$m:meta])* $name:ident, $lanes:ident, $a:literal, $o:literal $(, $wide:ident)?;)*) => {$(
         $(#[$m])*
         pub fn $name<T: Wide>(
             input: [&[T]; $a],
@@ -175,9 +233,7 @@ macro_rules! map_soa {
             out.iter().try_for_each(|s| check(n, s.len()))?;
             over_cores(n, input, out, |input, mut out| {
                 let (n, out) = (input[0].len(), &mut out);
-                avx_or_portable!((input: [&[T]; $a], out: &mut [&mut [T]; $o], n: usize) {
-                    soa_lanes_loop!(n, out, |ld| k::$lanes(&core::array::from_fn(|j| ld(input[j]))))
-                });
+                map_soa_loop!($($wide)? input, out, n, $lanes, $a, $o);
             });
             Ok(())
         }
@@ -221,7 +277,7 @@ map_soa! {
     /// batch::quat_from_matrix_soa(ins, q.each_mut().map(|v| v.as_mut_slice())).unwrap();
     /// assert_eq!([q[0][4], q[1][4], q[2][4], q[3][4]], kernels::quat_from_matrix(&r));
     /// ```
-    quat_from_matrix_soa, quat_from_matrix_lanes, 9, 4;
+    quat_from_matrix_soa, quat_from_matrix_lanes, 9, 4, avx512;
     /// The (roll, pitch, yaw), zyx, of each rotation matrix, structure of arrays (the nine
     /// entries in, row-major; roll, pitch, yaw out), as [`so3_to_rpy_zyx`](super::so3_to_rpy_zyx).
     so3_to_rpy_zyx_soa, so3_to_rpy_zyx_lanes, 9, 3;
