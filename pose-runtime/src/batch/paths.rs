@@ -41,12 +41,15 @@ macro_rules! avx_or_portable {
 
 /// Runs `$one` — a loop of a branch-free kernel over the elements one at a time (the scalar
 /// kernel, or a lane kernel at the scalar type, whose select is the scalar's `if`) — in a
-/// copy compiled for AVX-512 when the processor has it and [`set_avx512`] allows, and
-/// `$other` otherwise. In that copy LLVM's loop vectorizer runs the loop eight f64 elements
+/// copy compiled for AVX-512 when the processor has it, [`set_avx512`] allows and `$also`
+/// holds, and `$other` otherwise. In that copy LLVM's loop vectorizer runs the loop eight f64 elements
 /// at a time (sixteen f32), gathering arrays of structures with its own two-source permutes:
 /// the lane loops' explicit transposition into four lanes cost more than it saved, there.
 macro_rules! avx512_or {
-    (<$g:ident: $bound:path> ($($p:ident: $t:ty),*) $one:block else $other:block) => {{
+    (<$g:ident: $bound:path> ($($p:ident: $t:ty),*) $one:block else $other:block) => {
+        avx512_or!(if true; <$g: $bound> ($($p: $t),*) $one else $other)
+    };
+    (if $also:expr; <$g:ident: $bound:path> ($($p:ident: $t:ty),*) $one:block else $other:block) => {{
         #[cfg(all(feature = "std", target_arch = "x86_64"))]
         {
             /// The element loop compiled for AVX-512.
@@ -55,13 +58,16 @@ macro_rules! avx512_or {
             /// The processor must have AVX-512F.
             #[target_feature(enable = "avx512f")]
             unsafe fn with_avx512<$g: $bound>($($p: $t),*) $one
-            if $crate::batch::paths::avx512() {
+            if $crate::batch::paths::avx512() && $also {
                 // SAFETY: `avx512()` detected AVX-512F on this processor.
                 unsafe { with_avx512($($p),*) }
             } else $other
         }
         #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
-        $other
+        {
+            let _ = $also;
+            $other
+        }
     }};
 }
 

@@ -61,8 +61,8 @@ macro_rules! elements_loop {
 
 /// A structure-of-arrays action's loop: its lane loop (on AVX in the cache, or in SSE2
 /// halves), and where the batch is marked `avx512`, first the element loop's AVX-512 copy
-/// (4,096 points by one VQPose 1.5× the AVX lane loop; by one SE3, bound by the L2 cache,
-/// 1.0×, so it is not marked).
+/// in the cache (4,096 points by one VQPose 1.5× the AVX lane loop; by one SE3, bound by the
+/// L2 cache, 1.0×, so it is not marked; past the caches, 1M points, 0.96×).
 macro_rules! act_soa_loop {
     ($in_cache:ident, $a:ident, $p:ident, $out:ident, $kernel:ident, $lanes:ident, $n:literal) => {
         avx_or_portable!(if $in_cache; ($a: &[T; $n], $p: [&[T]; 3], $out: &mut [&mut [T]; 3]) {
@@ -70,7 +70,7 @@ macro_rules! act_soa_loop {
         })
     };
     (avx512 $in_cache:ident, $a:ident, $p:ident, $out:ident, $kernel:ident, $lanes:ident, $n:literal) => {
-        avx512_or!(<T: Wide> ($a: &[T; $n], $p: [&[T]; 3], $out: &mut [&mut [T]; 3]) {
+        avx512_or!(if $in_cache; <T: Wide> ($a: &[T; $n], $p: [&[T]; 3], $out: &mut [&mut [T]; 3]) {
             elements_loop!($p[0].len(), $out, |ld| k::$lanes($a, &[ld($p[0]), ld($p[1]), ld($p[2])]))
         } else {
             act_soa_loop!($in_cache, $a, $p, $out, $kernel, $lanes, $n)
@@ -205,7 +205,8 @@ fn check_all<T>(n: usize, s: &[&[T]]) -> Result<(), LengthMismatch> {
 }
 
 /// A structure-of-arrays map's loop: its lane loop (on AVX, or in SSE2 halves), and where
-/// the batch is marked `avx512`, first the element loop's AVX-512 copy.
+/// the batch is marked `avx512`, first the element loop's AVX-512 copy for outputs in the
+/// cache (4,096 R → q 1.1–1.8× the AVX lane loop, as the fields lie; 1M, 0.99×).
 macro_rules! map_soa_loop {
     ($input:ident, $out:ident, $n:ident, $lanes:ident, $a:literal, $o:literal) => {
         avx_or_portable!(($input: [&[T]; $a], $out: &mut [&mut [T]; $o], $n: usize) {
@@ -213,7 +214,7 @@ macro_rules! map_soa_loop {
         })
     };
     (avx512 $input:ident, $out:ident, $n:ident, $lanes:ident, $a:literal, $o:literal) => {
-        avx512_or!(<T: Wide> ($input: [&[T]; $a], $out: &mut [&mut [T]; $o], $n: usize) {
+        avx512_or!(if $o * $n * core::mem::size_of::<T>() < STREAM_MIN_BYTES; <T: Wide> ($input: [&[T]; $a], $out: &mut [&mut [T]; $o], $n: usize) {
             elements_loop!($n, $out, |ld| k::$lanes(&core::array::from_fn(|j| ld($input[j]))))
         } else {
             map_soa_loop!($input, $out, $n, $lanes, $a, $o)
