@@ -6,7 +6,10 @@
 //! have lane forms, [`se3_compose_soa`], [`quat_exp_soa`], [`quat_log_soa`] …), which
 //! run four elements at a time through the kernels' lane forms (`kernels::*_lanes` over
 //! [`crate::lanes::F64x4`]: straight-line code, IEEE per lane, so equal bit for bit), on
-//! 256-bit AVX vectors where the processor has them ([`set_avx`]).
+//! 256-bit AVX vectors where the processor has them ([`set_avx`]). Where it has AVX-512, the
+//! actions on points and a few structure-of-arrays batches run eight elements at a time in a
+//! copy of their loop compiled for it, the compiler vectorizing the kernel ([`set_avx512`];
+//! `paths.rs`).
 //!
 //! Every function checks that its output has the input's length (a [`LengthMismatch`]
 //! otherwise) and is the scalar kernel applied element by element, so results equal the
