@@ -168,7 +168,7 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
             pts.iter().map(|p| p[2]).collect(),
         );
         let (mut ox, mut oy, mut oz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        // Both paths: in SSE2 halves, and on AVX vectors where this machine has them.
+        // Every path: SSE2 halves, AVX vectors, AVX-512 (each where this machine has it).
         for path in PATHS {
             let on = b::set_avx(path.1);
             assert!(path.1 || !on, "AVX forbidden but taken");
@@ -406,7 +406,7 @@ fn streamed_outputs_equal_the_scalar_kernels() {
 /// The exponential and logarithm batches run on lanes (`quat_exp_lanes`, `quat_log_lanes`):
 /// each element is the scalar kernel's bits, at the polynomials' seams and ends, beyond them
 /// (where a lane falls back to the scalar function), and on input that is not a unit
-/// quaternion — in every position of a group of four, on SSE2 halves and on AVX.
+/// quaternion — in every position of a group of eight, on every path (SSE2, AVX, AVX-512).
 #[test]
 fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
     let _path = exclusive();
@@ -507,7 +507,7 @@ fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
 /// bits, at and near gimbal lock
 /// (pitch ±π/2), at roll/yaw ±π and 0 (signed zeros), at exact rotations about one axis, on
 /// matrices that are not rotations, with an infinity or NaN entry — each in every position
-/// of a group of four, on SSE2 halves and on AVX.
+/// of a group of eight, on every path (SSE2, AVX, AVX-512).
 #[test]
 fn rpy_lanes_are_the_scalar_kernels_bits() {
     let _path = exclusive();
@@ -575,7 +575,7 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
 /// in each of the four cases, at their boundaries (trace 0, equal diagonal entries), at θ = 0,
 /// 1e-12, 1e-8, π − 1e-10 and π about the axes and between them, with signed zeros, on
 /// matrices that are not rotations (a negative square-root argument), with an infinity or NaN
-/// entry — each in every position of a group of four, on SSE2 halves and on AVX.
+/// entry — each in every position of a group of eight, on every path (SSE2, AVX, AVX-512).
 #[test]
 fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
     let _path = exclusive();
@@ -671,7 +671,7 @@ fn soa_out<const O: usize>(n: usize, run: impl FnOnce([&mut [f64]; O])) -> Vec<[
 
 /// The structure-of-arrays conversions and compositions equal the scalar kernels bit for
 /// bit (rpy → R: its lane kernel, as the array-of-structures batch), at every length modulo
-/// four, on SSE2 halves and on AVX; a field of the wrong length is an error.
+/// eight, on every path (SSE2, AVX, AVX-512); a field of the wrong length is an error.
 #[test]
 fn structure_of_arrays_batches_equal_the_scalar_kernels() {
     let _path = exclusive();
@@ -679,7 +679,7 @@ fn structure_of_arrays_batches_equal_the_scalar_kernels() {
     // And 100,003: past PARALLEL_MIN, so split over the cores with rayon, its last chunk
     // three elements past a multiple of four.
     const { assert!(100_003 >= b::PARALLEL_MIN && 100_003 % b::CHUNK % 4 == 3) };
-    for n in [0, 1, 2, 3, 4, 5, 7, 1001, 100_003] {
+    for n in [0, 1, 2, 3, 4, 5, 6, 7, 13, 1001, 100_003] {
         let qs: Vec<[f64; 4]> = (0..n).map(|_| r.quat()).collect();
         let qs2: Vec<[f64; 4]> = (0..n).map(|_| r.quat()).collect();
         let ws: Vec<[f64; 3]> = (0..n)

@@ -1,7 +1,9 @@
 //! Structure-of-arrays batches: one slice a field (the actions' `x`, `y`, `z`; a pose's or a
 //! rotation's entries), four elements at a time through the kernels' lane forms, in a copy
-//! of the loop compiled for AVX where the processor has it ([`super::set_avx`]). Re-exported
-//! by [`super`] (`batch::se3_act_soa`, `batch::quat_exp_soa`, …).
+//! of the loop compiled for AVX where the processor has it ([`super::set_avx`]), and for the
+//! quaternion and VQPose actions and R → q eight at a time in one compiled for AVX-512
+//! ([`super::set_avx512`]). Re-exported by [`super`] (`batch::se3_act_soa`,
+//! `batch::quat_exp_soa`, …).
 
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 use super::avx;
@@ -267,7 +269,8 @@ map_soa! {
     /// entries in, row-major; s, x, y, z out), four at a time through
     /// `quat_from_matrix_lanes`: Shepperd's case chosen in each lane, its square root's
     /// argument and numerators selected — one square root and one division for the four,
-    /// where the scalar kernel branches to its case — each the scalar kernel's bits.
+    /// where the scalar kernel branches to its case — each the scalar kernel's bits (on
+    /// AVX-512 the same lane kernel at the scalar type, eight at a time).
     ///
     /// ```
     /// use pose_runtime::{batch, kernels};
