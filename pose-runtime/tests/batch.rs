@@ -350,6 +350,7 @@ fn nalgebra_points_are_batches() {
 /// ordinary path).
 #[test]
 fn streamed_outputs_equal_the_scalar_kernels() {
+    let _path = exclusive();
     let mut r = Rng(21);
     let n = b::STREAM_MIN_BYTES / 24 + 1001;
     let pts: Vec<[f64; 3]> = (0..n).map(|_| [r.f(), r.f(), r.f()]).collect();
@@ -358,18 +359,42 @@ fn streamed_outputs_equal_the_scalar_kernels() {
     let mut vq = [0.0; 7];
     vq[..3].copy_from_slice(&[r.f(), r.f(), r.f()]);
     vq[3..].copy_from_slice(&q);
-    let mut out = vec![[0.0; 3]; n + 1];
-    // The allocator's 16-byte alignment: shift 0 streams, shift 1 does not.
+    let mut out = vec![[0.0; 3]; n + 7];
+    // The allocator's 16-byte alignment: even shifts stream, odd ones do not; shifts 0, 2, 4
+    // and 6 start the output at each 16-byte place in a 64-byte line (so the AVX-512 stream
+    // leaves 0 to 7 points to its head), and n is 14 past a multiple of its group of 16.
     assert_eq!(out.as_ptr() as usize % 16, 0);
-    for shift in [0, 1] {
-        let o = &mut out[shift..shift + n];
-        b::se3_act(&t, &pts, o).unwrap();
-        assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::se3_act(&t, p)));
-        b::vq_act(&vq, &pts, o).unwrap();
-        assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::vq_act(&vq, p)));
-        b::quat_act(&q, &pts, o).unwrap();
-        assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::quat_act(&q, p)));
+    assert_eq!(n % 16, 14);
+    let rot: [f64; 9] = t[..9].try_into().unwrap();
+    let u = k::udq_exp(&[0.3, -0.2, 0.1, 1.0, 2.0, 3.0]);
+    let plane = [0.6, 0.8];
+    let p2: Vec<[f64; 2]> = (0..b::STREAM_MIN_BYTES / 16 + 1001)
+        .map(|_| [r.f(), r.f()])
+        .collect();
+    let mut out2 = vec![[0.0; 2]; p2.len() + 7];
+    for path in PATHS {
+        let name = take(path);
+        for shift in [0, 1, 2, 4, 6] {
+            let o = &mut out[shift..shift + n];
+            b::se3_act(&t, &pts, o).unwrap();
+            assert!(
+                o.iter().zip(&pts).all(|(o, p)| *o == k::se3_act(&t, p)),
+                "{name} {shift}"
+            );
+            b::vq_act(&vq, &pts, o).unwrap();
+            assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::vq_act(&vq, p)));
+            b::quat_act(&q, &pts, o).unwrap();
+            assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::quat_act(&q, p)));
+            b::so3_act(&rot, &pts, o).unwrap();
+            assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::so3_act(&rot, p)));
+            b::udq_act(&u, &pts, o).unwrap();
+            assert!(o.iter().zip(&pts).all(|(o, p)| *o == k::udq_act(&u, p)));
+            let o2 = &mut out2[shift..shift + p2.len()];
+            b::so2_act(&plane, &p2, o2).unwrap();
+            assert!(o2.iter().zip(&p2).all(|(o, p)| *o == k::so2_act(&plane, p)));
+        }
     }
+    take(PATHS[2]);
     // Pairwise compositions past the threshold, and one fewer than a whole pair.
     let m = b::STREAM_MIN_BYTES / 96 + 3;
     let (ta, tb): (Vec<[f64; 12]>, Vec<[f64; 12]>) = (0..m).map(|_| (r.se3(), r.se3())).unzip();

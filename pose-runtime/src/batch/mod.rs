@@ -363,12 +363,106 @@ macro_rules! act_loop {
 /// (at most `out.len()`; none if no count below eight does): the AVX-512 actions take those
 /// few apart, so that the vectorized loop's 64-byte stores do not split lines (4,096 points
 /// by one SE3: 1.16 → 0.94 ns a point; by one VQPose 1.41 → 1.36).
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
 fn aligning<E>(out: &[E]) -> usize {
     let at = out.as_ptr() as usize;
     (0..8)
         .find(|k| (at + k * core::mem::size_of::<E>()).is_multiple_of(64))
         .unwrap_or(0)
         .min(out.len())
+}
+
+/// An action's streamed loop ([`streams`]): the scalar kernel on each point by
+/// [`stream_act`], and where the batch is marked `avx512`, first in an AVX-512 copy by
+/// [`stream_groups`] (1M points by one SE3: 1.06–1.18× a plain copy's time, against the
+/// SSE2 stream's 1.3–1.7×; by one VQPose 1.12–1.27× against 1.6–2.3×).
+#[cfg(target_arch = "x86_64")]
+macro_rules! act_stream {
+    ($a:ident, $points:ident, $out:ident, $kernel:ident, $n:literal, $p:literal) => {
+        stream_act($a, $points, $out, k::$kernel::<T>)
+    };
+    (avx512 $a:ident, $points:ident, $out:ident, $kernel:ident, $n:literal, $p:literal) => {
+        avx512_or!(<T: Real> ($a: &[T; $n], $points: &[[T; $p]], $out: &mut [[T; $p]]) {
+            // SAFETY: this copy runs only where `avx512()` detected AVX-512F.
+            unsafe {
+                stream_groups($points, $out, |x, o| act_loop!($a, x, o, $kernel, $n, $p))
+            }
+        } else {
+            act_stream!($a, $points, $out, $kernel, $n, $p)
+        })
+    };
+}
+
+/// Elements a streamed AVX-512 batch computes at a time into a buffer on the stack ([`stream_groups`]):
+/// a multiple of eight (so the vectorized loop has no tail), whose outputs are whole 64-byte
+/// lines. Of 8, 16, 32 and 64, 16 measured fastest (1M points by one SE3: 1.12, 1.17, 1.30,
+/// 1.40× the copy floor).
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+const GROUP: usize = 16;
+
+/// How far ahead of the group being computed [`stream_groups`] asks for its inputs (of
+/// 1,024–8,192 bytes, 4,096 measured fastest: 1M points by one VQPose 1.12–1.17× the copy
+/// floor, 1.27× at 2,048).
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+const GROUP_AHEAD_BYTES: usize = 4096;
+
+/// `run` over `input` into `out`, streaming the output: the first few elements (up to a
+/// 64-byte line of `out`, [`aligning`]) written as usual, then [`GROUP`] elements at a time
+/// computed into a buffer on the stack and written out as whole lines by 64-byte
+/// non-temporal stores (a line completed by one store, where the SSE2 stream's 16-byte stores
+/// take four), the inputs prefetched [`GROUP_AHEAD_BYTES`] ahead; the last few as usual. If
+/// a group's outputs would not stay on whole lines, all of it as usual.
+///
+/// # Safety
+/// The processor must have AVX-512F.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[target_feature(enable = "avx512f")]
+#[inline]
+unsafe fn stream_groups<T: Real, const A: usize, const O: usize>(
+    input: &[[T; A]],
+    out: &mut [[T; O]],
+    run: impl Fn(&[[T; A]], &mut [[T; O]]),
+) {
+    use core::arch::x86_64::{
+        __m512i, _mm512_loadu_si512, _mm512_stream_si512, _mm_prefetch, _mm_sfence, _MM_HINT_T0,
+    };
+    let head = aligning(out);
+    let (x0, x1) = input.split_at(head);
+    let (o0, o1) = out.split_at_mut(head);
+    run(x0, o0);
+    let lines = (o1.as_ptr() as usize).is_multiple_of(64)
+        && core::mem::size_of::<[[T; O]; GROUP]>().is_multiple_of(64);
+    if !lines {
+        run(x1, o1);
+        return;
+    }
+    let (ins, in_rest) = x1.as_chunks::<GROUP>();
+    let (outs, out_rest) = o1.as_chunks_mut::<GROUP>();
+    let mut buf = [[T::lit(0.0); O]; GROUP];
+    for (x, o) in ins.iter().zip(outs) {
+        let ahead = x.as_ptr().cast::<i8>().wrapping_add(GROUP_AHEAD_BYTES);
+        for line in (0..core::mem::size_of_val(x)).step_by(64) {
+            // A hint: an address past the end does not fault.
+            _mm_prefetch::<_MM_HINT_T0>(ahead.wrapping_add(line));
+        }
+        run(x, &mut buf);
+        let (dst, src) = (o.as_mut_ptr().cast::<u8>(), buf.as_ptr().cast::<u8>());
+        for j in (0..core::mem::size_of_val(&buf)).step_by(64) {
+            // SAFETY: the caller's processor has AVX-512F; `buf` holds the group's
+            // initialised bytes (plain floats: `streams` checked `T::PLAIN`), a multiple of 64
+            // (checked above), and `o` is the group's place in `out`, 64-byte aligned (`o1`
+            // is, and each group is a multiple of 64 bytes).
+            unsafe {
+                _mm512_stream_si512(
+                    dst.add(j).cast::<__m512i>(),
+                    _mm512_loadu_si512(src.add(j).cast::<__m512i>()),
+                );
+            }
+        }
+    }
+    // The fence orders the streamed stores before what follows.
+    _mm_sfence();
+    run(in_rest, out_rest);
 }
 
 macro_rules! act {
@@ -382,7 +476,7 @@ macro_rules! act {
             check(points.len(), out.len())?;
             #[cfg(target_arch = "x86_64")]
             if streams(out) && !parallel(points.len()) {
-                stream_act(a, points, out, k::$kernel::<T>);
+                act_stream!($($wide)? a, points, out, $kernel, $n, $p);
                 return Ok(());
             }
             chunks(points, out, |points, out| act_loop!($($wide)? a, points, out, $kernel, $n, $p));
