@@ -376,6 +376,7 @@ fn streamed_outputs_equal_the_scalar_kernels() {
         let name = take(path);
         for shift in [0, 1, 2, 4, 6] {
             let o = &mut out[shift..shift + n];
+            o.fill([f64::NAN; 3]);
             b::se3_act(&t, &pts, o).unwrap();
             assert!(
                 o.iter().zip(&pts).all(|(o, p)| *o == k::se3_act(&t, p)),
@@ -395,15 +396,39 @@ fn streamed_outputs_equal_the_scalar_kernels() {
         }
     }
     take(PATHS[2]);
-    // Pairwise compositions past the threshold, and one fewer than a whole pair.
+    // Pairwise compositions past the threshold, and one fewer than a whole pair, on every
+    // path, the output at each 32-byte place in a line (where 96-byte poses do not let a
+    // group of them end on a line, so its ends are written by ordinary stores) — and unit
+    // quaternions (32 bytes) at each 16-byte place.
     let m = b::STREAM_MIN_BYTES / 96 + 3;
     let (ta, tb): (Vec<[f64; 12]>, Vec<[f64; 12]>) = (0..m).map(|_| (r.se3(), r.se3())).unzip();
-    let mut tc = vec![[0.0; 12]; m];
-    b::se3_compose(&ta, &tb, &mut tc).unwrap();
-    assert!(tc
-        .iter()
-        .zip(ta.iter().zip(&tb))
-        .all(|(c, (a, b))| *c == k::se3_compose(a, b)));
+    let mut tc = vec![[0.0; 12]; m + 3];
+    let mq = b::STREAM_MIN_BYTES / 32 + 5;
+    let (qa, qb): (Vec<[f64; 4]>, Vec<[f64; 4]>) = (0..mq).map(|_| (r.quat(), r.quat())).unzip();
+    let mut qc = vec![[0.0; 4]; mq + 3];
+    for path in PATHS {
+        let name = take(path);
+        for shift in 0..4 {
+            // Poisoned first, so that an element the batch leaves unwritten fails.
+            let c = &mut tc[shift..shift + m];
+            c.fill([f64::NAN; 12]);
+            b::se3_compose(&ta, &tb, c).unwrap();
+            assert!(
+                c.iter()
+                    .zip(ta.iter().zip(&tb))
+                    .all(|(c, (a, b))| *c == k::se3_compose(a, b)),
+                "{name} {shift}"
+            );
+            let c = &mut qc[shift..shift + mq];
+            c.fill([f64::NAN; 4]);
+            b::quat_compose(&qa, &qb, c).unwrap();
+            assert!(c
+                .iter()
+                .zip(qa.iter().zip(&qb))
+                .all(|(c, (a, b))| *c == k::quat_compose(a, b)));
+        }
+    }
+    take(PATHS[2]);
     // Conversions: the logarithms and exponentials of an odd number of rotations, both ways
     // past the threshold (24 and 32 bytes an element), aligned and not.
     let nq = n | 1;

@@ -385,7 +385,11 @@ macro_rules! act_stream {
         avx512_or!(<T: Real> ($a: &[T; $n], $points: &[[T; $p]], $out: &mut [[T; $p]]) {
             // SAFETY: this copy runs only where `avx512()` detected AVX-512F.
             unsafe {
-                stream_groups($points, $out, |x, o| act_loop!($a, x, o, $kernel, $n, $p))
+                stream_groups($out, |lo, o| {
+                    prefetch_group($points, lo);
+                    let x = &$points[lo..lo + o.len()];
+                    act_loop!($a, x, o, $kernel, $n, $p)
+                })
             }
         } else {
             act_stream!($a, $points, $out, $kernel, $n, $p)
@@ -406,63 +410,102 @@ const GROUP: usize = 16;
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 const GROUP_AHEAD_BYTES: usize = 4096;
 
-/// `run` over `input` into `out`, streaming the output: the first few elements (up to a
-/// 64-byte line of `out`, [`aligning`]) written as usual, then [`GROUP`] elements at a time
-/// computed into a buffer on the stack and written out as whole lines by 64-byte
-/// non-temporal stores (a line completed by one store, where the SSE2 stream's 16-byte stores
-/// take four), the inputs prefetched [`GROUP_AHEAD_BYTES`] ahead; the last few as usual. If
-/// a group's outputs would not stay on whole lines, all of it as usual.
+/// Fills `out` by `run(lo, dst)`, which computes elements `lo..lo + dst.len()` into `dst`
+/// (and may prefetch their inputs, [`prefetch_group`]): the first few straight into `out`, up
+/// to its first 64-byte line ([`aligning`]), then [`GROUP`] at a time into a buffer on the
+/// stack, written out by [`stream_bytes`] — whole lines by one 64-byte non-temporal store
+/// each, so a line is never left half-written in its write-combining buffer (where the SSE2
+/// stream's four 16-byte stores a line were, loads of the input at the same place modulo 4 KB
+/// flushed it half-written: 1M SE3 compositions 4.0–4.3× the copy floor at some offsets of
+/// the output, 1.3× at others); the last few as usual.
 ///
 /// # Safety
 /// The processor must have AVX-512F.
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 #[target_feature(enable = "avx512f")]
 #[inline]
-unsafe fn stream_groups<T: Real, const A: usize, const O: usize>(
-    input: &[[T; A]],
+unsafe fn stream_groups<T: Real, const O: usize>(
     out: &mut [[T; O]],
-    run: impl Fn(&[[T; A]], &mut [[T; O]]),
+    run: impl Fn(usize, &mut [[T; O]]),
 ) {
-    use core::arch::x86_64::{
-        __m512i, _mm512_loadu_si512, _mm512_stream_si512, _mm_prefetch, _mm_sfence, _MM_HINT_T0,
-    };
     let head = aligning(out);
-    let (x0, x1) = input.split_at(head);
     let (o0, o1) = out.split_at_mut(head);
-    run(x0, o0);
-    let lines = (o1.as_ptr() as usize).is_multiple_of(64)
-        && core::mem::size_of::<[[T; O]; GROUP]>().is_multiple_of(64);
-    if !lines {
-        run(x1, o1);
-        return;
-    }
-    let (ins, in_rest) = x1.as_chunks::<GROUP>();
+    run(0, o0);
     let (outs, out_rest) = o1.as_chunks_mut::<GROUP>();
     let mut buf = [[T::lit(0.0); O]; GROUP];
-    for (x, o) in ins.iter().zip(outs) {
-        let ahead = x.as_ptr().cast::<i8>().wrapping_add(GROUP_AHEAD_BYTES);
-        for line in (0..core::mem::size_of_val(x)).step_by(64) {
-            // A hint: an address past the end does not fault.
-            _mm_prefetch::<_MM_HINT_T0>(ahead.wrapping_add(line));
-        }
-        run(x, &mut buf);
-        let (dst, src) = (o.as_mut_ptr().cast::<u8>(), buf.as_ptr().cast::<u8>());
-        for j in (0..core::mem::size_of_val(&buf)).step_by(64) {
-            // SAFETY: the caller's processor has AVX-512F; `buf` holds the group's
-            // initialised bytes (plain floats: `streams` checked `T::PLAIN`), a multiple of 64
-            // (checked above), and `o` is the group's place in `out`, 64-byte aligned (`o1`
-            // is, and each group is a multiple of 64 bytes).
-            unsafe {
-                _mm512_stream_si512(
-                    dst.add(j).cast::<__m512i>(),
-                    _mm512_loadu_si512(src.add(j).cast::<__m512i>()),
-                );
-            }
-        }
+    for (g, o) in outs.iter_mut().enumerate() {
+        run(head + g * GROUP, &mut buf);
+        // SAFETY: the caller's processor has AVX-512F.
+        unsafe { stream_bytes(o, &buf) };
     }
     // The fence orders the streamed stores before what follows.
-    _mm_sfence();
-    run(in_rest, out_rest);
+    core::arch::x86_64::_mm_sfence();
+    run(head + outs.len() * GROUP, out_rest);
+}
+
+/// Asks the cache for the lines of the group at `x[lo..]`, [`GROUP_AHEAD_BYTES`] ahead (a
+/// hint: an address past the end does not fault).
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[target_feature(enable = "avx512f")]
+#[inline]
+fn prefetch_group<A>(x: &[A], lo: usize) {
+    use core::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+    let p = x.as_ptr().wrapping_add(lo).cast::<i8>();
+    let p = p.wrapping_add(GROUP_AHEAD_BYTES);
+    for line in (0..GROUP * core::mem::size_of::<A>()).step_by(64) {
+        _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(line));
+    }
+}
+
+/// Copies `src` to `dst` (of one length) past the cache: each whole 64-byte line of `dst` by
+/// one 64-byte non-temporal store, the bytes before the first and after the last whole line
+/// (where the elements' size does not let a group end on a line) by ordinary stores.
+///
+/// # Safety
+/// The processor must have AVX-512F.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[target_feature(enable = "avx512f")]
+#[inline]
+unsafe fn stream_bytes<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O]]) {
+    use core::arch::x86_64::{__m512i, _mm512_loadu_si512, _mm512_stream_si512};
+    let bytes = core::mem::size_of_val(src).min(core::mem::size_of_val(dst));
+    let (d, s) = (dst.as_mut_ptr().cast::<u8>(), src.as_ptr().cast::<u8>());
+    let lead = ((d as usize).wrapping_neg() % 64).min(bytes);
+    let end = lead + (bytes - lead) / 64 * 64;
+    // SAFETY: `src` and `dst` are distinct slices of at least `bytes` initialised bytes
+    // (plain floats: `streams` checked `T::PLAIN`, so no padding), every range below lies
+    // inside them, and each streamed store is at `d + j` with `d + lead` a multiple of 64.
+    unsafe {
+        copy_short(d, s, lead);
+        for j in (lead..end).step_by(64) {
+            _mm512_stream_si512(
+                d.add(j).cast::<__m512i>(),
+                _mm512_loadu_si512(s.add(j).cast::<__m512i>()),
+            );
+        }
+        copy_short(d.add(end), s.add(end), bytes - end);
+    }
+}
+
+/// Copies `n` bytes (fewer than a line) by ordinary stores, eight at a time, then one at a
+/// time — inline, not the library's `memcpy`, called twice a group.
+///
+/// # Safety
+/// `s` and `d` must be valid for `n` bytes and not overlap.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[inline(always)]
+unsafe fn copy_short(d: *mut u8, s: *const u8, n: usize) {
+    for w in 0..n / 8 {
+        // SAFETY: inside the `n` bytes the caller vouches for; unaligned access is allowed.
+        unsafe {
+            let v = s.add(8 * w).cast::<u64>().read_unaligned();
+            d.add(8 * w).cast::<u64>().write_unaligned(v);
+        }
+    }
+    for i in n / 8 * 8..n {
+        // SAFETY: as above.
+        unsafe { *d.add(i) = *s.add(i) };
+    }
 }
 
 macro_rules! act {
@@ -514,7 +557,28 @@ macro_rules! pairwise {
             check(a.len(), b.len())?;
             #[cfg(target_arch = "x86_64")]
             if streams(out) {
-                stream_pairwise(a, b, out, k::$kernel::<T>);
+                if parallel(a.len()) {
+                    stream_pairwise(a, b, out, k::$kernel::<T>);
+                } else {
+                    avx512_or!(<T: Real> (a: &[[T; $n]], b: &[[T; $n]], out: &mut [[T; $n]]) {
+                        // SAFETY: this copy runs only where `avx512()` detected AVX-512F.
+                        unsafe {
+                            stream_groups(out, |lo, o| {
+                                prefetch_group(a, lo);
+                                prefetch_group(b, lo);
+                                let n = o.len();
+                                for ((x, y), o) in a[lo..lo + n].iter().zip(&b[lo..lo + n]).zip(o) {
+                                    // Element by element: vectorized, the compiler gathers
+                                    // the fields (SE3 compositions 0.3× the scalar loop).
+                                    lanes_only();
+                                    *o = k::$kernel(x, y);
+                                }
+                            })
+                        }
+                    } else {
+                        stream_pairwise(a, b, out, k::$kernel::<T>)
+                    });
+                }
                 return Ok(());
             }
             each2(a, b, out, |x, y, o| *o = k::$kernel(x, y));
