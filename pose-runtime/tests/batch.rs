@@ -443,6 +443,38 @@ fn streamed_outputs_equal_the_scalar_kernels() {
         b::quat_exp(o, o4).unwrap();
         assert!(o4.iter().zip(&*o).all(|(e, w)| *e == k::quat_exp(w)));
     }
+    // The maps past the threshold (q → R writes 72 bytes an element, R → q 32, the inverse
+    // 96), on every path and at each 16-byte place in a line, poisoned first.
+    let nm = b::STREAM_MIN_BYTES / 32 + 9;
+    let qm: Vec<[f64; 4]> = (0..nm).map(|_| r.quat()).collect();
+    let rm: Vec<[f64; 9]> = qm.iter().map(k::quat_to_matrix).collect();
+    let tm: Vec<[f64; 12]> = (0..b::STREAM_MIN_BYTES / 96 + 9).map(|_| r.se3()).collect();
+    let (mut m9, mut m4, mut m12) = (
+        vec![[0.0; 9]; nm + 8],
+        vec![[0.0; 4]; nm + 8],
+        vec![[0.0; 12]; tm.len() + 8],
+    );
+    for path in PATHS {
+        let name = take(path);
+        for shift in [0, 1, 2, 3, 4, 6] {
+            let o = &mut m9[shift..shift + nm];
+            o.fill([f64::NAN; 9]);
+            b::quat_to_matrix(&qm, o).unwrap();
+            assert!(
+                o.iter().zip(&qm).all(|(o, q)| *o == k::quat_to_matrix(q)),
+                "{name} {shift}"
+            );
+            let o = &mut m4[shift..shift + nm];
+            o.fill([f64::NAN; 4]);
+            b::quat_from_matrix(&rm, o).unwrap();
+            assert!(o.iter().zip(&rm).all(|(o, m)| *o == k::quat_from_matrix(m)));
+            let o = &mut m12[shift..shift + tm.len()];
+            o.fill([f64::NAN; 12]);
+            b::se3_inverse(&tm, o).unwrap();
+            assert!(o.iter().zip(&tm).all(|(o, t)| *o == k::se3_inverse(t)));
+        }
+    }
+    take(PATHS[2]);
     let pts32: Vec<[f32; 3]> = pts.iter().map(|p| p.map(|x| x as f32)).collect();
     let t32 = t.map(|x| x as f32);
     let mut o32 = vec![[0.0f32; 3]; n];

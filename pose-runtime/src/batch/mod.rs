@@ -302,7 +302,40 @@ fn map_each<T: Real + Send + Sync, const A: usize, const O: usize>(
             .for_each(|(a, o)| map_run(a, o, stream, &kernel));
         return;
     }
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    if stream && paths::avx512() {
+        // SAFETY: `avx512()` detected AVX-512F on this processor.
+        unsafe { map_stream(input, out, &kernel) };
+        return;
+    }
     map_run(input, out, stream, &kernel);
+}
+
+/// `kernel(x)` for each input by [`stream_groups`], element by element (vectorized, the
+/// compiler gathers the fields): the AVX-512 copy of a streamed map, whose whole-line stores
+/// measured faster than [`map_run`]'s four 16-byte ones a line (1M q → R: 8.4–8.9 ms against
+/// 14.1–14.4; R → q: 8.6–9.7 against 12.1–14.5; a plain copy of the matrices 7.0–7.4).
+///
+/// # Safety
+/// The processor must have AVX-512F.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[target_feature(enable = "avx512f")]
+#[inline(never)]
+unsafe fn map_stream<T: Real, const A: usize, const O: usize>(
+    input: &[[T; A]],
+    out: &mut [[T; O]],
+    kernel: &impl Fn(&[T; A]) -> [T; O],
+) {
+    // SAFETY: the caller's processor has AVX-512F.
+    unsafe {
+        stream_groups(out, |lo, o| {
+            prefetch_group(input, lo);
+            for (x, y) in input[lo..lo + o.len()].iter().zip(o) {
+                lanes_only();
+                *y = kernel(x);
+            }
+        })
+    }
 }
 
 /// `kernel(x)` for each input; where `stream` ([`streams`]), in pieces of [`PIECE`], each
