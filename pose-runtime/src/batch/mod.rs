@@ -9,7 +9,8 @@
 //! 256-bit AVX vectors where the processor has them ([`set_avx`]). Where it has AVX-512, the
 //! actions on points and a few structure-of-arrays batches run eight elements at a time in a
 //! copy of their loop compiled for it, the compiler vectorizing the kernel ([`set_avx512`];
-//! `paths.rs`).
+//! `paths.rs`), and the streamed batches (outputs of [`STREAM_MIN_BYTES`] and more) write
+//! whole 64-byte lines, each by one store.
 //!
 //! Every function checks that its output has the input's length (a [`LengthMismatch`]
 //! otherwise) and is the scalar kernel applied element by element, so results equal the
@@ -162,7 +163,8 @@ fn each2<A: Sync, B: Sync, O: Send>(
 /// x86_64), whose inputs are then prefetched in software too: past the caches an ordinary
 /// store first reads its line, a third of the memory traffic of a transform; streaming skips
 /// the read (1M points by one SE3 on one core: 1.18× → 0.74–0.94× a plain copy's time over
-/// runs). Below it the output stays in the cache for what reads it next.
+/// runs, on one machine; on another 1.1–1.4×, written by whole lines, `groups`). Below it
+/// the output stays in the cache for what reads it next.
 pub const STREAM_MIN_BYTES: usize = 8 << 20;
 
 /// Whether `out` is written with non-temporal stores: x86_64, plain bits ([`Real::PLAIN`]),
@@ -174,36 +176,6 @@ fn streams<T: Real, const P: usize>(out: &[[T; P]]) -> bool {
         && core::mem::size_of_val(out) >= STREAM_MIN_BYTES
         && (out.as_ptr() as usize).is_multiple_of(16)
         && core::mem::size_of::<[[T; P]; 2]>().is_multiple_of(16)
-}
-
-/// `out[i] = g(i)` for each i, two elements (a multiple of 16 bytes) at a time written by
-/// SSE2 non-temporal stores.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn stream_fill<T: Real, const P: usize>(out: &mut [[T; P]], g: impl Fn(usize) -> [T; P]) {
-    use core::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_sfence, _mm_stream_si128};
-    let n = out.len();
-    let (pairs, rest) = out.as_chunks_mut::<2>();
-    for (i, o) in pairs.iter_mut().enumerate() {
-        let r = [g(2 * i), g(2 * i + 1)];
-        let (dst, src) = (o.as_mut_ptr().cast::<u8>(), r.as_ptr().cast::<u8>());
-        for j in (0..core::mem::size_of::<[[T; P]; 2]>()).step_by(16) {
-            // SAFETY: `r` holds the pair's initialised bytes (plain floats, no padding:
-            // T::PLAIN), a multiple of 16 (the caller checked); `o` is the pair's place in
-            // `out`, 16-byte aligned (`out` is, and each pair is a multiple of 16 bytes).
-            unsafe {
-                _mm_stream_si128(
-                    dst.add(j).cast::<__m128i>(),
-                    _mm_loadu_si128(src.add(j).cast::<__m128i>()),
-                );
-            }
-        }
-    }
-    if let Some(o) = rest.first_mut() {
-        *o = g(n - 1);
-    }
-    // SAFETY: SSE2 is part of x86_64; the fence orders the streamed stores before what follows.
-    unsafe { _mm_sfence() };
 }
 
 /// How far ahead of the element being read the streamed batches ask for their inputs.
@@ -226,60 +198,66 @@ fn prefetch<A>(x: &[A], i: usize) {
     unsafe { _mm_prefetch::<_MM_HINT_T0>(p) };
 }
 
-/// `kernel(a, p)` for each point by [`stream_fill`], on one core: split over two cores (the
-/// `rayon` feature) the streamed actions measured slower than the ordinary ones (1M points by
-/// one SE3: 1.56× the copy floor against 0.78×), so a parallel batch does not stream. Out of
-/// line, and only where [`streams`] holds, so that the ordinary path's inlining is
-/// untouched.
+/// `kernel(a, p)` for each point by [`groups`] with SSE2's stores ([`stream_bytes_sse`]), on
+/// one core: split over two cores (the `rayon` feature) the streamed actions measured slower
+/// than the ordinary ones (1M points by one SE3: 1.56× the copy floor against 0.78×), so a
+/// parallel batch does not stream. Out of line, and only where [`streams`] holds, so that
+/// the ordinary path's inlining is untouched; the kernel a function item, so inlined.
 #[cfg(target_arch = "x86_64")]
 #[inline(never)]
 fn stream_act<T: Real, const N: usize, const P: usize>(
     a: &[T; N],
     points: &[[T; P]],
     out: &mut [[T; P]],
-    kernel: fn(&[T; N], &[T; P]) -> [T; P],
+    kernel: impl Fn(&[T; N], &[T; P]) -> [T; P],
 ) {
-    stream_fill(out, |i| {
-        prefetch(points, i);
-        kernel(a, &points[i])
-    });
+    groups(
+        out,
+        |lo, o| {
+            prefetch_group(points, lo);
+            for (p, o) in points[lo..lo + o.len()].iter().zip(o) {
+                *o = kernel(a, p);
+            }
+        },
+        stream_bytes_sse,
+    );
 }
 
-/// `kernel(a, b)` for each pair by [`stream_fill`], over the cores for a long batch (where
-/// streaming measured faster still: 1M SE3 compositions on two cores 0.79× the copy floor
-/// against 0.87–0.97×). Out of line like [`stream_act`].
+/// `kernel(a, b)` for each pair by [`groups`] with SSE2's stores, over the cores for a long
+/// batch (where streaming measured faster still: 1M SE3 compositions on two cores 0.79× the
+/// copy floor against 0.87–0.97×). Out of line like [`stream_act`].
 #[cfg(target_arch = "x86_64")]
 #[inline(never)]
 fn stream_pairwise<T: Real + Send + Sync, const N: usize>(
     a: &[[T; N]],
     b: &[[T; N]],
     out: &mut [[T; N]],
-    kernel: fn(&[T; N], &[T; N]) -> [T; N],
+    kernel: impl Fn(&[T; N], &[T; N]) -> [T; N] + Sync,
 ) {
+    let run = |a: &[[T; N]], b: &[[T; N]], out: &mut [[T; N]]| {
+        groups(
+            out,
+            |lo, o| {
+                prefetch_group(a, lo);
+                prefetch_group(b, lo);
+                let n = o.len();
+                for ((x, y), o) in a[lo..lo + n].iter().zip(&b[lo..lo + n]).zip(o) {
+                    *o = kernel(x, y);
+                }
+            },
+            stream_bytes_sse,
+        )
+    };
     #[cfg(feature = "rayon")]
     if parallel(a.len()) {
         use rayon::prelude::*;
         a.par_chunks(CHUNK)
             .zip(b.par_chunks(CHUNK))
             .zip(out.par_chunks_mut(CHUNK))
-            .for_each(|((a, b), o)| stream_fill(o, |i| pair(a, b, i, kernel)));
+            .for_each(|((a, b), o)| run(a, b, o));
         return;
     }
-    stream_fill(out, |i| pair(a, b, i, kernel));
-}
-
-/// `kernel(a[i], b[i])`, both inputs prefetched.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn pair<T: Real, const N: usize>(
-    a: &[[T; N]],
-    b: &[[T; N]],
-    i: usize,
-    kernel: fn(&[T; N], &[T; N]) -> [T; N],
-) -> [T; N] {
-    prefetch(a, i);
-    prefetch(b, i);
-    kernel(&a[i], &b[i])
+    run(a, b, out);
 }
 
 /// Elements a map batch computes at a time before writing them out.
@@ -366,8 +344,12 @@ fn map_run<T: Real, const A: usize, const O: usize>(
         }
         #[cfg(target_arch = "x86_64")]
         if let Some(b) = &buf {
-            stream_fill(o, |i| b[i]);
+            stream_bytes_sse(o, &b[..a.len()]);
         }
+    }
+    #[cfg(target_arch = "x86_64")]
+    if stream {
+        fence();
     }
 }
 
@@ -396,7 +378,7 @@ macro_rules! act_loop {
 /// (at most `out.len()`; none if no count below eight does): the AVX-512 actions take those
 /// few apart, so that the vectorized loop's 64-byte stores do not split lines (4,096 points
 /// by one SE3: 1.16 → 0.94 ns a point; by one VQPose 1.41 → 1.36).
-#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[cfg(target_arch = "x86_64")]
 fn aligning<E>(out: &[E]) -> usize {
     let at = out.as_ptr() as usize;
     (0..8)
@@ -434,23 +416,55 @@ macro_rules! act_stream {
 /// a multiple of eight (so the vectorized loop has no tail), whose outputs are whole 64-byte
 /// lines. Of 8, 16, 32 and 64, 16 measured fastest (1M points by one SE3: 1.12, 1.17, 1.30,
 /// 1.40× the copy floor).
-#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[cfg(target_arch = "x86_64")]
 const GROUP: usize = 16;
 
 /// How far ahead of the group being computed [`stream_groups`] asks for its inputs (of
 /// 1,024–8,192 bytes, 4,096 measured fastest: 1M points by one VQPose 1.12–1.17× the copy
 /// floor, 1.27× at 2,048).
-#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[cfg(target_arch = "x86_64")]
 const GROUP_AHEAD_BYTES: usize = 4096;
 
 /// Fills `out` by `run(lo, dst)`, which computes elements `lo..lo + dst.len()` into `dst`
 /// (and may prefetch their inputs, [`prefetch_group`]): the first few straight into `out`, up
 /// to its first 64-byte line ([`aligning`]), then [`GROUP`] at a time into a buffer on the
-/// stack, written out by [`stream_bytes`] — whole lines by one 64-byte non-temporal store
-/// each, so a line is never left half-written in its write-combining buffer (where the SSE2
-/// stream's four 16-byte stores a line were, loads of the input at the same place modulo 4 KB
-/// flushed it half-written: 1M SE3 compositions 4.0–4.3× the copy floor at some offsets of
-/// the output, 1.3× at others); the last few as usual.
+/// stack, written out by `write` — whole lines by non-temporal stores in a row, the partial
+/// lines at a group's ends (where the elements' size does not let it end on a line) by
+/// ordinary ones; the last few as usual; a fence at the end. Whole lines in a row: the
+/// SSE2 stream of each element's 16-byte pieces as computed left lines half-written in their
+/// write-combining buffers, flushed so by loads of the input at the same place modulo 4 KB —
+/// 1M points by one SE3 7.8–11× the copy floor at one offset of the output, 1M SE3
+/// compositions 4.0–4.3× at three of four. Always inlined, so that `run` is compiled with
+/// its caller's features.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn groups<T: Real, const O: usize>(
+    out: &mut [[T; O]],
+    run: impl Fn(usize, &mut [[T; O]]),
+    write: impl Fn(&mut [[T; O]], &[[T; O]]),
+) {
+    let head = aligning(out);
+    let (o0, o1) = out.split_at_mut(head);
+    run(0, o0);
+    let (outs, out_rest) = o1.as_chunks_mut::<GROUP>();
+    let mut buf = [[T::lit(0.0); O]; GROUP];
+    for (g, o) in outs.iter_mut().enumerate() {
+        run(head + g * GROUP, &mut buf);
+        write(o, &buf);
+    }
+    fence();
+    run(head + outs.len() * GROUP, out_rest);
+}
+
+/// Orders the streamed stores before what follows.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn fence() {
+    // SAFETY: SSE is part of x86_64.
+    unsafe { core::arch::x86_64::_mm_sfence() };
+}
+
+/// [`groups`] in the AVX-512 copies, each whole line by one 64-byte store ([`stream_bytes`]).
 ///
 /// # Safety
 /// The processor must have AVX-512F.
@@ -461,32 +475,21 @@ unsafe fn stream_groups<T: Real, const O: usize>(
     out: &mut [[T; O]],
     run: impl Fn(usize, &mut [[T; O]]),
 ) {
-    let head = aligning(out);
-    let (o0, o1) = out.split_at_mut(head);
-    run(0, o0);
-    let (outs, out_rest) = o1.as_chunks_mut::<GROUP>();
-    let mut buf = [[T::lit(0.0); O]; GROUP];
-    for (g, o) in outs.iter_mut().enumerate() {
-        run(head + g * GROUP, &mut buf);
-        // SAFETY: the caller's processor has AVX-512F.
-        unsafe { stream_bytes(o, &buf) };
-    }
-    // The fence orders the streamed stores before what follows.
-    core::arch::x86_64::_mm_sfence();
-    run(head + outs.len() * GROUP, out_rest);
+    // SAFETY: this function's callers run only where AVX-512F was detected.
+    groups(out, run, |d, s| unsafe { stream_bytes(d, s) });
 }
 
 /// Asks the cache for the lines of the group at `x[lo..]`, [`GROUP_AHEAD_BYTES`] ahead (a
 /// hint: an address past the end does not fault).
-#[cfg(all(feature = "std", target_arch = "x86_64"))]
-#[target_feature(enable = "avx512f")]
-#[inline]
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
 fn prefetch_group<A>(x: &[A], lo: usize) {
     use core::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
     let p = x.as_ptr().wrapping_add(lo).cast::<i8>();
     let p = p.wrapping_add(GROUP_AHEAD_BYTES);
     for line in (0..GROUP * core::mem::size_of::<A>()).step_by(64) {
-        _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(line));
+        // SAFETY: SSE is part of x86_64, and a prefetch is a hint that never faults.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(line)) };
     }
 }
 
@@ -520,12 +523,35 @@ unsafe fn stream_bytes<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O
     }
 }
 
+/// [`stream_bytes`] with SSE2's 16-byte non-temporal stores, four in a row a line.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn stream_bytes_sse<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O]]) {
+    use core::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
+    let bytes = core::mem::size_of_val(src).min(core::mem::size_of_val(dst));
+    let (d, s) = (dst.as_mut_ptr().cast::<u8>(), src.as_ptr().cast::<u8>());
+    let lead = ((d as usize).wrapping_neg() % 64).min(bytes);
+    let end = lead + (bytes - lead) / 64 * 64;
+    // SAFETY: as for `stream_bytes`; each streamed store is 16-byte aligned (`d + lead` is a
+    // multiple of 64), and SSE2 is part of x86_64.
+    unsafe {
+        copy_short(d, s, lead);
+        for j in (lead..end).step_by(16) {
+            _mm_stream_si128(
+                d.add(j).cast::<__m128i>(),
+                _mm_loadu_si128(s.add(j).cast::<__m128i>()),
+            );
+        }
+        copy_short(d.add(end), s.add(end), bytes - end);
+    }
+}
+
 /// Copies `n` bytes (fewer than a line) by ordinary stores, eight at a time, then one at a
 /// time — inline, not the library's `memcpy`, called twice a group.
 ///
 /// # Safety
 /// `s` and `d` must be valid for `n` bytes and not overlap.
-#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[cfg(target_arch = "x86_64")]
 #[inline(always)]
 unsafe fn copy_short(d: *mut u8, s: *const u8, n: usize) {
     for w in 0..n / 8 {
@@ -590,28 +616,7 @@ macro_rules! pairwise {
             check(a.len(), b.len())?;
             #[cfg(target_arch = "x86_64")]
             if streams(out) {
-                if parallel(a.len()) {
-                    stream_pairwise(a, b, out, k::$kernel::<T>);
-                } else {
-                    avx512_or!(<T: Real> (a: &[[T; $n]], b: &[[T; $n]], out: &mut [[T; $n]]) {
-                        // SAFETY: this copy runs only where `avx512()` detected AVX-512F.
-                        unsafe {
-                            stream_groups(out, |lo, o| {
-                                prefetch_group(a, lo);
-                                prefetch_group(b, lo);
-                                let n = o.len();
-                                for ((x, y), o) in a[lo..lo + n].iter().zip(&b[lo..lo + n]).zip(o) {
-                                    // Element by element: vectorized, the compiler gathers
-                                    // the fields (SE3 compositions 0.3× the scalar loop).
-                                    lanes_only();
-                                    *o = k::$kernel(x, y);
-                                }
-                            })
-                        }
-                    } else {
-                        stream_pairwise(a, b, out, k::$kernel::<T>)
-                    });
-                }
+                stream_pairwise(a, b, out, k::$kernel::<T>);
                 return Ok(());
             }
             each2(a, b, out, |x, y, o| *o = k::$kernel(x, y));
