@@ -169,7 +169,8 @@ pub const STREAM_MIN_BYTES: usize = 8 << 20;
 
 /// Whether `out` is written with non-temporal stores: x86_64, plain bits ([`Real::PLAIN`]),
 /// at least [`STREAM_MIN_BYTES`], 16-byte aligned, and a pair of elements a multiple of 16
-/// bytes (so every pair stays aligned).
+/// bytes (the outputs streamed before [`groups`] wrote whole lines, which need neither; kept,
+/// as measured and tested).
 fn streams<T: Real, const P: usize>(out: &[[T; P]]) -> bool {
     cfg!(target_arch = "x86_64")
         && T::PLAIN
@@ -291,8 +292,9 @@ fn map_each<T: Real + Send + Sync, const A: usize, const O: usize>(
 
 /// `kernel(x)` for each input by [`stream_groups`], element by element (vectorized, the
 /// compiler gathers the fields): the AVX-512 copy of a streamed map, whose whole-line stores
-/// measured faster than [`map_run`]'s four 16-byte ones a line (1M q → R: 8.4–8.9 ms against
-/// 14.1–14.4; R → q: 8.6–9.7 against 12.1–14.5; a plain copy of the matrices 7.0–7.4).
+/// measured faster than [`map_run`]'s stream as it was, each element's 16-byte pieces as
+/// computed (1M q → R: 8.4–8.9 ms against 14.1–14.4; R → q: 8.6–9.7 against 12.1–14.5; a
+/// plain copy of the matrices 7.0–7.4).
 ///
 /// # Safety
 /// The processor must have AVX-512F.
