@@ -496,8 +496,7 @@ fn prefetch_group<A>(x: &[A], lo: usize) {
 }
 
 /// Copies `src` to `dst` (of one length) past the cache: each whole 64-byte line of `dst` by
-/// one 64-byte non-temporal store, the bytes before the first and after the last whole line
-/// (where the elements' size does not let a group end on a line) by ordinary stores.
+/// one 64-byte non-temporal store ([`stream_lines`]).
 ///
 /// # Safety
 /// The processor must have AVX-512F.
@@ -506,22 +505,12 @@ fn prefetch_group<A>(x: &[A], lo: usize) {
 #[inline]
 unsafe fn stream_bytes<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O]]) {
     use core::arch::x86_64::{__m512i, _mm512_loadu_si512, _mm512_stream_si512};
-    let bytes = core::mem::size_of_val(src).min(core::mem::size_of_val(dst));
-    let (d, s) = (dst.as_mut_ptr().cast::<u8>(), src.as_ptr().cast::<u8>());
-    let lead = ((d as usize).wrapping_neg() % 64).min(bytes);
-    let end = lead + (bytes - lead) / 64 * 64;
-    // SAFETY: `src` and `dst` are distinct slices of at least `bytes` initialised bytes
-    // (plain floats: `streams` checked `T::PLAIN`, so no padding), every range below lies
-    // inside them, and each streamed store is at `d + j` with `d + lead` a multiple of 64.
+    // SAFETY: `stream_lines` passes 64-byte aligned places in `dst` and the bytes of `src`
+    // beside them; the caller's processor has AVX-512F.
     unsafe {
-        copy_short(d, s, lead);
-        for j in (lead..end).step_by(64) {
-            _mm512_stream_si512(
-                d.add(j).cast::<__m512i>(),
-                _mm512_loadu_si512(s.add(j).cast::<__m512i>()),
-            );
-        }
-        copy_short(d.add(end), s.add(end), bytes - end);
+        stream_lines(dst, src, 64, |d, s| {
+            _mm512_stream_si512(d.cast::<__m512i>(), _mm512_loadu_si512(s.cast::<__m512i>()))
+        })
     }
 }
 
@@ -530,19 +519,41 @@ unsafe fn stream_bytes<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O
 #[inline(always)]
 fn stream_bytes_sse<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O]]) {
     use core::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
+    // SAFETY: `stream_lines` passes 16-byte aligned places in `dst` and the bytes of `src`
+    // beside them; SSE2 is part of x86_64.
+    unsafe {
+        stream_lines(dst, src, 16, |d, s| {
+            _mm_stream_si128(d.cast::<__m128i>(), _mm_loadu_si128(s.cast::<__m128i>()))
+        })
+    }
+}
+
+/// Copies `src` to `dst` (of one length): each whole 64-byte line of `dst` by `store(d, s)`
+/// of `step` bytes at a time, in a row, the bytes before the first and after the last whole
+/// line (where the elements' size does not let a group end on a line) by ordinary stores.
+///
+/// # Safety
+/// `store` must write the `step` bytes at `s` to `d` (each `d` a multiple of `step`, which
+/// divides 64), and be callable on this processor.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn stream_lines<T: Real, const O: usize>(
+    dst: &mut [[T; O]],
+    src: &[[T; O]],
+    step: usize,
+    store: impl Fn(*mut u8, *const u8),
+) {
     let bytes = core::mem::size_of_val(src).min(core::mem::size_of_val(dst));
     let (d, s) = (dst.as_mut_ptr().cast::<u8>(), src.as_ptr().cast::<u8>());
     let lead = ((d as usize).wrapping_neg() % 64).min(bytes);
     let end = lead + (bytes - lead) / 64 * 64;
-    // SAFETY: as for `stream_bytes`; each streamed store is 16-byte aligned (`d + lead` is a
-    // multiple of 64), and SSE2 is part of x86_64.
+    // SAFETY: `src` and `dst` are distinct slices of at least `bytes` initialised bytes
+    // (plain floats: `streams` checked `T::PLAIN`, so no padding), every range below lies
+    // inside them, and `d + lead` is a multiple of 64.
     unsafe {
         copy_short(d, s, lead);
-        for j in (lead..end).step_by(16) {
-            _mm_stream_si128(
-                d.add(j).cast::<__m128i>(),
-                _mm_loadu_si128(s.add(j).cast::<__m128i>()),
-            );
+        for j in (lead..end).step_by(step) {
+            store(d.add(j), s.add(j));
         }
         copy_short(d.add(end), s.add(end), bytes - end);
     }
