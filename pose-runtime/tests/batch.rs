@@ -652,12 +652,14 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
     take(PATHS[2]);
 }
 
-/// R → q over structure of arrays runs on lanes (`quat_from_matrix_lanes`: Shepperd's case
-/// chosen per lane, its square root's argument and numerators selected): each element is the scalar kernel's bits
-/// in each of the four cases, at their boundaries (trace 0, equal diagonal entries), at θ = 0,
-/// 1e-12, 1e-8, π − 1e-10 and π about the axes and between them, with signed zeros, on
-/// matrices that are not rotations (a negative square-root argument), with an infinity or NaN
-/// entry — each in every position of a group of eight, on every path (SSE2, AVX, AVX-512).
+/// R → q over structure of arrays, and on AVX-512 over arrays of structures, runs on lanes
+/// (`quat_from_matrix_lanes`: Shepperd's case chosen per lane, its square root's argument and
+/// numerators selected): each element is the scalar kernel's bits in each of the four cases,
+/// at their boundaries (trace 0, equal diagonal entries), at θ = 0, 1e-12, 1e-8, π − 1e-10
+/// and π about the axes and between them, with signed zeros, on matrices that are not
+/// rotations (a negative square-root argument), with an infinity or NaN entry — each in
+/// every position of a group of eight, on every path (SSE2, AVX, AVX-512); over arrays of
+/// structures also at every length up to 17 from every start in a group of eight.
 #[test]
 fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
     let _path = exclusive();
@@ -723,6 +725,27 @@ fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
                 same_bits(o, &k::quat_from_matrix(m)),
                 "{m:?} ({avx}): {o:?}"
             );
+        }
+        let mut o = vec![[0.0; 4]; m.len()];
+        b::quat_from_matrix(&m, &mut o).unwrap();
+        for (o, m) in o.iter().zip(&m) {
+            assert!(
+                same_bits(o, &k::quat_from_matrix(m)),
+                "AoS {m:?} ({avx}): {o:?}"
+            );
+        }
+        for lo in 0..8 {
+            for len in 0..=17 {
+                let (m, o) = (&m[lo..lo + len], &mut o[..len]);
+                o.fill([f64::NAN; 4]);
+                b::quat_from_matrix(m, o).unwrap();
+                assert!(
+                    o.iter()
+                        .zip(m)
+                        .all(|(o, m)| same_bits(o, &k::quat_from_matrix(m))),
+                    "AoS from {lo}, {len} ({avx})"
+                );
+            }
         }
     }
     take(PATHS[2]);

@@ -9,7 +9,8 @@
 //! 256-bit AVX vectors where the processor has them ([`set_avx`]). Where it has AVX-512, the
 //! actions on points and a few structure-of-arrays batches run eight elements at a time in a
 //! copy of their loop compiled for it, the compiler vectorizing the kernel ([`set_avx512`];
-//! `paths.rs`), and the streamed batches (outputs of [`STREAM_MIN_BYTES`] and more) write
+//! `paths.rs`), R → q over arrays of structures eight at a time through a transposition in
+//! registers ([`quat_from_matrix`]; `transpose.rs`), and the streamed batches (outputs of [`STREAM_MIN_BYTES`] and more) write
 //! whole 64-byte lines, each by one store.
 //!
 //! Every function checks that its output has the input's length (a [`LengthMismatch`]
@@ -45,6 +46,8 @@ use core::fmt;
 #[macro_use]
 mod paths;
 mod soa;
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+mod transpose;
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 use paths::avx;
 pub use paths::{set_avx, set_avx512};
@@ -676,11 +679,69 @@ map! {
     quat_inverse, quat_inverse, 4, 4;
     /// The rotation matrix of each unit quaternion.
     quat_to_matrix, quat_to_matrix, 4, 9;
-    /// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0), through the scalar
-    /// kernel: its lane form (one square root and one division for four, the case selected)
-    /// runs from structure of arrays ([`quat_from_matrix_soa`]), but here, behind the
-    /// transposition of nine fields in and four out, at half the scalar kernel's speed.
-    quat_from_matrix, quat_from_matrix, 9, 4;
+}
+
+/// The unit quaternion of each rotation matrix (Shepperd, s ≥ 0; the nine entries
+/// row-major, s, x, y, z out), each the scalar kernel `quat_from_matrix`'s bits. On AVX-512,
+/// for f64, eight at a time branch-free: the matrices transposed in registers into fields,
+/// through the lane kernel (`quat_from_matrix_lanes`, the case a select) and back
+/// (`transpose.rs`) — where the scalar kernel's branch to Shepperd's case, over rotations in
+/// no order, is mispredicted (1M random rotations: 15–16 ns a matrix, as nalgebra's loop);
+/// elsewhere through the scalar kernel (the lane form over four lanes, behind the
+/// transposition of nine fields in and four out, measured at half its speed).
+///
+/// ```
+/// use pose_runtime::{batch, kernels};
+/// let r: Vec<[f64; 9]> = (0..20).map(|i| kernels::so3_from_rpy_zyx(&[0.3 * i as f64, 1.0, -2.0])).collect();
+/// let mut q = vec![[0.0; 4]; 20];
+/// batch::quat_from_matrix(&r, &mut q).unwrap();
+/// assert!(r.iter().zip(&q).all(|(r, q)| *q == kernels::quat_from_matrix(r)));
+/// ```
+pub fn quat_from_matrix<T: Real + Send + Sync + 'static>(
+    input: &[[T; 9]],
+    out: &mut [[T; 4]],
+) -> Result<(), LengthMismatch> {
+    check(input.len(), out.len())?;
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    if paths::avx512() && core::any::TypeId::of::<T>() == core::any::TypeId::of::<f64>() {
+        // SAFETY: T is f64, so the slices' elements are `[f64; 9]` and `[f64; 4]`.
+        let (input, out) = unsafe {
+            (
+                core::slice::from_raw_parts(input.as_ptr().cast::<[f64; 9]>(), input.len()),
+                core::slice::from_raw_parts_mut(out.as_mut_ptr().cast::<[f64; 4]>(), out.len()),
+            )
+        };
+        let stream = streams(out);
+        chunks(input, out, |i, o| {
+            // SAFETY: `avx512()` detected AVX-512F on this processor.
+            unsafe { quat_from_matrix_avx512(i, o, stream) }
+        });
+        return Ok(());
+    }
+    map_each(input, out, k::quat_from_matrix::<T>);
+    Ok(())
+}
+
+/// [`transpose::quat_from_matrix`], past the caches (`stream`, [`streams`]) by
+/// [`stream_groups`], the inputs prefetched.
+///
+/// # Safety
+/// The processor must have AVX-512F. `input` and `out` have one length.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[target_feature(enable = "avx512f")]
+#[inline(never)]
+unsafe fn quat_from_matrix_avx512(input: &[[f64; 9]], out: &mut [[f64; 4]], stream: bool) {
+    // SAFETY: the caller's processor has AVX-512F; each call's slices have one length.
+    unsafe {
+        if stream {
+            stream_groups(out, |lo, o| {
+                prefetch_group(input, lo);
+                transpose::quat_from_matrix(&input[lo..lo + o.len()], o)
+            });
+        } else {
+            transpose::quat_from_matrix(input, out)
+        }
+    }
 }
 
 /// Keeps LLVM's loop vectorizer off a lane loop (an empty `asm!`, which it cannot widen), so
