@@ -202,7 +202,7 @@ fn prefetch<A>(x: &[A], i: usize) {
     unsafe { _mm_prefetch::<_MM_HINT_T0>(p) };
 }
 
-/// `kernel(a, p)` for each point by [`groups`] with SSE2's stores ([`stream_bytes_sse`]), on
+/// `kernel(a, p)` for each point by [`groups`] with SSE2's stores ([`line_sse`]), on
 /// one core: split over two cores (the `rayon` feature) the streamed actions measured slower
 /// than the ordinary ones (1M points by one SE3: 1.56× the copy floor against 0.78×), so a
 /// parallel batch does not stream. Out of line, and only where [`streams`] holds, so that
@@ -215,16 +215,14 @@ fn stream_act<T: Real, const N: usize, const P: usize>(
     out: &mut [[T; P]],
     kernel: impl Fn(&[T; N], &[T; P]) -> [T; P],
 ) {
-    groups(
-        out,
-        |lo, o| {
-            prefetch_group(points, lo);
-            for (p, o) in points[lo..lo + o.len()].iter().zip(o) {
-                *o = kernel(a, p);
-            }
-        },
-        stream_bytes_sse,
-    );
+    let run = |lo, o: &mut [[T; P]]| {
+        prefetch_group(points, lo);
+        for (p, o) in points[lo..lo + o.len()].iter().zip(o) {
+            *o = kernel(a, p);
+        }
+    };
+    // SAFETY: `line_sse` copies a line (`groups` passes lines); SSE2 is part of x86_64.
+    unsafe { groups(out, run, |d, s| line_sse(d, s)) }
 }
 
 /// `kernel(a, b)` for each pair by [`groups`] with SSE2's stores, over the cores for a long
@@ -239,18 +237,16 @@ fn stream_pairwise<T: Real + Send + Sync, const N: usize>(
     kernel: impl Fn(&[T; N], &[T; N]) -> [T; N] + Sync,
 ) {
     let run = |a: &[[T; N]], b: &[[T; N]], out: &mut [[T; N]]| {
-        groups(
-            out,
-            |lo, o| {
-                prefetch_group(a, lo);
-                prefetch_group(b, lo);
-                let n = o.len();
-                for ((x, y), o) in a[lo..lo + n].iter().zip(&b[lo..lo + n]).zip(o) {
-                    *o = kernel(x, y);
-                }
-            },
-            stream_bytes_sse,
-        )
+        let run = |lo, o: &mut [[T; N]]| {
+            prefetch_group(a, lo);
+            prefetch_group(b, lo);
+            let n = o.len();
+            for ((x, y), o) in a[lo..lo + n].iter().zip(&b[lo..lo + n]).zip(o) {
+                *o = kernel(x, y);
+            }
+        };
+        // SAFETY: `line_sse` copies a line (`groups` passes lines); SSE2 is part of x86_64.
+        unsafe { groups(out, run, |d, s| line_sse(d, s)) }
     };
     #[cfg(feature = "rayon")]
     if parallel(a.len()) {
@@ -433,30 +429,74 @@ const GROUP_AHEAD_BYTES: usize = 4096;
 /// Fills `out` by `run(lo, dst)`, which computes elements `lo..lo + dst.len()` into `dst`
 /// (and may prefetch their inputs, [`prefetch_group`]): the first few straight into `out`, up
 /// to its first 64-byte line ([`aligning`]), then [`GROUP`] at a time into a buffer on the
-/// stack, written out by `write` — whole lines by non-temporal stores in a row, the partial
-/// lines at a group's ends (where the elements' size does not let it end on a line) by
-/// ordinary ones; the last few as usual; a fence at the end. Whole lines in a row: the
-/// SSE2 stream of each element's 16-byte pieces as computed left lines half-written in their
-/// write-combining buffers, flushed so by loads of the input at the same place modulo 4 KB —
-/// 1M points by one SE3 7.8–11× the copy floor at one offset of the output, 1M SE3
-/// compositions 4.0–4.3× at three of four. Always inlined, so that `run` is compiled with
-/// its caller's features.
+/// stack, whose bytes go out by `line` — each whole 64-byte line of the output by one call,
+/// in a row (non-temporal stores), a line that one group begins and the next ends completed
+/// in a line of its own before it is written, so that where the elements' size does not let
+/// a group end on a line (32-byte quaternions, 96-byte poses at an odd 16 bytes) only the
+/// first and last partial lines take ordinary stores; the last few as usual; a fence at the
+/// end. Whole lines in a row: the SSE2 stream of each element's 16-byte pieces as computed
+/// left lines half-written in their write-combining buffers, flushed so by loads of the
+/// input at the same place modulo 4 KB — 1M points by one SE3 7.8–11× the copy floor at one
+/// offset of the output, 1M SE3 compositions 4.0–4.3× at three of four; and each group's
+/// partial lines by ordinary stores cost 1M R → q 9.5–9.8 ns a matrix at an odd 16 bytes,
+/// against 7.4–8.7 on lines. Always inlined, so that `run` is compiled with its caller's
+/// features.
+///
+/// # Safety
+/// `line(d, s)` must copy the 64 bytes at `s` to `d` (a multiple of 64) and be callable on
+/// this processor.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn groups<T: Real, const O: usize>(
+unsafe fn groups<T: Real, const O: usize>(
     out: &mut [[T; O]],
     run: impl Fn(usize, &mut [[T; O]]),
-    write: impl Fn(&mut [[T; O]], &[[T; O]]),
+    line: impl Fn(*mut u8, *const u8),
 ) {
+    /// A line's bytes, on a line of the stack.
+    #[repr(C, align(64))]
+    struct Line([u8; 64]);
     let head = aligning(out);
     let (o0, o1) = out.split_at_mut(head);
     run(0, o0);
     let (outs, out_rest) = o1.as_chunks_mut::<GROUP>();
     let mut buf = [[T::lit(0.0); O]; GROUP];
+    let bytes = core::mem::size_of_val(&buf);
+    const { assert!(GROUP * core::mem::size_of::<[T; O]>() >= 64) };
+    // The bytes of the output's line before `at` that the last group left: `carry[..left]`.
+    let mut carry = Line([0; 64]);
+    let mut left = 0;
+    let mut at = outs.as_mut_ptr().cast::<u8>();
     for (g, o) in outs.iter_mut().enumerate() {
         run(head + g * GROUP, &mut buf);
-        write(o, &buf);
+        let (d, s) = (o.as_mut_ptr().cast::<u8>(), buf.as_ptr().cast::<u8>());
+        // SAFETY: `buf` holds `bytes` initialised bytes (plain floats: `streams` checked
+        // `T::PLAIN`, so no padding), `o` as many (`bytes` ≥ 64 > `64 - left`); `d - left`
+        // is a multiple of 64 (the last group wrote its whole lines up to it), and every
+        // range below lies inside `buf`, `o`, `carry` or the bytes of `outs` before `d`.
+        unsafe {
+            let mut j = if g == 0 {
+                let lead = (d as usize).wrapping_neg() % 64;
+                copy_short(d, s, lead);
+                lead
+            } else if left > 0 {
+                let k = 64 - left;
+                copy_short(carry.0.as_mut_ptr().add(left), s, k);
+                line(d.sub(left), carry.0.as_ptr());
+                k
+            } else {
+                0
+            };
+            while j + 64 <= bytes {
+                line(d.add(j), s.add(j));
+                j += 64;
+            }
+            left = bytes - j;
+            copy_short(carry.0.as_mut_ptr(), s.add(j), left);
+            at = d.add(j);
+        }
     }
+    // SAFETY: the `left` bytes at `at` end the bytes of `outs` (or `left` is 0).
+    unsafe { copy_short(at, carry.0.as_ptr(), left) };
     fence();
     run(head + outs.len() * GROUP, out_rest);
 }
@@ -469,7 +509,7 @@ fn fence() {
     unsafe { core::arch::x86_64::_mm_sfence() };
 }
 
-/// [`groups`] in the AVX-512 copies, each whole line by one 64-byte store ([`stream_bytes`]).
+/// [`groups`] in the AVX-512 copies, each whole line by one 64-byte store ([`line_avx512`]).
 ///
 /// # Safety
 /// The processor must have AVX-512F.
@@ -480,8 +520,9 @@ unsafe fn stream_groups<T: Real, const O: usize>(
     out: &mut [[T; O]],
     run: impl Fn(usize, &mut [[T; O]]),
 ) {
-    // SAFETY: this function's callers run only where AVX-512F was detected.
-    groups(out, run, |d, s| unsafe { stream_bytes(d, s) });
+    // SAFETY: `line_avx512` copies a line; this function's callers run only where AVX-512F
+    // was detected.
+    unsafe { groups(out, run, |d, s| line_avx512(d, s)) }
 }
 
 /// Asks the cache for the lines of the group at `x[lo..]`, [`GROUP_AHEAD_BYTES`] ahead (a
@@ -498,54 +539,44 @@ fn prefetch_group<A>(x: &[A], lo: usize) {
     }
 }
 
-/// Copies `src` to `dst` (of one length) past the cache: each whole 64-byte line of `dst` by
-/// one 64-byte non-temporal store ([`stream_lines`]).
+/// Copies the 64 bytes at `s` to the line at `d` by one 64-byte non-temporal store.
 ///
 /// # Safety
-/// The processor must have AVX-512F.
+/// `d` must be a multiple of 64; both valid for 64 bytes; the processor must have AVX-512F.
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 #[target_feature(enable = "avx512f")]
 #[inline]
-unsafe fn stream_bytes<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O]]) {
+unsafe fn line_avx512(d: *mut u8, s: *const u8) {
     use core::arch::x86_64::{__m512i, _mm512_loadu_si512, _mm512_stream_si512};
-    // SAFETY: `stream_lines` passes 64-byte aligned places in `dst` and the bytes of `src`
-    // beside them; the caller's processor has AVX-512F.
-    unsafe {
-        stream_lines(dst, src, 64, |d, s| {
-            _mm512_stream_si512(d.cast::<__m512i>(), _mm512_loadu_si512(s.cast::<__m512i>()))
-        })
+    // SAFETY: as the caller vouches.
+    unsafe { _mm512_stream_si512(d.cast::<__m512i>(), _mm512_loadu_si512(s.cast::<__m512i>())) }
+}
+
+/// [`line_avx512`] by SSE2's 16-byte non-temporal stores, four in a row.
+///
+/// # Safety
+/// `d` must be a multiple of 64; both valid for 64 bytes.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn line_sse(d: *mut u8, s: *const u8) {
+    use core::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
+    for k in 0..4 {
+        // SAFETY: as the caller vouches; SSE2 is part of x86_64.
+        unsafe {
+            _mm_stream_si128(
+                d.add(16 * k).cast::<__m128i>(),
+                _mm_loadu_si128(s.add(16 * k).cast::<__m128i>()),
+            )
+        }
     }
 }
 
-/// [`stream_bytes`] with SSE2's 16-byte non-temporal stores, four in a row a line.
+/// Copies `src` to `dst` (of one length) past the cache: each whole 64-byte line of `dst` by
+/// [`line_sse`], in a row, the bytes before the first and after the last whole line by
+/// ordinary stores (a piece of [`map_run`]'s stream).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn stream_bytes_sse<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O]]) {
-    use core::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
-    // SAFETY: `stream_lines` passes 16-byte aligned places in `dst` and the bytes of `src`
-    // beside them; SSE2 is part of x86_64.
-    unsafe {
-        stream_lines(dst, src, 16, |d, s| {
-            _mm_stream_si128(d.cast::<__m128i>(), _mm_loadu_si128(s.cast::<__m128i>()))
-        })
-    }
-}
-
-/// Copies `src` to `dst` (of one length): each whole 64-byte line of `dst` by `store(d, s)`
-/// of `step` bytes at a time, in a row, the bytes before the first and after the last whole
-/// line (where the elements' size does not let a group end on a line) by ordinary stores.
-///
-/// # Safety
-/// `store` must write the `step` bytes at `s` to `d` (each `d` a multiple of `step`, which
-/// divides 64), and be callable on this processor.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-unsafe fn stream_lines<T: Real, const O: usize>(
-    dst: &mut [[T; O]],
-    src: &[[T; O]],
-    step: usize,
-    store: impl Fn(*mut u8, *const u8),
-) {
     let bytes = core::mem::size_of_val(src).min(core::mem::size_of_val(dst));
     let (d, s) = (dst.as_mut_ptr().cast::<u8>(), src.as_ptr().cast::<u8>());
     let lead = ((d as usize).wrapping_neg() % 64).min(bytes);
@@ -555,8 +586,8 @@ unsafe fn stream_lines<T: Real, const O: usize>(
     // inside them, and `d + lead` is a multiple of 64.
     unsafe {
         copy_short(d, s, lead);
-        for j in (lead..end).step_by(step) {
-            store(d.add(j), s.add(j));
+        for j in (lead..end).step_by(64) {
+            line_sse(d.add(j), s.add(j));
         }
         copy_short(d.add(end), s.add(end), bytes - end);
     }
