@@ -10,8 +10,8 @@
 //! actions on points and a few structure-of-arrays batches run eight elements at a time in a
 //! copy of their loop compiled for it, the compiler vectorizing the kernel ([`set_avx512`];
 //! `paths.rs`), R → q over arrays of structures eight at a time through a transposition in
-//! registers ([`quat_from_matrix`]; `transpose.rs`), and the streamed batches (outputs of [`STREAM_MIN_BYTES`] and more) write
-//! whole 64-byte lines, each by one store.
+//! registers ([`quat_from_matrix`]; `transpose.rs`), and the streamed batches (outputs of
+//! [`STREAM_MIN_BYTES`] and more) write whole 64-byte lines, each by one store.
 //!
 //! Every function checks that its output has the input's length (a [`LengthMismatch`]
 //! otherwise) and is the scalar kernel applied element by element, so results equal the
@@ -462,18 +462,20 @@ unsafe fn groups<T: Real, const O: usize>(
     let mut buf = [[T::lit(0.0); O]; GROUP];
     let bytes = core::mem::size_of_val(&buf);
     const { assert!(GROUP * core::mem::size_of::<[T; O]>() >= 64) };
-    // The bytes of the output's line before `at` that the last group left: `carry[..left]`.
+    // The bytes of the line before group `g` that the groups before it left: `carry[..left]`.
     let mut carry = Line([0; 64]);
     let mut left = 0;
-    let mut at = outs.as_mut_ptr().cast::<u8>();
-    for (g, o) in outs.iter_mut().enumerate() {
+    let at = outs.as_mut_ptr().cast::<u8>();
+    for g in 0..outs.len() {
         run(head + g * GROUP, &mut buf);
-        let (d, s) = (o.as_mut_ptr().cast::<u8>(), buf.as_ptr().cast::<u8>());
+        let s = buf.as_ptr().cast::<u8>();
         // SAFETY: `buf` holds `bytes` initialised bytes (plain floats: `streams` checked
-        // `T::PLAIN`, so no padding), `o` as many (`bytes` ≥ 64 > `64 - left`); `d - left`
-        // is a multiple of 64 (the last group wrote its whole lines up to it), and every
-        // range below lies inside `buf`, `o`, `carry` or the bytes of `outs` before `d`.
+        // `T::PLAIN`, so no padding), and so does each group of `outs` (at `d`, from `at`,
+        // the pointer to all of them); `bytes` ≥ 64 > `64 - left`; `d - left` is a multiple
+        // of 64 (the groups before wrote their whole lines up to it), and every range below
+        // lies inside `buf`, `carry` or `outs`.
         unsafe {
+            let d = at.add(g * bytes);
             let mut j = if g == 0 {
                 let lead = (d as usize).wrapping_neg() % 64;
                 copy_short(d, s, lead);
@@ -492,11 +494,10 @@ unsafe fn groups<T: Real, const O: usize>(
             }
             left = bytes - j;
             copy_short(carry.0.as_mut_ptr(), s.add(j), left);
-            at = d.add(j);
         }
     }
-    // SAFETY: the `left` bytes at `at` end the bytes of `outs` (or `left` is 0).
-    unsafe { copy_short(at, carry.0.as_ptr(), left) };
+    // SAFETY: the last `left` bytes of `outs` (none if `left` is 0).
+    unsafe { copy_short(at.add(outs.len() * bytes - left), carry.0.as_ptr(), left) };
     fence();
     run(head + outs.len() * GROUP, out_rest);
 }
