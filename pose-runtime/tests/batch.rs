@@ -747,6 +747,19 @@ fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
                 );
             }
         }
+        // f32 takes the scalar kernel on every path (the transposition is f64's).
+        let m32: Vec<[f32; 9]> = m.iter().map(|m| m.map(|x| x as f32)).collect();
+        let mut o32 = vec![[0.0f32; 4]; m32.len()];
+        b::quat_from_matrix(&m32, &mut o32).unwrap();
+        assert!(
+            o32.iter().zip(&m32).all(|(o, m)| {
+                let k = k::quat_from_matrix(m);
+                o.iter()
+                    .zip(&k)
+                    .all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
+            }),
+            "f32 ({avx})"
+        );
     }
     take(PATHS[2]);
 }
