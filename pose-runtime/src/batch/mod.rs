@@ -282,18 +282,26 @@ fn map_each<T: Real + Send + Sync, const A: usize, const O: usize>(
     }
     #[cfg(all(feature = "std", target_arch = "x86_64"))]
     if stream && paths::avx512() {
+        let each = |x: &[[T; A]], o: &mut [[T; O]]| {
+            for (x, y) in x.iter().zip(o) {
+                lanes_only();
+                *y = kernel(x);
+            }
+        };
         // SAFETY: `avx512()` detected AVX-512F on this processor.
-        unsafe { map_stream(input, out, &kernel) };
+        unsafe { map_stream(input, out, each) };
         return;
     }
     map_run(input, out, stream, &kernel);
 }
 
-/// `kernel(x)` for each input by [`stream_groups`], element by element (vectorized, the
-/// compiler gathers the fields): the AVX-512 copy of a streamed map, whose whole-line stores
-/// measured faster than [`map_run`]'s stream as it was, each element's 16-byte pieces as
-/// computed (1M q → R: 8.4–8.9 ms against 14.1–14.4; R → q: 8.6–9.7 against 12.1–14.5; a
-/// plain copy of the matrices 7.0–7.4).
+/// `run(x, o)` — the outputs `o` of the inputs `x` — over `input` by [`stream_groups`], the
+/// inputs prefetched: the AVX-512 copy of a streamed map, element by element through the
+/// kernel (vectorized, the compiler gathering the fields) or, for f64 R → q, eight at a time
+/// through `transpose.rs`. Its whole-line stores measured faster than [`map_run`]'s stream
+/// as it was, each element's 16-byte pieces as computed (1M q → R: 8.4–8.9 ms against
+/// 14.1–14.4; R → q element by element: 8.6–9.7 against 12.1–14.5; a plain copy of the
+/// matrices 7.0–7.4).
 ///
 /// # Safety
 /// The processor must have AVX-512F.
@@ -303,16 +311,13 @@ fn map_each<T: Real + Send + Sync, const A: usize, const O: usize>(
 unsafe fn map_stream<T: Real, const A: usize, const O: usize>(
     input: &[[T; A]],
     out: &mut [[T; O]],
-    kernel: &impl Fn(&[T; A]) -> [T; O],
+    run: impl Fn(&[[T; A]], &mut [[T; O]]),
 ) {
     // SAFETY: the caller's processor has AVX-512F.
     unsafe {
         stream_groups(out, |lo, o| {
             prefetch_group(input, lo);
-            for (x, y) in input[lo..lo + o.len()].iter().zip(o) {
-                lanes_only();
-                *y = kernel(x);
-            }
+            run(&input[lo..lo + o.len()], o)
         })
     }
 }
@@ -594,25 +599,16 @@ fn stream_bytes_sse<T: Real, const O: usize>(dst: &mut [[T; O]], src: &[[T; O]])
     }
 }
 
-/// Copies `n` bytes (fewer than a line) by ordinary stores, eight at a time, then one at a
-/// time — inline, not the library's `memcpy`, called twice a group.
+/// Copies `n` bytes (fewer than a line) by ordinary stores: the library's `memcpy` (the loops
+/// of eight bytes and then one that this was, LLVM turned into two calls of it anyway).
 ///
 /// # Safety
 /// `s` and `d` must be valid for `n` bytes and not overlap.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 unsafe fn copy_short(d: *mut u8, s: *const u8, n: usize) {
-    for w in 0..n / 8 {
-        // SAFETY: inside the `n` bytes the caller vouches for; unaligned access is allowed.
-        unsafe {
-            let v = s.add(8 * w).cast::<u64>().read_unaligned();
-            d.add(8 * w).cast::<u64>().write_unaligned(v);
-        }
-    }
-    for i in n / 8 * 8..n {
-        // SAFETY: as above.
-        unsafe { *d.add(i) = *s.add(i) };
-    }
+    // SAFETY: as the caller vouches.
+    unsafe { core::ptr::copy_nonoverlapping(s, d, n) }
 }
 
 macro_rules! act {
@@ -755,7 +751,7 @@ pub fn quat_from_matrix<T: Real + Send + Sync + 'static>(
 }
 
 /// [`transpose::quat_from_matrix`], past the caches (`stream`, [`streams`]) by
-/// [`stream_groups`], the inputs prefetched.
+/// [`map_stream`].
 ///
 /// # Safety
 /// The processor must have AVX-512F. `input` and `out` have one length.
@@ -766,10 +762,7 @@ unsafe fn quat_from_matrix_avx512(input: &[[f64; 9]], out: &mut [[f64; 4]], stre
     // SAFETY: the caller's processor has AVX-512F; each call's slices have one length.
     unsafe {
         if stream {
-            stream_groups(out, |lo, o| {
-                prefetch_group(input, lo);
-                transpose::quat_from_matrix(&input[lo..lo + o.len()], o)
-            });
+            map_stream(input, out, |x, o| transpose::quat_from_matrix(x, o));
         } else {
             transpose::quat_from_matrix(input, out)
         }
