@@ -398,8 +398,8 @@ fn streamed_outputs_equal_the_scalar_kernels() {
     take(PATHS[2]);
     // Pairwise compositions past the threshold, and one fewer than a whole pair, on every
     // path, the output at each 32-byte place in a line (where 96-byte poses do not let a
-    // group of them end on a line, so its ends are written by ordinary stores) — and unit
-    // quaternions (32 bytes) at each 16-byte place.
+    // group of them end on a line, so a line is carried from one group to the next) — and
+    // unit quaternions (32 bytes) at each 16-byte place.
     let m = b::STREAM_MIN_BYTES / 96 + 3;
     let (ta, tb): (Vec<[f64; 12]>, Vec<[f64; 12]>) = (0..m).map(|_| (r.se3(), r.se3())).unzip();
     let mut tc = vec![[0.0; 12]; m + 3];
@@ -752,12 +752,9 @@ fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
         let mut o32 = vec![[0.0f32; 4]; m32.len()];
         b::quat_from_matrix(&m32, &mut o32).unwrap();
         assert!(
-            o32.iter().zip(&m32).all(|(o, m)| {
-                let k = k::quat_from_matrix(m);
-                o.iter()
-                    .zip(&k)
-                    .all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
-            }),
+            o32.iter()
+                .zip(&m32)
+                .all(|(o, m)| same_bits(&o.map(f64::from), &k::quat_from_matrix(m).map(f64::from))),
             "f32 ({avx})"
         );
     }
