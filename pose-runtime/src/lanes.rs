@@ -353,10 +353,27 @@ pub trait Wide: crate::Real + Send + Sync {
     fn pack(v: [Self; 4]) -> Self::X4;
     /// The lanes as four values.
     fn unpack(v: Self::X4) -> [Self; 4];
+    /// The values as f64, where `Self` is f64 (the loops that handle f64 fields by whole
+    /// 64-byte lines, `batch/realign.rs`); `None` otherwise.
+    ///
+    /// ```
+    /// use pose_runtime::lanes::Wide;
+    /// assert_eq!(f64::as_f64(&[1.0, 2.0]), Some(&[1.0, 2.0][..]));
+    /// assert_eq!(f32::as_f64(&[1.0, 2.0]), None);
+    /// ```
+    fn as_f64(s: &[Self]) -> Option<&[f64]> {
+        let _ = s;
+        None
+    }
+    /// [`Wide::as_f64`] of a mutable slice.
+    fn as_f64_mut(s: &mut [Self]) -> Option<&mut [f64]> {
+        let _ = s;
+        None
+    }
 }
 
 macro_rules! wide_impl {
-    ($t:ty, $x:ident) => {
+    ($t:ty, $x:ident { $($f64:item)* }) => {
         impl Wide for $t {
             type X4 = $x;
             #[inline(always)]
@@ -379,9 +396,19 @@ macro_rules! wide_impl {
             fn unpack(v: $x) -> [$t; 4] {
                 v.to_array()
             }
+            $($f64)*
         }
     };
 }
 
-wide_impl!(f64, F64x4);
-wide_impl!(f32, F32x4);
+wide_impl!(f64, F64x4 {
+    #[inline(always)]
+    fn as_f64(s: &[f64]) -> Option<&[f64]> {
+        Some(s)
+    }
+    #[inline(always)]
+    fn as_f64_mut(s: &mut [f64]) -> Option<&mut [f64]> {
+        Some(s)
+    }
+});
+wide_impl!(f32, F32x4 {});

@@ -929,3 +929,123 @@ fn f32_lane_batches_equal_the_f32_kernels() {
             .all(|(x, y)| (x - y).abs() <= 2.0 * f32::EPSILON));
     }
 }
+
+/// Each of `f`'s fields copied to its own 64-byte line, `at[j]` values into it, in one
+/// buffer (returned with the fields' starts) — structure-of-arrays fields at any place in
+/// their lines, as `Vec`s allocated one after another lie (16 bytes apart).
+fn placed(f: &[Vec<f64>], at: &[usize], fill: f64) -> (Vec<f64>, Vec<usize>) {
+    let n = f.first().map_or(0, Vec::len);
+    let stride = (n + 16).next_multiple_of(8);
+    let mut buf = vec![fill; stride * f.len() + 8];
+    let base = buf.as_ptr().align_offset(64);
+    let starts: Vec<usize> = (0..f.len()).map(|j| base + j * stride + at[j]).collect();
+    for (j, v) in f.iter().enumerate() {
+        buf[starts[j]..starts[j] + n].copy_from_slice(v);
+    }
+    (buf, starts)
+}
+
+/// Runs a structure-of-arrays batch on `input`'s fields placed at `at` in their lines
+/// (inputs first, then outputs; outputs poisoned with NaN all around) and checks each
+/// element against `want` bit for bit and that nothing outside the outputs was written.
+fn check_placed<const A: usize, const O: usize>(
+    input: &[[f64; A]],
+    at: &[usize],
+    run: impl FnOnce([&[f64]; A], [&mut [f64]; O]),
+    want: impl Fn(&[f64; A]) -> [f64; O],
+    what: &str,
+) {
+    let n = input.len();
+    let (ibuf, is) = placed(&fields(input), &at[..A], 0.0);
+    let (mut obuf, os) = placed(&vec![vec![f64::NAN; n]; O], &at[A..A + O], f64::NAN);
+    {
+        let ins: [&[f64]; A] = core::array::from_fn(|j| &ibuf[is[j]..is[j] + n]);
+        let mut outs: Vec<&mut [f64]> = Vec::new();
+        let (mut rest, mut used) = (&mut obuf[..], 0);
+        for s in &os {
+            let (o, tail) = rest[s - used..].split_at_mut(n);
+            outs.push(o);
+            (rest, used) = (tail, s + n);
+        }
+        run(ins, outs.try_into().unwrap());
+    }
+    for (i, x) in input.iter().enumerate() {
+        let w = want(x);
+        let got: [f64; O] = core::array::from_fn(|j| obuf[os[j] + i]);
+        assert!(
+            same_bits(&got, &w),
+            "{what} at {at:?}, {n} long, element {i}: {got:?}"
+        );
+    }
+    let inside = |x: usize| os.iter().any(|s| (*s..s + n).contains(&x));
+    assert!(
+        (0..obuf.len()).all(|x| inside(x) || obuf[x].is_nan()),
+        "{what} wrote outside its outputs: at {at:?}, {n} long"
+    );
+}
+
+/// The structure-of-arrays batches whose AVX-512 path reads and writes by whole lines
+/// (`batch/realign.rs`) equal the scalar kernels bit for bit wherever each field starts in
+/// its line — each input and output field at its own offset (all equal, all different,
+/// mixed), at every length 0–40 (blocks of eight, their ends, lines wholly or partly
+/// inside a field) — and write nothing outside their outputs, on every path.
+#[test]
+fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels() {
+    let _path = exclusive();
+    let mut r = Rng(41);
+    let t = r.se3();
+    let q = r.quat();
+    let v: [f64; 7] = k::vq_from_se3(&t);
+    let rot: [f64; 9] = t[..9].try_into().unwrap();
+    let mut offsets: Vec<[usize; 13]> = (0..8).map(|s| [s; 13]).collect();
+    offsets.extend((0..8).map(|s| core::array::from_fn(|j| (j + s) % 8)));
+    offsets.extend((0..8).map(|s| core::array::from_fn(|j| (3 * j + s) % 8)));
+    offsets.push(core::array::from_fn(|j| [0, 2, 4, 6][j % 4]));
+    let pts: Vec<[f64; 3]> = (0..40).map(|_| [r.f(), r.f(), r.f()]).collect();
+    let mats: Vec<[f64; 9]> = (0..40).map(|_| k::quat_to_matrix(&r.quat())).collect();
+    for path in PATHS {
+        let name = take(path);
+        for n in 0..=40 {
+            let (p, m) = (&pts[..n], &mats[..n]);
+            for at in &offsets {
+                let what = |b: &str| format!("{b} ({name})");
+                check_placed(
+                    p,
+                    at,
+                    |i, o| b::se3_act_soa(&t, i, o).unwrap(),
+                    |x| k::se3_act(&t, x),
+                    &what("se3_act_soa"),
+                );
+                check_placed(
+                    p,
+                    at,
+                    |i, o| b::so3_act_soa(&rot, i, o).unwrap(),
+                    |x| k::so3_act(&rot, x),
+                    &what("so3_act_soa"),
+                );
+                check_placed(
+                    p,
+                    at,
+                    |i, o| b::quat_act_soa(&q, i, o).unwrap(),
+                    |x| k::quat_act(&q, x),
+                    &what("quat_act_soa"),
+                );
+                check_placed(
+                    p,
+                    at,
+                    |i, o| b::vq_act_soa(&v, i, o).unwrap(),
+                    |x| k::vq_act(&v, x),
+                    &what("vq_act_soa"),
+                );
+                check_placed(
+                    m,
+                    at,
+                    |i, o| b::quat_from_matrix_soa(i, o).unwrap(),
+                    k::quat_from_matrix,
+                    &what("quat_from_matrix_soa"),
+                );
+            }
+        }
+    }
+    take(PATHS[2]);
+}

@@ -45,6 +45,8 @@ use core::fmt;
 
 #[macro_use]
 mod paths;
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+mod realign;
 mod soa;
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 mod transpose;

@@ -1,8 +1,9 @@
 //! Structure-of-arrays batches: one slice a field (the actions' `x`, `y`, `z`; a pose's or a
 //! rotation's entries), four elements at a time through the kernels' lane forms, in a copy
 //! of the loop compiled for AVX where the processor has it ([`super::set_avx`]), and for the
-//! quaternion and VQPose actions and R → q eight at a time in one compiled for AVX-512
-//! ([`super::set_avx512`]). Re-exported by [`super`] (`batch::se3_act_soa`,
+//! actions and R → q eight at a time in one compiled for AVX-512
+//! ([`super::set_avx512`]) — for f64, every load and store on a 64-byte line wherever the
+//! fields lie (`realign.rs`). Re-exported by [`super`] (`batch::se3_act_soa`,
 //! `batch::quat_exp_soa`, …).
 
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
@@ -62,9 +63,11 @@ macro_rules! elements_loop {
 }
 
 /// A structure-of-arrays action's loop: its lane loop (on AVX in the cache, or in SSE2
-/// halves), and where the batch is marked `avx512`, first the element loop's AVX-512 copy
-/// in the cache (4,096 points by one VQPose 1.5× the AVX lane loop; by one SE3, bound by the
-/// L2 cache, 1.0×, so it is not marked; past the caches, 1M points, 0.96×).
+/// halves), and where the batch is marked `avx512`, first an AVX-512 copy in the cache: for
+/// f64 [`super::realign::soa`] (4,096 points by one SE3 from `Vec`s allocated in turn, 16
+/// bytes apart in their lines: 0.80 ns a point against the element loop's 1.34 and the AVX
+/// lane loop's 1.1–1.2), else the element loop; past the caches (1M points) the element
+/// loop measured 0.96× the SSE2 one, so there is none.
 macro_rules! act_soa_loop {
     ($in_cache:ident, $a:ident, $p:ident, $out:ident, $kernel:ident, $lanes:ident, $n:literal) => {
         avx_or_portable!(if $in_cache; ($a: &[T; $n], $p: [&[T]; 3], $out: &mut [&mut [T]; 3]) {
@@ -73,7 +76,13 @@ macro_rules! act_soa_loop {
     };
     (avx512 $in_cache:ident, $a:ident, $p:ident, $out:ident, $kernel:ident, $lanes:ident, $n:literal) => {
         avx512_or!(if $in_cache; <T: Wide> ($a: &[T; $n], $p: [&[T]; 3], $out: &mut [&mut [T]; 3]) {
-            elements_loop!($p[0].len(), $out, |ld| k::$lanes($a, &[ld($p[0]), ld($p[1]), ld($p[2])]))
+            let a64 = T::as_f64($a).and_then(|a| <&[f64; $n]>::try_from(a).ok());
+            match (a64, super::realign::fields($p, $out)) {
+                // SAFETY: this copy runs only where AVX-512F was detected; the fields have
+                // one length (checked by the caller).
+                (Some(a), Some((p, out))) => unsafe { super::realign::soa(p, out, |p| k::$lanes(a, p)) },
+                _ => elements_loop!($p[0].len(), $out, |ld| k::$lanes($a, &[ld($p[0]), ld($p[1]), ld($p[2])])),
+            }
         } else {
             act_soa_loop!($in_cache, $a, $p, $out, $kernel, $lanes, $n)
         })
@@ -96,8 +105,8 @@ macro_rules! act_soa {
                 check(n, s.len())?;
             }
             // On AVX the lane kernel runs on 256-bit vectors (VQPose on 4,096 points: 2.1×
-            // nalgebra, against 1.3× in SSE2 halves; SE3 1.5×, bound by the L2 cache's
-            // bandwidth) — but past the caches (outputs of STREAM_MIN_BYTES) the SSE2 loop:
+            // nalgebra, against 1.3× in SSE2 halves) — but past the caches (outputs of
+            // STREAM_MIN_BYTES) the SSE2 loop:
             // there 32-byte stores that split cache lines measured slower (1M points by one
             // SE3: 0.81× nalgebra's time against 0.93×).
             let in_cache = 3 * n * core::mem::size_of::<T>() < STREAM_MIN_BYTES;
@@ -123,9 +132,9 @@ act_soa! {
     /// se3_act_soa(&t, [&x, &y, &z], [&mut ox, &mut oy, &mut oz]).unwrap();
     /// assert_eq!((ox[6], oy[6], oz[6]), (2.0, 2.0, 3.0));
     /// ```
-    se3_act_soa, se3_act, se3_act_lanes, 12;
+    se3_act_soa, se3_act, se3_act_lanes, 12, avx512;
     /// `R·p` on points as three coordinate slices.
-    so3_act_soa, so3_act, so3_act_lanes, 9;
+    so3_act_soa, so3_act, so3_act_lanes, 9, avx512;
     /// `q·p·q⁻¹` on points as three coordinate slices.
     quat_act_soa, quat_act, quat_act_lanes, 4, avx512;
     /// `q·p·q⁻¹ + t` on points as three coordinate slices.
@@ -207,8 +216,10 @@ fn check_all<T>(n: usize, s: &[&[T]]) -> Result<(), LengthMismatch> {
 }
 
 /// A structure-of-arrays map's loop: its lane loop (on AVX, or in SSE2 halves), and where
-/// the batch is marked `avx512`, first the element loop's AVX-512 copy for outputs in the
-/// cache (4,096 R → q 1.1–1.8× the AVX lane loop, as the fields lie; 1M, 0.99×).
+/// the batch is marked `avx512`, first an AVX-512 copy for outputs in the cache: for f64
+/// [`super::realign::soa`] (4,096 R → q from `Vec`s allocated in turn: 1.58× nalgebra in
+/// the bench, 1.12–1.33× by the element loop), else the element loop (1.1–1.8× the AVX
+/// lane loop, as the fields lie; 1M, 0.99×).
 macro_rules! map_soa_loop {
     ($input:ident, $out:ident, $n:ident, $lanes:ident, $a:literal, $o:literal) => {
         avx_or_portable!(($input: [&[T]; $a], $out: &mut [&mut [T]; $o], $n: usize) {
@@ -217,7 +228,11 @@ macro_rules! map_soa_loop {
     };
     (avx512 $input:ident, $out:ident, $n:ident, $lanes:ident, $a:literal, $o:literal) => {
         avx512_or!(if $o * $n * core::mem::size_of::<T>() < STREAM_MIN_BYTES; <T: Wide> ($input: [&[T]; $a], $out: &mut [&mut [T]; $o], $n: usize) {
-            elements_loop!($n, $out, |ld| k::$lanes(&core::array::from_fn(|j| ld($input[j]))))
+            match super::realign::fields($input, $out) {
+                // SAFETY: as in `act_soa_loop`.
+                Some((input, out)) => unsafe { super::realign::soa(input, out, |x| k::$lanes(x)) },
+                None => elements_loop!($n, $out, |ld| k::$lanes(&core::array::from_fn(|j| ld($input[j])))),
+            }
         } else {
             map_soa_loop!($input, $out, $n, $lanes, $a, $o)
         })
