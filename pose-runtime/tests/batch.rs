@@ -930,56 +930,59 @@ fn f32_lane_batches_equal_the_f32_kernels() {
     }
 }
 
-/// Each of `f`'s fields copied to its own 64-byte line, `at[j]` values into it, in one
-/// buffer (returned with the fields' starts) — structure-of-arrays fields at any place in
-/// their lines, as `Vec`s allocated one after another lie (16 bytes apart).
-fn placed(f: &[Vec<f64>], at: &[usize], fill: f64) -> (Vec<f64>, Vec<usize>) {
-    let n = f.first().map_or(0, Vec::len);
-    let stride = (n + 16).next_multiple_of(8);
-    let mut buf = vec![fill; stride * f.len() + 8];
-    let base = buf.as_ptr().align_offset(64);
-    let starts: Vec<usize> = (0..f.len()).map(|j| base + j * stride + at[j]).collect();
-    for (j, v) in f.iter().enumerate() {
-        buf[starts[j]..starts[j] + n].copy_from_slice(v);
-    }
-    (buf, starts)
-}
-
-/// Runs a structure-of-arrays batch on `input`'s fields placed at `at` in their lines
-/// (inputs first, then outputs; outputs poisoned with NaN all around) and checks each
-/// element against `want` bit for bit and that nothing outside the outputs was written.
+/// Runs a structure-of-arrays batch on `input`'s fields, each field (inputs, then outputs)
+/// starting `at[j]` values into a 64-byte line of its own, all in one buffer — the outputs
+/// after the inputs, or (`outputs_first`) before them, so that the batch meets outputs
+/// both a little above and a little below its inputs modulo 4 KB — with NaN all around the
+/// outputs; checks each element against `want` bit for bit and that nothing outside the
+/// outputs was written.
 fn check_placed<const A: usize, const O: usize>(
     input: &[[f64; A]],
     at: &[usize],
+    outputs_first: bool,
     run: impl FnOnce([&[f64]; A], [&mut [f64]; O]),
     want: impl Fn(&[f64; A]) -> [f64; O],
     what: &str,
 ) {
     let n = input.len();
-    let (ibuf, is) = placed(&fields(input), &at[..A], 0.0);
-    let (mut obuf, os) = placed(&vec![vec![f64::NAN; n]; O], &at[A..A + O], f64::NAN);
+    let stride = (n + 16).next_multiple_of(8);
+    let mut buf = vec![f64::NAN; stride * (A + O) + 8];
+    let base = buf.as_ptr().align_offset(64);
+    let slot = |j: usize| {
+        let s = if outputs_first { (j + O) % (A + O) } else { j };
+        base + s * stride + at[j]
+    };
+    for (j, f) in fields(input).iter().enumerate() {
+        buf[slot(j)..slot(j) + n].copy_from_slice(f);
+    }
+    let os: Vec<usize> = (A..A + O).map(slot).collect();
     {
-        let ins: [&[f64]; A] = core::array::from_fn(|j| &ibuf[is[j]..is[j] + n]);
-        let mut outs: Vec<&mut [f64]> = Vec::new();
-        let (mut rest, mut used) = (&mut obuf[..], 0);
-        for s in &os {
-            let (o, tail) = rest[s - used..].split_at_mut(n);
-            outs.push(o);
-            (rest, used) = (tail, s + n);
+        // Every field split off the one buffer, in address order.
+        let mut order: Vec<usize> = (0..A + O).collect();
+        order.sort_by_key(|&j| slot(j));
+        let mut piece: Vec<Option<&mut [f64]>> = (0..A + O).map(|_| None).collect();
+        let (mut rest, mut used) = (&mut buf[..], 0);
+        for j in order {
+            let (f, tail) = rest[slot(j) - used..].split_at_mut(n);
+            piece[j] = Some(f);
+            (rest, used) = (tail, slot(j) + n);
         }
-        run(ins, outs.try_into().unwrap());
+        let mut piece = piece.into_iter().map(Option::unwrap_or_default);
+        let ins: [&[f64]; A] = core::array::from_fn(|_| &*piece.next().unwrap_or_default());
+        let outs: [&mut [f64]; O] = core::array::from_fn(|_| piece.next().unwrap_or_default());
+        run(ins, outs);
     }
     for (i, x) in input.iter().enumerate() {
         let w = want(x);
-        let got: [f64; O] = core::array::from_fn(|j| obuf[os[j] + i]);
+        let got: [f64; O] = core::array::from_fn(|j| buf[os[j] + i]);
         assert!(
             same_bits(&got, &w),
             "{what} at {at:?}, {n} long, element {i}: {got:?}"
         );
     }
-    let inside = |x: usize| os.iter().any(|s| (*s..s + n).contains(&x));
+    let field = |x: usize| (0..A + O).any(|j| (slot(j)..slot(j) + n).contains(&x));
     assert!(
-        (0..obuf.len()).all(|x| inside(x) || obuf[x].is_nan()),
+        (0..buf.len()).all(|x| field(x) || buf[x].is_nan()),
         "{what} wrote outside its outputs: at {at:?}, {n} long"
     );
 }
@@ -1007,11 +1010,12 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
         let name = take(path);
         for n in 0..=40 {
             let (p, m) = (&pts[..n], &mats[..n]);
-            for at in &offsets {
-                let what = |b: &str| format!("{b} ({name})");
+            for (at, first) in offsets.iter().flat_map(|a| [(a, false), (a, true)]) {
+                let what = |b: &str| format!("{b} ({name}, outputs first: {first})");
                 check_placed(
                     p,
                     at,
+                    first,
                     |i, o| b::se3_act_soa(&t, i, o).unwrap(),
                     |x| k::se3_act(&t, x),
                     &what("se3_act_soa"),
@@ -1019,6 +1023,7 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
                 check_placed(
                     p,
                     at,
+                    first,
                     |i, o| b::so3_act_soa(&rot, i, o).unwrap(),
                     |x| k::so3_act(&rot, x),
                     &what("so3_act_soa"),
@@ -1026,6 +1031,7 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
                 check_placed(
                     p,
                     at,
+                    first,
                     |i, o| b::quat_act_soa(&q, i, o).unwrap(),
                     |x| k::quat_act(&q, x),
                     &what("quat_act_soa"),
@@ -1033,6 +1039,7 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
                 check_placed(
                     p,
                     at,
+                    first,
                     |i, o| b::vq_act_soa(&v, i, o).unwrap(),
                     |x| k::vq_act(&v, x),
                     &what("vq_act_soa"),
@@ -1040,6 +1047,7 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
                 check_placed(
                     m,
                     at,
+                    first,
                     |i, o| b::quat_from_matrix_soa(i, o).unwrap(),
                     k::quat_from_matrix,
                     &what("quat_from_matrix_soa"),

@@ -7,8 +7,9 @@
 //! two consecutive lines by one permutation (`vpermt2pd`); each output field is written by
 //! whole lines, assembled from two consecutive blocks the same way. The ends — a line that
 //! lies partly before a slice or past it — are read and written with masks, which touch
-//! only the lanes inside it. Values are only moved: each element's result is `kernel`'s
-//! bits.
+//! only the lanes inside it. The blocks run from the last where the outputs lie a few lines
+//! above the inputs modulo 4 KB (as such `Vec`s do), from the first otherwise
+//! ([`descending`]). Values are only moved: each element's result is `kernel`'s bits.
 
 use crate::lanes::Wide;
 use core::arch::x86_64::{
@@ -96,6 +97,56 @@ pub(super) unsafe fn soa<const A: usize, const O: usize>(
         }};
     }
     let blocks = n.div_ceil(8);
+    if descending(&ins, &outs) {
+        // From the last block: block c reads line c of each input, whole where 1 ≤ c and
+        // 8c + 8 ≤ m + n, and writes line c + 1 of each output, whole where 8c + 16 ≤ m' + n.
+        let lim = |m: usize| (m + n) / 8;
+        let whole_to = ins
+            .iter()
+            .map(|(m, _)| lim(*m))
+            .chain(outs.iter().map(|(m, _)| lim(*m).saturating_sub(1)))
+            .min()
+            .unwrap_or(0)
+            .clamp(1, blocks);
+        let mut line: [__m512d; A] = core::array::from_fn(|j| load!(j, blocks, false));
+        let mut next: [__m512d; O] = [_mm512_setzero_pd(); O];
+        macro_rules! block {
+            ($c:expr, $whole:expr) => {{
+                let c = $c;
+                let mut f = [[0.0; 8]; A];
+                for j in 0..A {
+                    let low = load!(j, c, $whole);
+                    let v = _mm512_permutex2var_pd(low, take[j], line[j]);
+                    line[j] = low;
+                    // SAFETY: eight values.
+                    unsafe { _mm512_storeu_pd(f[j].as_mut_ptr(), v) };
+                }
+                let r = run8(&kernel, &f);
+                for j in 0..O {
+                    // SAFETY: eight values.
+                    let v = unsafe { _mm512_loadu_pd(r[j].as_ptr()) };
+                    store!(j, c + 1, _mm512_permutex2var_pd(v, put[j], next[j]), $whole);
+                    next[j] = v;
+                }
+            }};
+        }
+        for c in (whole_to..blocks).rev() {
+            block!(c, false);
+        }
+        for c in (1..whole_to).rev() {
+            block!(c, true);
+        }
+        block!(0, false);
+        for j in 0..O {
+            store!(
+                j,
+                0,
+                _mm512_permutex2var_pd(_mm512_setzero_pd(), put[j], next[j]),
+                false
+            );
+        }
+        return;
+    }
     // Block c reads line c + 1 of each input, whole where 8c + 16 ≤ m + n for every input,
     // and writes line c of each output, whole where c ≥ 1 and 8c + 8 ≤ m' + n — which
     // follows (8c + 8 ≤ m + n − 8 < n ≤ m' + n): both whole for 1 ≤ c < whole_to.
@@ -121,13 +172,7 @@ pub(super) unsafe fn soa<const A: usize, const O: usize>(
                 // SAFETY: eight values.
                 unsafe { _mm512_storeu_pd(f[j].as_mut_ptr(), v) };
             }
-            let mut r = [[0.0; 8]; O];
-            for e in 0..8 {
-                let x = kernel(&core::array::from_fn(|j| f[j][e]));
-                for j in 0..O {
-                    r[j][e] = x[j];
-                }
-            }
+            let r = run8(&kernel, &f);
             for j in 0..O {
                 // SAFETY: eight values.
                 let v = unsafe { _mm512_loadu_pd(r[j].as_ptr()) };
@@ -151,6 +196,52 @@ pub(super) unsafe fn soa<const A: usize, const O: usize>(
             false
         );
     }
+}
+
+/// `kernel` on each of the eight elements of a block of fields.
+#[inline(always)]
+fn run8<const A: usize, const O: usize>(
+    kernel: &impl Fn(&[f64; A]) -> [f64; O],
+    f: &[[f64; 8]; A],
+) -> [[f64; 8]; O] {
+    let mut r = [[0.0; 8]; O];
+    for e in 0..8 {
+        let x = kernel(&core::array::from_fn(|j| f[j][e]));
+        for j in 0..O {
+            r[j][e] = x[j];
+        }
+    }
+    r
+}
+
+/// How far past a recent store, modulo 4 KB, a later load meets it: a load whose address
+/// equals a pending store's in its low 12 bits waits for it (the processor compares those
+/// bits first), so a loop that reads an input line a little past, modulo 4 KB, an output
+/// line it has just written waits on every line. Measured over the outputs' distance D
+/// above the inputs (4,096 elements, every input at one place modulo 4 KB, every output at
+/// another): R → q 2.2 ns a matrix either way except ascending at D = 128, 192, 256 (3.15,
+/// 2.58, 2.37) and descending at 4096 − D = 128, 256 (3.03, 2.38); SE3 on points ascending
+/// 0.79–0.85 ns at D = 128–384 against 0.71–0.75 elsewhere.
+const REACH: usize = 384;
+
+/// Whether to run the blocks from the last: where more (input, output) pairs of lines
+/// lie 128 to [`REACH`] bytes apart, modulo 4 KB, with the output above (the ascending
+/// loop's loads meeting its recent stores) than with it below (the descending one's). Fields
+/// from `Vec`s allocated in turn lie so (outputs a few lines above the inputs): 4,096 R → q
+/// from them 3.5 ns a matrix ascending, 2.1 descending.
+fn descending<const A: usize, const O: usize>(
+    ins: &[(usize, *const f64); A],
+    outs: &[(usize, *mut f64); O],
+) -> bool {
+    let (mut up, mut down) = (0, 0);
+    for (_, i) in ins {
+        for (_, o) in outs {
+            let d = (*o as usize).wrapping_sub(*i as usize) % 4096;
+            up += (128..=REACH).contains(&d) as usize;
+            down += (4096 - REACH..=4096 - 128).contains(&d) as usize;
+        }
+    }
+    up > down
 }
 
 /// A batch's input and output fields as f64 slices.
