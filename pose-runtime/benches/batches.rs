@@ -15,6 +15,6 @@ fn main() {
             "one"
         }
     );
-    common::batch_rows::rows(4096, 31, 50);
+    common::batch_rows::rows(4096, 31, 200);
     common::batch_rows::rows(1_000_000, 11, 1);
 }

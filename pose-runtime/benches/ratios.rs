@@ -294,6 +294,6 @@ fn main() {
     // and against the copy floor, the memory's own limit.
     println!();
     println!("batches (one core; `--features rayon` for every core):");
-    common::batch_rows::rows(4096, 31, 50);
+    common::batch_rows::rows(4096, 31, 200);
     common::batch_rows::rows(1_000_000, 11, 1);
 }
