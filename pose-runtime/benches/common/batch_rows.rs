@@ -73,9 +73,10 @@ fn report(row: &str, names: &[&str], t: &[f64], floor: bool) {
 
 /// Every batch row at `n` elements: the fastest of `rounds` rounds of `reps` calls each.
 /// A round of a path on AVX-512 is to be long enough (4,096 elements: 200 calls, 0.6 ms
-/// and more) for the processor to have changed to AVX-512's clock after the other
-/// contenders' code: with 50 calls (0.15 ms) 4,096 points by one SE3 over structure of
-/// arrays measured 0.97–1.24 ns a point, with 200 0.77 — the AVX2 path 1.49 either way.
+/// and more) for the processor's 512-bit units to be up to speed again after the other
+/// contenders' code (they start slowly after a pause): with 50 calls (0.15 ms) 4,096
+/// points by one SE3 over structure of arrays measured 0.97–1.24 ns a point, with 200
+/// 0.77 — the AVX2 path 1.49 either way.
 pub fn rows(n: usize, rounds: usize, reps: usize) {
     let mut r = Rng(11);
     let q: [f64; 4] = r.quat();
