@@ -97,104 +97,87 @@ pub(super) unsafe fn soa<const A: usize, const O: usize>(
         }};
     }
     let blocks = n.div_ceil(8);
-    if descending(&ins, &outs) {
-        // From the last block: block c reads line c of each input, whole where 1 ≤ c and
-        // 8c + 8 ≤ m + n, and writes line c + 1 of each output, whole where 8c + 16 ≤ m' + n.
-        let lim = |m: usize| (m + n) / 8;
-        let whole_to = ins
-            .iter()
-            .map(|(m, _)| lim(*m))
-            .chain(outs.iter().map(|(m, _)| lim(*m).saturating_sub(1)))
-            .min()
-            .unwrap_or(0)
-            .clamp(1, blocks);
-        let mut line: [__m512d; A] = core::array::from_fn(|j| load!(j, blocks, false));
-        let mut next: [__m512d; O] = [_mm512_setzero_pd(); O];
-        macro_rules! block {
-            ($c:expr, $whole:expr) => {{
-                let c = $c;
-                let mut f = [[0.0; 8]; A];
-                for j in 0..A {
-                    let low = load!(j, c, $whole);
-                    let v = _mm512_permutex2var_pd(low, take[j], line[j]);
-                    line[j] = low;
-                    // SAFETY: eight values.
-                    unsafe { _mm512_storeu_pd(f[j].as_mut_ptr(), v) };
-                }
-                let r = run8(&kernel, &f);
-                for j in 0..O {
-                    // SAFETY: eight values.
-                    let v = unsafe { _mm512_loadu_pd(r[j].as_ptr()) };
-                    store!(j, c + 1, _mm512_permutex2var_pd(v, put[j], next[j]), $whole);
-                    next[j] = v;
-                }
-            }};
-        }
-        for c in (whole_to..blocks).rev() {
-            block!(c, false);
-        }
-        for c in (1..whole_to).rev() {
-            block!(c, true);
-        }
-        block!(0, false);
-        for j in 0..O {
-            store!(
-                j,
-                0,
-                _mm512_permutex2var_pd(_mm512_setzero_pd(), put[j], next[j]),
-                false
-            );
-        }
-        return;
-    }
-    // Block c reads line c + 1 of each input, whole where 8c + 16 ≤ m + n for every input,
-    // and writes line c of each output, whole where c ≥ 1 and 8c + 8 ≤ m' + n — which
-    // follows (8c + 8 ≤ m + n − 8 < n ≤ m' + n): both whole for 1 ≤ c < whole_to.
-    let whole_to = ins
-        .iter()
-        .map(|(m, _)| (m + n) / 8)
-        .min()
-        .unwrap_or(0)
-        .saturating_sub(1)
-        .clamp(1, blocks);
-    let mut line: [__m512d; A] = core::array::from_fn(|j| load!(j, 0, false));
+    let up = !descending(&ins, &outs);
+    // Block c: its eight values of each field from lines c and c + 1 (one kept from the
+    // block before, one read), the kernel on each element, and one line of each output from
+    // this block's results and those before (ascending, `$up`: line c, from blocks c − 1
+    // and c; descending: line c + 1, from blocks c and c + 1). The direction a literal, so
+    // that each loop has its own code (a run-time choice in the loop: SE3 on points 7%
+    // slower).
+    let mut line: [__m512d; A] =
+        core::array::from_fn(|j| load!(j, if up { 0 } else { blocks }, false));
     let mut last: [__m512d; O] = [_mm512_setzero_pd(); O];
-    // Block c: its eight values of each field from lines c and c + 1, the kernel on each
-    // element, and line c of each output from the last block's results and these.
     macro_rules! block {
-        ($c:expr, $whole:expr) => {{
+        ($c:expr, $whole:expr, $up:literal) => {{
             let c = $c;
             let mut f = [[0.0; 8]; A];
             for j in 0..A {
-                let next = load!(j, c + 1, $whole);
-                let v = _mm512_permutex2var_pd(line[j], take[j], next);
-                line[j] = next;
+                let read = load!(j, if $up { c + 1 } else { c }, $whole);
+                let (lo, hi) = if $up {
+                    (line[j], read)
+                } else {
+                    (read, line[j])
+                };
+                line[j] = read;
                 // SAFETY: eight values.
-                unsafe { _mm512_storeu_pd(f[j].as_mut_ptr(), v) };
+                unsafe {
+                    _mm512_storeu_pd(f[j].as_mut_ptr(), _mm512_permutex2var_pd(lo, take[j], hi))
+                };
             }
             let r = run8(&kernel, &f);
             for j in 0..O {
                 // SAFETY: eight values.
                 let v = unsafe { _mm512_loadu_pd(r[j].as_ptr()) };
-                store!(j, c, _mm512_permutex2var_pd(last[j], put[j], v), $whole);
+                let (lo, hi) = if $up { (last[j], v) } else { (v, last[j]) };
+                store!(
+                    j,
+                    if $up { c } else { c + 1 },
+                    _mm512_permutex2var_pd(lo, put[j], hi),
+                    $whole
+                );
                 last[j] = v;
             }
         }};
     }
-    block!(0, false);
-    for c in 1..whole_to {
-        block!(c, true);
-    }
-    for c in whole_to..blocks {
-        block!(c, false);
-    }
-    for j in 0..O {
-        store!(
-            j,
-            blocks,
-            _mm512_permutex2var_pd(last[j], put[j], _mm512_setzero_pd()),
-            false
-        );
+    let lim = |m: &usize| (m + n) / 8;
+    let zero = _mm512_setzero_pd();
+    if up {
+        // Block c reads line c + 1 of each input, whole where 8c + 16 ≤ m + n for every
+        // input, and writes line c of each output, whole where c ≥ 1 and 8c + 8 ≤ m' + n —
+        // which follows (8c + 8 ≤ m + n − 8 < n ≤ m' + n): both whole for 1 ≤ c < whole_to.
+        let whole_to = ins.iter().map(|(m, _)| lim(m)).min().unwrap_or(0);
+        let whole_to = whole_to.saturating_sub(1).clamp(1, blocks);
+        block!(0, false, true);
+        for c in 1..whole_to {
+            block!(c, true, true);
+        }
+        for c in whole_to..blocks {
+            block!(c, false, true);
+        }
+        for j in 0..O {
+            store!(
+                j,
+                blocks,
+                _mm512_permutex2var_pd(last[j], put[j], zero),
+                false
+            );
+        }
+    } else {
+        // Block c reads line c of each input, whole where 1 ≤ c and 8c + 8 ≤ m + n, and
+        // writes line c + 1 of each output, whole where 8c + 16 ≤ m' + n.
+        let whole_to = ins.iter().map(|(m, _)| lim(m));
+        let whole_to = whole_to.chain(outs.iter().map(|(m, _)| lim(m).saturating_sub(1)));
+        let whole_to = whole_to.min().unwrap_or(0).clamp(1, blocks);
+        for c in (whole_to..blocks).rev() {
+            block!(c, false, false);
+        }
+        for c in (1..whole_to).rev() {
+            block!(c, true, false);
+        }
+        block!(0, false, false);
+        for j in 0..O {
+            store!(j, 0, _mm512_permutex2var_pd(zero, put[j], last[j]), false);
+        }
     }
 }
 
