@@ -988,7 +988,7 @@ fn check_placed<const A: usize, const O: usize>(
 }
 
 /// The structure-of-arrays batches whose AVX-512 path reads and writes by whole lines
-/// (`batch/realign.rs`) equal the scalar kernels bit for bit wherever each field starts in
+/// (`batch/realign.rs`: the actions, R ↔ q, the quaternion and VQPose inverses) equal the scalar kernels bit for bit wherever each field starts in
 /// its line — each input and output field at its own offset (all equal, all different,
 /// mixed), at every length 0–40 (blocks of eight, their ends, lines wholly or partly
 /// inside a field) — and write nothing outside their outputs, on every path.
@@ -1000,16 +1000,24 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
     let q = r.quat();
     let v: [f64; 7] = k::vq_from_se3(&t);
     let rot: [f64; 9] = t[..9].try_into().unwrap();
-    let mut offsets: Vec<[usize; 13]> = (0..8).map(|s| [s; 13]).collect();
+    let mut offsets: Vec<[usize; 14]> = (0..8).map(|s| [s; 14]).collect();
     offsets.extend((0..8).map(|s| core::array::from_fn(|j| (j + s) % 8)));
     offsets.extend((0..8).map(|s| core::array::from_fn(|j| (3 * j + s) % 8)));
     offsets.push(core::array::from_fn(|j| [0, 2, 4, 6][j % 4]));
     let pts: Vec<[f64; 3]> = (0..40).map(|_| [r.f(), r.f(), r.f()]).collect();
     let mats: Vec<[f64; 9]> = (0..40).map(|_| k::quat_to_matrix(&r.quat())).collect();
+    let quats: Vec<[f64; 4]> = (0..40).map(|_| r.quat()).collect();
+    let vqs: Vec<[f64; 7]> = (0..40)
+        .map(|_| {
+            let (q, t) = (r.quat(), [r.f(), r.f(), r.f()]);
+            [q[0], q[1], q[2], q[3], t[0], t[1], t[2]]
+        })
+        .collect();
     for path in PATHS {
         let name = take(path);
         for n in 0..=40 {
             let (p, m) = (&pts[..n], &mats[..n]);
+            let (qs, vs) = (&quats[..n], &vqs[..n]);
             for (at, first) in offsets.iter().flat_map(|a| [(a, false), (a, true)]) {
                 let what = |b: &str| format!("{b} ({name}, outputs first: {first})");
                 check_placed(
@@ -1051,6 +1059,30 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
                     |i, o| b::quat_from_matrix_soa(i, o).unwrap(),
                     k::quat_from_matrix,
                     &what("quat_from_matrix_soa"),
+                );
+                check_placed(
+                    qs,
+                    at,
+                    first,
+                    |i, o| b::quat_to_matrix_soa(i, o).unwrap(),
+                    k::quat_to_matrix,
+                    &what("quat_to_matrix_soa"),
+                );
+                check_placed(
+                    qs,
+                    at,
+                    first,
+                    |i, o| b::quat_inverse_soa(i, o).unwrap(),
+                    k::quat_inverse,
+                    &what("quat_inverse_soa"),
+                );
+                check_placed(
+                    vs,
+                    at,
+                    first,
+                    |i, o| b::vq_inverse_soa(i, o).unwrap(),
+                    k::vq_inverse,
+                    &what("vq_inverse_soa"),
                 );
             }
         }

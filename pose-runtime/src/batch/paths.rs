@@ -106,8 +106,8 @@ pub fn set_avx(allow: bool) -> bool {
 }
 
 /// Allows (the default) or forbids the AVX-512 copies of the batches' loops (the actions on
-/// points, the SE3, SO3, quaternion and VQPose actions and [`super::quat_from_matrix_soa`]
-/// over structure of arrays, [`super::quat_from_matrix`] over arrays of structures, the streamed
+/// points, the SE3, SO3, quaternion and VQPose actions, R ↔ q and the quaternion and
+/// VQPose inverses over structure of arrays, [`super::quat_from_matrix`] over arrays of structures, the streamed
 /// outputs' 64-byte stores), leaving the AVX ones as [`set_avx`] says, for comparing the
 /// two: both give the same bits. Returns whether the AVX-512 copies are taken on this
 /// machine now (AVX-512F present, allowed here and by [`set_avx`], and `std`).

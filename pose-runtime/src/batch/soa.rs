@@ -1,7 +1,7 @@
 //! Structure-of-arrays batches: one slice a field (the actions' `x`, `y`, `z`; a pose's or a
 //! rotation's entries), four elements at a time through the kernels' lane forms, in a copy
 //! of the loop compiled for AVX where the processor has it ([`super::set_avx`]), and for the
-//! actions and R → q eight at a time in one compiled for AVX-512
+//! actions, R ↔ q and the quaternion and VQPose inverses eight at a time in one compiled for AVX-512
 //! ([`super::set_avx512`]) — for f64, every load and store on a 64-byte line wherever the
 //! fields lie (`realign.rs`). Re-exported by [`super`] (`batch::se3_act_soa`,
 //! `batch::quat_exp_soa`, …).
@@ -217,9 +217,12 @@ fn check_all<T>(n: usize, s: &[&[T]]) -> Result<(), LengthMismatch> {
 
 /// A structure-of-arrays map's loop: its lane loop (on AVX, or in SSE2 halves), and where
 /// the batch is marked `avx512`, first an AVX-512 copy for outputs in the cache: for f64
-/// [`super::realign::soa`] (4,096 R → q from `Vec`s allocated in turn: 1.58× nalgebra in
-/// the bench, 1.12–1.33× by the element loop), else the element loop (1.1–1.8× the AVX
-/// lane loop, as the fields lie; 1M, 0.99×).
+/// [`super::realign::soa`] (4,096 R → q from `Vec`s allocated in turn: 2.2–2.4× nalgebra in
+/// the bench, 1.12–1.33× by the element loop; against the AVX lane loop, q → R 2.5–2.6 ns
+/// an element against 3.9, the quaternion inverse 0.95–0.99 against 1.9–2.0, the VQPose
+/// one 2.7–2.8 against 3.3 — the SE3 inverse's 24 fields 5.9–6.1 against 6.1, so it is not
+/// marked), else the element loop (1.1–1.8× the AVX lane loop, as the fields lie; 1M,
+/// 0.99×).
 macro_rules! map_soa_loop {
     ($input:ident, $out:ident, $n:ident, $lanes:ident, $a:literal, $o:literal) => {
         avx_or_portable!(($input: [&[T]; $a], $out: &mut [&mut [T]; $o], $n: usize) {
@@ -279,7 +282,7 @@ map_soa! {
     quat_log_soa, quat_log_lanes, 4, 3;
     /// The rotation matrix of each unit quaternion, structure of arrays (s, x, y, z in; the
     /// nine entries out, row-major).
-    quat_to_matrix_soa, quat_to_matrix_lanes, 4, 9;
+    quat_to_matrix_soa, quat_to_matrix_lanes, 4, 9, avx512;
     /// The unit quaternion (s ≥ 0) of each rotation matrix, structure of arrays (the nine
     /// entries in, row-major; s, x, y, z out), four at a time through
     /// `quat_from_matrix_lanes`: Shepperd's case chosen in each lane, its square root's
@@ -307,9 +310,9 @@ map_soa! {
     /// then t).
     se3_inverse_soa, se3_inverse_lanes, 12, 12;
     /// The inverse (conjugate) of each unit quaternion, structure of arrays.
-    quat_inverse_soa, quat_inverse_lanes, 4, 4;
+    quat_inverse_soa, quat_inverse_lanes, 4, 4, avx512;
     /// The inverse of each vector–quaternion pose, structure of arrays.
-    vq_inverse_soa, vq_inverse_lanes, 7, 7;
+    vq_inverse_soa, vq_inverse_lanes, 7, 7, avx512;
 }
 
 macro_rules! pairwise_soa {
