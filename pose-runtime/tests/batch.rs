@@ -1019,71 +1019,29 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
             let (p, m) = (&pts[..n], &mats[..n]);
             let (qs, vs) = (&quats[..n], &vqs[..n]);
             for (at, first) in offsets.iter().flat_map(|a| [(a, false), (a, true)]) {
-                let what = |b: &str| format!("{b} ({name}, outputs first: {first})");
-                check_placed(
-                    p,
-                    at,
-                    first,
-                    |i, o| b::se3_act_soa(&t, i, o).unwrap(),
-                    |x| k::se3_act(&t, x),
-                    &what("se3_act_soa"),
-                );
-                check_placed(
-                    p,
-                    at,
-                    first,
-                    |i, o| b::so3_act_soa(&rot, i, o).unwrap(),
-                    |x| k::so3_act(&rot, x),
-                    &what("so3_act_soa"),
-                );
-                check_placed(
-                    p,
-                    at,
-                    first,
-                    |i, o| b::quat_act_soa(&q, i, o).unwrap(),
-                    |x| k::quat_act(&q, x),
-                    &what("quat_act_soa"),
-                );
-                check_placed(
-                    p,
-                    at,
-                    first,
-                    |i, o| b::vq_act_soa(&v, i, o).unwrap(),
-                    |x| k::vq_act(&v, x),
-                    &what("vq_act_soa"),
-                );
-                check_placed(
-                    m,
-                    at,
-                    first,
-                    |i, o| b::quat_from_matrix_soa(i, o).unwrap(),
-                    k::quat_from_matrix,
-                    &what("quat_from_matrix_soa"),
-                );
-                check_placed(
-                    qs,
-                    at,
-                    first,
-                    |i, o| b::quat_to_matrix_soa(i, o).unwrap(),
-                    k::quat_to_matrix,
-                    &what("quat_to_matrix_soa"),
-                );
-                check_placed(
-                    qs,
-                    at,
-                    first,
-                    |i, o| b::quat_inverse_soa(i, o).unwrap(),
-                    k::quat_inverse,
-                    &what("quat_inverse_soa"),
-                );
-                check_placed(
-                    vs,
-                    at,
-                    first,
-                    |i, o| b::vq_inverse_soa(i, o).unwrap(),
-                    k::vq_inverse,
-                    &what("vq_inverse_soa"),
-                );
+                // Each batch (its leading arguments), its input, and the scalar kernel.
+                macro_rules! each {
+                    ($($batch:ident($($a:expr),*), $input:expr, $want:expr;)*) => {$(
+                        check_placed(
+                            $input,
+                            at,
+                            first,
+                            |i, o| b::$batch($($a,)* i, o).unwrap(),
+                            $want,
+                            &format!("{} ({name}, outputs first: {first})", stringify!($batch)),
+                        );
+                    )*};
+                }
+                each! {
+                    se3_act_soa(&t), p, |x| k::se3_act(&t, x);
+                    so3_act_soa(&rot), p, |x| k::so3_act(&rot, x);
+                    quat_act_soa(&q), p, |x| k::quat_act(&q, x);
+                    vq_act_soa(&v), p, |x| k::vq_act(&v, x);
+                    quat_from_matrix_soa(), m, k::quat_from_matrix;
+                    quat_to_matrix_soa(), qs, k::quat_to_matrix;
+                    quat_inverse_soa(), qs, k::quat_inverse;
+                    vq_inverse_soa(), vs, k::vq_inverse;
+                }
             }
         }
     }
