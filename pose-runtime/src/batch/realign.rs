@@ -1,8 +1,8 @@
 //! Structure-of-arrays loops on AVX-512 over f64 fields that start at different places in
 //! their 64-byte lines — as `Vec`s allocated one after another do (16 bytes apart, the
 //! allocator's header): a 64-byte load or store that is not on a line touches two, and over
-//! such fields the plain element loop ran at half its speed (4,096 points by one SE3: 1.26
-//! ns a point, 0.61–0.76 with every field on a line). Here every load and store is on a
+//! such fields the plain element loop ran at half its speed (4,096 points by one SE3:
+//! 1.23–1.34 ns a point, 0.59–0.78 with every field on a line). Here every load and store is on a
 //! line: each field is read by whole lines, and the eight values of a block are taken from
 //! two consecutive lines by one permutation (`vpermt2pd`); each output field is written by
 //! whole lines, assembled from two consecutive blocks the same way. The ends — a line that
@@ -46,8 +46,9 @@ fn from(m: usize) -> __m512i {
 /// `kernel` on every element of the fields `input` (element `i`: value `i` of each slice),
 /// its results to the fields `out`, eight elements at a time with every load and store on
 /// a line (the module's comment). Inlined into the caller's AVX-512 function with the
-/// kernel, which LLVM runs on the eight lanes in vectors. (Written without closures: one
-/// inside this function was compiled apart, without AVX-512.)
+/// kernel, which LLVM runs on the eight lanes in vectors. (Its steps are macros: a first
+/// form, an `#[inline(always)]` function without target features, had its closures
+/// compiled apart, without AVX-512 — 29–34 ns a point.)
 ///
 /// # Safety
 /// The processor must have AVX-512F; every slice of `input` and `out` has the length of
@@ -211,7 +212,9 @@ const REACH: usize = 384;
 /// lie 128 to [`REACH`] bytes apart, modulo 4 KB, with the output above (the ascending
 /// loop's loads meeting its recent stores) than with it below (the descending one's). Fields
 /// from `Vec`s allocated in turn lie so (outputs a few lines above the inputs): 4,096 R → q
-/// from them 3.5 ns a matrix ascending, 2.1 descending.
+/// from them, in the bench, 1.61–1.78× nalgebra always ascending, 2.23–2.58× so chosen
+/// (the two builds alternated; the element loop before it, 3.5 ns a matrix forwards, 2.1
+/// backwards).
 fn descending<const A: usize, const O: usize>(
     ins: &[(usize, *const f64); A],
     outs: &[(usize, *mut f64); O],
