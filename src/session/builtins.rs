@@ -674,7 +674,7 @@ impl Session {
                     "eye" => DMatrix::identity(r, k).into(),
                     "zeros" => DMatrix::zeros(r, k).into(),
                     // Column-major, as MATLAB fills them.
-                    "rand" => DMatrix::from_fn(r, k, |_, _| self.random.uniform()).into(),
+                    "rand" => DMatrix::from_vec(r, k, self.random.uniforms(r * k)).into(),
                     "randn" => DMatrix::from_fn(r, k, |_, _| self.random.normal()).into(),
                     _ => DMatrix::from_element(r, k, 1.0).into(),
                 })

@@ -32,7 +32,10 @@ impl Twister {
     }
 
     /// Regenerates the 624 words (the reference implementation's three loops, so no index
-    /// wraps with a division).
+    /// wraps with a division). Out of line, so that [`Twister::next_u32`]'s common path
+    /// inlines.
+    #[cold]
+    #[inline(never)]
     fn twist(&mut self) {
         const N: usize = 624;
         const M: usize = 397;
@@ -51,24 +54,49 @@ impl Twister {
         self.i = 0;
     }
 
+    #[inline]
     fn next_u32(&mut self) -> u32 {
         if self.i >= 624 {
             self.twist();
         }
-        let mut y = self.mt[self.i];
+        let y = self.mt[self.i];
         self.i += 1;
-        y ^= y >> 11;
-        y ^= (y << 7) & 0x9d2c_5680;
-        y ^= (y << 15) & 0xefc6_0000;
-        y ^ (y >> 18)
+        temper(y)
     }
 
     /// A uniform double in (0, 1) with 53 random bits (MATLAB's `rand`).
+    #[inline]
     pub fn uniform(&mut self) -> f64 {
-        let a = (self.next_u32() >> 5) as f64;
-        let b = (self.next_u32() >> 6) as f64;
-        // Division by 2⁵³ is the exact multiplication by 2⁻⁵³.
-        (a * 67_108_864.0 + b) * (1.0 / 9_007_199_254_740_992.0)
+        let a = self.next_u32();
+        let b = self.next_u32();
+        double(a, b)
+    }
+
+    /// `n` of [`Twister::uniform`]'s doubles in order, the state advanced as by `n` calls
+    /// of it: each run of whole pairs of words left in the state converted in one loop,
+    /// written once (no zeroing first). `rand(3, 1e6)` in a session, on pages it had used
+    /// before: 13–14 ms, against 28–42 a call of `uniform` at a time into `DMatrix::from_fn`.
+    pub fn uniforms(&mut self, n: usize) -> Vec<f64> {
+        let mut out = Vec::with_capacity(n);
+        while out.len() < n {
+            if self.i >= 624 {
+                self.twist();
+            }
+            let pairs = ((624 - self.i) / 2).min(n - out.len());
+            if pairs == 0 {
+                // One word left (a lone `next_u32` before): this double straddles a twist.
+                out.push(self.uniform());
+                continue;
+            }
+            let words = &self.mt[self.i..self.i + 2 * pairs];
+            out.extend(
+                words
+                    .chunks_exact(2)
+                    .map(|w| double(temper(w[0]), temper(w[1]))),
+            );
+            self.i += 2 * pairs;
+        }
+        out
     }
 
     /// A standard normal deviate.
@@ -87,6 +115,24 @@ impl Twister {
             }
         }
     }
+}
+
+/// MT19937's tempering of a state word into an output.
+#[inline]
+fn temper(mut y: u32) -> u32 {
+    y ^= y >> 11;
+    y ^= (y << 7) & 0x9d2c_5680;
+    y ^= (y << 15) & 0xefc6_0000;
+    y ^ (y >> 18)
+}
+
+/// The double in (0, 1) of two outputs: 27 bits of the first and 26 of the second, as
+/// MATLAB's `rand` (genrand_res53).
+#[inline]
+fn double(a: u32, b: u32) -> f64 {
+    let (a, b) = ((a >> 5) as f64, (b >> 6) as f64);
+    // Division by 2⁵³ is the exact multiplication by 2⁻⁵³.
+    (a * 67_108_864.0 + b) * (1.0 / 9_007_199_254_740_992.0)
 }
 
 impl Default for Twister {
@@ -111,6 +157,31 @@ mod tests {
         let v: Vec<f64> = (0..3).map(|_| t.uniform()).collect();
         for (a, b) in v.iter().zip([0.4170, 0.7203, 0.0001]) {
             assert!((a - b).abs() < 5e-5, "{v:?}");
+        }
+    }
+
+    #[test]
+    fn filled_doubles_are_the_one_at_a_time_stream() {
+        // From a fresh state and from one a lone word off its pairs (so doubles straddle
+        // the twists), over lengths up to several twists: the same bits, and the states
+        // after agree.
+        for (seed, skew) in [(0, false), (7, false), (7, true), (1, true)] {
+            for n in [0, 1, 311, 312, 313, 624, 1000, 2000] {
+                let mut a = Twister::new(seed);
+                if skew {
+                    a.next_u32();
+                }
+                let mut b = a.clone();
+                let one: Vec<f64> = (0..n).map(|_| a.uniform()).collect();
+                let filled = b.uniforms(n);
+                assert!(
+                    one.iter()
+                        .zip(&filled)
+                        .all(|(x, y)| x.to_bits() == y.to_bits()),
+                    "seed {seed} skew {skew} n {n}"
+                );
+                assert_eq!(a.next_u32(), b.next_u32(), "seed {seed} skew {skew} n {n}");
+            }
         }
     }
 
