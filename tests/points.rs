@@ -1,6 +1,7 @@
 //! Point sets in the session: `rand`/`randn`/`rng` make test data (MATLAB's Mersenne Twister
 //! stream), `readmatrix`/`writematrix` bring a user's points in and out as CSV, and a million
-//! columns go through `homtrans` — checked column by column against nalgebra.
+//! columns go through `homtrans` — checked column by column against nalgebra — and through
+//! the language's arithmetic, reductions and indexed assignment, checked against loops here.
 
 use nalgebra::{Matrix4, Vector4};
 use pose::session::value::Value;
@@ -134,4 +135,103 @@ fn tic_and_toc_time_a_statement() {
     let mut fresh = Session::new();
     let err = fresh.run("toc").unwrap_err();
     assert!(err.message.contains("call tic first"), "{err}");
+}
+
+#[test]
+fn million_column_arithmetic_agrees_with_a_column_loop() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run(
+        "rng(4); P = rand(3, 1e6); H = e2h(P); E = h2e(2 * H); su = sum(P); me = mean(P); \
+         mx = max(P); mn = min(P); r = sqrt(P); q = P + 1; d = P .* P - 0.5; w = 2 ./ P; \
+         a = abs(P - 0.5); Pt = P'; st = sum(Pt); h = h2e(e2h(P(:, 1)'));",
+    )
+    .unwrap();
+    let p = num(&s, "P");
+    let (h, e) = (num(&s, "H"), num(&s, "E"));
+    let (su, me, mx, mn) = (num(&s, "su"), num(&s, "me"), num(&s, "mx"), num(&s, "mn"));
+    let (r, q, d, w, a) = (
+        num(&s, "r"),
+        num(&s, "q"),
+        num(&s, "d"),
+        num(&s, "w"),
+        num(&s, "a"),
+    );
+    assert_eq!(h.shape(), (4, 1_000_000));
+    assert_eq!(e.shape(), (3, 1_000_000));
+    assert_eq!(su.shape(), (1, 1_000_000));
+    for j in (0..1_000_000).step_by(991).chain([999_999]) {
+        let c = [p[(0, j)], p[(1, j)], p[(2, j)]];
+        assert_eq!(h[(3, j)], 1.0, "column {j}");
+        let sum = c[0] + c[1] + c[2];
+        assert_eq!(su[(0, j)], sum, "column {j}");
+        assert_eq!(me[(0, j)], sum / 3.0, "column {j}");
+        assert_eq!(mx[(0, j)], c[0].max(c[1]).max(c[2]), "column {j}");
+        assert_eq!(mn[(0, j)], c[0].min(c[1]).min(c[2]), "column {j}");
+        for i in 0..3 {
+            assert_eq!(h[(i, j)], c[i], "column {j}");
+            assert_eq!(e[(i, j)], (2.0 * c[i]) / 2.0, "column {j}");
+            assert_eq!(r[(i, j)], c[i].sqrt(), "column {j}");
+            assert_eq!(q[(i, j)], c[i] + 1.0, "column {j}");
+            assert_eq!(d[(i, j)], c[i] * c[i] - 0.5, "column {j}");
+            assert_eq!(w[(i, j)], 2.0 / c[i], "column {j}");
+            assert_eq!(a[(i, j)], (c[i] - 0.5).abs(), "column {j}");
+        }
+    }
+    // Sums along a long column, in order; a row vector through e2h and back.
+    let st = num(&s, "st");
+    for i in 0..3 {
+        let want = (0..1_000_000).fold(0.0, |acc, j| acc + p[(i, j)]);
+        assert_eq!(st[(0, i)], want);
+    }
+    assert_eq!(num(&s, "h").as_slice(), &[p[(0, 0)], p[(1, 0)], p[(2, 0)]]);
+}
+
+#[test]
+fn indexed_assignment_into_a_million_columns_writes_in_place_and_fails_cleanly() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run(
+        "rng(6); P = rand(3, 1e6); Q = P; P(2, 1e6) = 7; P(:, end + 1) = [1; 2; 3]; \
+         for j = 1:1000\n P(1, j) = -j;\nend\n",
+    )
+    .unwrap();
+    let (p, q) = (num(&s, "P"), num(&s, "Q"));
+    assert_eq!(p.shape(), (3, 1_000_001));
+    assert_eq!(
+        q.shape(),
+        (3, 1_000_000),
+        "the copy Q was not written through"
+    );
+    assert_eq!(p[(1, 999_999)], 7.0);
+    assert_eq!(p.column(1_000_000).as_slice(), &[1.0, 2.0, 3.0]);
+    for j in 0..1_000_000 {
+        let want0 = if j < 1000 {
+            -(j as f64 + 1.0)
+        } else {
+            q[(0, j)]
+        };
+        let want1 = if j == 999_999 { 7.0 } else { q[(1, j)] };
+        assert!(
+            p[(0, j)] == want0 && p[(1, j)] == want1 && p[(2, j)] == q[(2, j)],
+            "column {j}"
+        );
+    }
+    // A failed assignment leaves the variable as it was, and does not make a new one.
+    let e = s.run("P(1, [1 2]) = [1 2 3]").unwrap_err();
+    assert!(
+        e.message.contains("assigning 1x3 values into 1x2 places"),
+        "{e}"
+    );
+    assert_eq!(num(&s, "P"), p);
+    let e = s.run("y(1, [1 2]) = [1 2 3]").unwrap_err();
+    assert!(
+        e.message.contains("assigning 1x3 values into 1x2 places"),
+        "{e}"
+    );
+    assert!(s.var("y").is_none());
+    // Appending columns one at a time in a loop.
+    s.run("A = zeros(2, 0); for j = 1:5000\n A(:, end + 1) = [j; -j];\nend\n")
+        .unwrap();
+    let a = num(&s, "A");
+    assert_eq!(a.shape(), (2, 5000));
+    assert!((0..5000).all(|j| a[(0, j)] == (j + 1) as f64 && a[(1, j)] == -((j + 1) as f64)));
 }

@@ -183,20 +183,12 @@ impl Args {
         )
     }
 
-    /// Argument i as a numeric matrix (a pose object gives its matrix).
-    /// Argument `i` as a numeric matrix, borrowed where it is one (a million-column point
-    /// set is not copied).
-    pub fn mat_ref(&self, i: usize) -> R<std::borrow::Cow<'_, DMatrix<f64>>> {
+    /// Argument `i` as a numeric matrix (a pose object gives its matrix), borrowed where it
+    /// is one: a million-column point set is not copied to be read.
+    pub fn mat(&self, i: usize) -> R<std::borrow::Cow<'_, DMatrix<f64>>> {
         match self.items.get(i).map(|x| &x.0) {
             Some(Value::Num(m)) => Ok(std::borrow::Cow::Borrowed(m)),
-            _ => self.mat(i).map(std::borrow::Cow::Owned),
-        }
-    }
-
-    pub fn mat(&self, i: usize) -> R<DMatrix<f64>> {
-        match self.items.get(i).map(|x| &x.0) {
-            Some(Value::Num(m)) => Ok((**m).clone()),
-            Some(Value::Pose(p)) => Ok(p.m()),
+            Some(Value::Pose(p)) => Ok(std::borrow::Cow::Owned(p.m())),
             Some(v) => self.fail(
                 i,
                 format!(
@@ -298,7 +290,7 @@ impl Args {
                 ),
             );
         }
-        Ok(m)
+        Ok(m.into_owned())
     }
 
     /// Argument i as a 3D rotation: a 3×3 rotation matrix or the rotation of a 4×4

@@ -185,8 +185,8 @@ impl Session {
             "vexa" => {
                 a.count(&[1])?;
                 match a.square(0, &[3, 4])?.nrows() {
-                    3 => fixed(&c::vexa2(&m3(&a.mat(0)?))),
-                    _ => fixed(&c::vexa(&m4(&a.mat(0)?))),
+                    3 => fixed(&c::vexa2(&m3(&*a.mat(0)?))),
+                    _ => fixed(&c::vexa(&m4(&*a.mat(0)?))),
                 }
             }
             "trexp2" => {
@@ -410,37 +410,38 @@ impl Session {
             }
             "e2h" => {
                 a.count(&[1])?;
-                let m = a.mat(0)?;
-                let m = if m.nrows() == 1 { m.transpose() } else { m };
-                let mut h = m.clone().resize_vertically(m.nrows() + 1, 1.0);
-                h.row_mut(m.nrows()).fill(1.0);
-                Value::Num(h.into())
+                let m = columns(a.mat(0)?);
+                let (n, k) = m.shape();
+                // Each column and a 1 after it, written once.
+                let mut h = Vec::with_capacity((n + 1) * k);
+                for j in 0..k {
+                    h.extend_from_slice(&m.as_slice()[j * n..(j + 1) * n]);
+                    h.push(1.0);
+                }
+                Value::Num(DMatrix::from_vec(n + 1, k, h).into())
             }
             "h2e" => {
                 a.count(&[1])?;
-                let m = a.mat(0)?;
-                let m = if m.nrows() == 1 { m.transpose() } else { m };
+                let m = columns(a.mat(0)?);
                 if m.nrows() < 2 {
                     return a.fail(0, "h2e needs homogeneous vectors of at least 2 elements");
                 }
                 let n = m.nrows() - 1;
-                let mut e = m.view((0, 0), (n, m.ncols())).into_owned();
-                for j in 0..m.ncols() {
-                    let w = m[(n, j)];
+                let mut e = Vec::with_capacity(n * m.ncols());
+                for (j, c) in m.as_slice().chunks_exact(n + 1).enumerate() {
+                    let w = c[n];
                     if w == 0.0 {
                         return a.fail(0, format!("h2e: column {} is a point at infinity (last element 0)", j + 1));
                     }
-                    for i in 0..n {
-                        e[(i, j)] /= w;
-                    }
+                    e.extend(c[..n].iter().map(|x| x / w));
                 }
-                Value::Num(e.into())
+                Value::Num(DMatrix::from_vec(n, m.ncols(), e).into())
             }
             "homtrans" => {
                 a.count(&[2])?;
                 let t = a.square(0, &[3, 4])?;
                 a.check_bottom(0, &t)?;
-                let p = a.mat_ref(1)?;
+                let p = a.mat(1)?;
                 let n = t.nrows() - 1;
                 let p = if p.nrows() == 1 && p.ncols() == n {
                     std::borrow::Cow::Owned(p.transpose())
@@ -703,7 +704,7 @@ impl Session {
                         if m.nrows() != m.ncols() {
                             return a.fail(0, format!("inv needs a square matrix, got {}x{}", m.nrows(), m.ncols()));
                         }
-                        match m.try_inverse() {
+                        match m.into_owned().try_inverse() {
                             Some(i) => Value::Num(i.into()),
                             None => return a.fail(0, "inv: the matrix is singular"),
                         }
@@ -740,7 +741,7 @@ impl Session {
                 a.arity(&[1])?;
                 match a.val(0) {
                     Value::Quat(q) => Value::Quat([q[0], -q[1], -q[2], -q[3]]),
-                    _ => Value::Num((a.mat(0)?).into()),
+                    _ => Value::Num(a.mat(0)?.into_owned().into()),
                 }
             }
             "imag" => {
@@ -764,27 +765,40 @@ impl Session {
             "sqrt" | "sin" | "cos" | "tan" | "asin" | "acos" | "atan" | "exp" | "log" | "abs"
             | "round" | "floor" | "ceil" | "fix" | "sign" | "deg2rad" | "rad2deg" | "real" => {
                 a.count(&[1])?;
-                let f: fn(f64) -> f64 = match name {
-                    "sqrt" => f64::sqrt,
-                    "sin" => f64::sin,
-                    "cos" => f64::cos,
-                    "tan" => f64::tan,
-                    "asin" => f64::asin,
-                    "acos" => f64::acos,
-                    "atan" => f64::atan,
-                    "exp" => f64::exp,
-                    "log" => f64::ln,
-                    "abs" => f64::abs,
-                    "round" => f64::round,
-                    "floor" => f64::floor,
-                    "ceil" => f64::ceil,
-                    "fix" => f64::trunc,
-                    "sign" => |x: f64| if x == 0.0 { 0.0 } else { x.signum() },
-                    "deg2rad" => f64::to_radians,
-                    "rad2deg" => f64::to_degrees,
-                    _ => |x| x,
-                };
-                Value::Num((a.mat(0)?.map(f)).into())
+                let m = a.mat(0)?;
+                // Each function's own loop (not one through a function pointer), so the
+                // simple ones inline and vectorize, and the argument borrowed: sqrt(P) over
+                // 3×10⁶ entries 4.8–6.4 ms against 9.8–11.9.
+                macro_rules! each {
+                    ($($n:literal => $f:expr,)*) => {
+                        match name {
+                            $($n => m.map($f),)*
+                            _ => m.into_owned(),
+                        }
+                    };
+                }
+                Value::Num(
+                    each! {
+                        "sqrt" => f64::sqrt,
+                        "sin" => f64::sin,
+                        "cos" => f64::cos,
+                        "tan" => f64::tan,
+                        "asin" => f64::asin,
+                        "acos" => f64::acos,
+                        "atan" => f64::atan,
+                        "exp" => f64::exp,
+                        "log" => f64::ln,
+                        "abs" => f64::abs,
+                        "round" => f64::round,
+                        "floor" => f64::floor,
+                        "ceil" => f64::ceil,
+                        "fix" => f64::trunc,
+                        "sign" => |x: f64| if x == 0.0 { 0.0 } else { x.signum() },
+                        "deg2rad" => f64::to_radians,
+                        "rad2deg" => f64::to_degrees,
+                    }
+                    .into(),
+                )
             }
             "angle" => {
                 a.count(&[1])?;
@@ -902,7 +916,7 @@ impl Session {
                 if m.is_empty() {
                     return a.fail(0, format!("{name} of an empty matrix"));
                 }
-                let f = |v: Vec<f64>| -> f64 {
+                let f = |v: &[f64]| -> f64 {
                     match name {
                         "sum" => v.iter().sum(),
                         "prod" => v.iter().product(),
@@ -912,9 +926,10 @@ impl Session {
                     }
                 };
                 if m.nrows() == 1 || m.ncols() == 1 {
-                    scalar(f(m.iter().copied().collect()))
+                    scalar(f(m.as_slice()))
                 } else {
-                    let v: Vec<f64> = (0..m.ncols()).map(|j| f(m.column(j).iter().copied().collect())).collect();
+                    // Each column in place (column-major: a slice of the buffer).
+                    let v: Vec<f64> = m.as_slice().chunks_exact(m.nrows()).map(f).collect();
                     rows(1, v.len(), &v)
                 }
             }
@@ -1160,4 +1175,13 @@ fn logm(a: &Args, m: &DMatrix<f64>) -> R<Value> {
             )
         }
     })
+}
+
+/// A row vector as a column (`e2h`, `h2e` take either), anything else as it is.
+fn columns(m: std::borrow::Cow<'_, DMatrix<f64>>) -> std::borrow::Cow<'_, DMatrix<f64>> {
+    if m.nrows() == 1 {
+        std::borrow::Cow::Owned(m.transpose())
+    } else {
+        m
+    }
 }

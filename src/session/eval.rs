@@ -580,16 +580,27 @@ impl Session {
                     format!("only numbers and symbols can be assigned into '{name}(…)'"),
                 );
             };
-            let m = match cur {
-                Some(Value::Num(m)) => m,
-                _ => DMatrix::zeros(0, 0).into(),
+            let shape = match &cur {
+                Some(Value::Num(m)) => m.shape(),
+                _ => (0, 0),
             };
-            let grid = Grid::of_num(&m);
-            let want = self.assign_positions(grid.shape(), idx)?;
-            let out = assign(grid, &want, Grid::of_num(&src), 0.0, s)?;
-            let m = DMatrix::from_vec(out.rows, out.cols, out.data);
-            self.vars.insert(name.to_string(), Value::Num(m.into()));
-            return Ok(());
+            drop(cur);
+            let want = self.assign_positions(shape, idx)?;
+            // The variable's matrix taken out of it, so that, held nowhere else, it is
+            // written in place (`P(1, j) = x` of a 3×10⁶ point set copied 24 MB); `assign`
+            // checks everything before it writes, so on an error it goes back unchanged.
+            let old = self.vars.remove(name);
+            let existed = old.is_some();
+            let mut grid = match old {
+                Some(Value::Num(m)) => Grid::from_num(m.into_matrix()),
+                _ => Grid::from_num(DMatrix::zeros(0, 0)),
+            };
+            let done = assign(&mut grid, &want, Grid::from_num((*src).clone()), 0.0, s);
+            if done.is_ok() || existed {
+                let m = DMatrix::from_vec(grid.rows, grid.cols, grid.data);
+                self.vars.insert(name.to_string(), Value::Num(m.into()));
+            }
+            return done;
         }
         let src = lift(&v, s)?.to_matrix().ok_or_else(|| super::Error {
             line: s.line,
@@ -602,9 +613,9 @@ impl Session {
                 .unwrap_or_else(|| Matrix::zeros(0, 0)),
             None => Matrix::zeros(0, 0),
         };
-        let grid = Grid::of_sym(&m);
-        let want = self.assign_positions(grid.shape(), idx)?;
-        let out = assign(grid, &want, Grid::of_sym(&src), Expr::zero(), s)?;
+        let mut out = Grid::of_sym(&m);
+        let want = self.assign_positions(out.shape(), idx)?;
+        assign(&mut out, &want, Grid::of_sym(&src), Expr::zero(), s)?;
         let rows: Vec<Expr> = (0..out.rows)
             .flat_map(|i| (0..out.cols).map(move |j| (i, j)))
             .map(|(i, j)| out.data[i + j * out.rows].clone())
@@ -637,10 +648,21 @@ impl Session {
                         Value::Sym(v) => constant(&v),
                         _ => None,
                     };
+                    let limit = super::limits::MAX_ELEMENTS as f64;
                     match k {
-                        Some(k) if k.iter().all(|x| x.fract() == 0.0 && *x >= 1.0 && *x < 1e6) => {
+                        Some(k)
+                            if k.iter()
+                                .all(|x| x.fract() == 0.0 && *x >= 1.0 && *x <= limit) =>
+                        {
                             Some(k.iter().map(|x| *x as usize).collect::<Vec<_>>())
                         }
+                        Some(k) if k.iter().all(|x| x.fract() == 0.0 && *x >= 1.0) => return err(
+                            a.span,
+                            format!(
+                                "an index past {}, the session's limit on the elements of a matrix",
+                                super::limits::MAX_ELEMENTS
+                            ),
+                        ),
                         _ => {
                             return err(
                                 a.span,
@@ -659,8 +681,8 @@ impl Session {
     pub(super) fn num_binary(
         &self,
         op: BinOp,
-        x: DMatrix<f64>,
-        y: DMatrix<f64>,
+        x: &DMatrix<f64>,
+        y: &DMatrix<f64>,
         s: Span,
     ) -> R<Value> {
         let shape_err = |what: &str| {
@@ -675,43 +697,48 @@ impl Session {
                 ),
             )
         };
-        let ew = |f: &dyn Fn(f64, f64) -> f64| -> R<Value> {
-            if x.shape() == y.shape() {
-                Ok(Value::Num(x.zip_map(&y, f).into()))
-            } else if y.len() == 1 {
-                Ok(Value::Num(x.map(|a| f(a, y[(0, 0)])).into()))
-            } else if x.len() == 1 {
-                Ok(Value::Num(y.map(|b| f(x[(0, 0)], b)).into()))
+        // A macro, not a closure taking the operator: each arm's loop is then its own,
+        // the operator inlined.
+        macro_rules! ew {
+            ($f:expr) => {
+                match elementwise(x, y, $f) {
+                    Some(m) => Ok(Value::Num(m.into())),
+                    None => shape_err(&format!("'{op}'")),
+                }
+            };
+        }
+        fn b(c: bool) -> f64 {
+            if c {
+                1.0
             } else {
-                shape_err(&format!("'{op}'"))
+                0.0
             }
-        };
-        let b = |c: bool| if c { 1.0 } else { 0.0 };
+        }
         match op {
-            BinOp::Add => ew(&|a, b| a + b),
-            BinOp::Sub => ew(&|a, b| a - b),
-            BinOp::ElMul => ew(&|a, b| a * b),
-            BinOp::ElDiv => ew(&|a, b| a / b),
-            BinOp::ElPow => ew(&f64::powf),
-            BinOp::Eq => ew(&|p, q| b(p == q)),
-            BinOp::Ne => ew(&|p, q| b(p != q)),
-            BinOp::Lt => ew(&|p, q| b(p < q)),
-            BinOp::Le => ew(&|p, q| b(p <= q)),
-            BinOp::Gt => ew(&|p, q| b(p > q)),
-            BinOp::Ge => ew(&|p, q| b(p >= q)),
-            BinOp::And => ew(&|p, q| b(p != 0.0 && q != 0.0)),
-            BinOp::Or => ew(&|p, q| b(p != 0.0 || q != 0.0)),
-            BinOp::Mul if x.len() == 1 || y.len() == 1 => ew(&|a, b| a * b),
+            BinOp::Add => ew!(|a, b| a + b),
+            BinOp::Sub => ew!(|a, b| a - b),
+            BinOp::ElMul => ew!(|a, b| a * b),
+            BinOp::ElDiv => ew!(|a, b| a / b),
+            BinOp::ElPow => ew!(f64::powf),
+            BinOp::Eq => ew!(|p, q| b(p == q)),
+            BinOp::Ne => ew!(|p, q| b(p != q)),
+            BinOp::Lt => ew!(|p, q| b(p < q)),
+            BinOp::Le => ew!(|p, q| b(p <= q)),
+            BinOp::Gt => ew!(|p, q| b(p > q)),
+            BinOp::Ge => ew!(|p, q| b(p >= q)),
+            BinOp::And => ew!(|p, q| b(p != 0.0 && q != 0.0)),
+            BinOp::Or => ew!(|p, q| b(p != 0.0 || q != 0.0)),
+            BinOp::Mul if x.len() == 1 || y.len() == 1 => ew!(|a, b| a * b),
             BinOp::Mul if x.ncols() == y.nrows() => {
                 super::limits::check(x.nrows(), y.ncols(), s)?;
                 let work = x.nrows() as f64 * x.ncols() as f64 * y.ncols() as f64;
                 super::limits::check_work(work, "'*'", s)?;
-                Ok(Value::Num((&x * &y).into()))
+                Ok(Value::Num((x * y).into()))
             }
             BinOp::Mul => {
                 shape_err("'*' (matrix product: columns of the left must equal rows of the right)")
             }
-            BinOp::Div if y.len() == 1 => ew(&|a, b| a / b),
+            BinOp::Div if y.len() == 1 => ew!(|a, b| a / b),
             BinOp::Div if !y.is_square() || x.ncols() != y.nrows() => {
                 shape_err("'/' (needs a square right operand with as many columns as the left)")
             }
@@ -719,7 +746,7 @@ impl Session {
                 let work = (y.nrows() as f64).powi(3) + x.len() as f64 * y.nrows() as f64;
                 super::limits::check_work(work, "'/'", s)?;
                 match y.clone().try_inverse() {
-                    Some(i) => Ok(Value::Num((&x * i).into())),
+                    Some(i) => Ok(Value::Num((x * i).into())),
                     None => err(s, "'/': the right operand is singular"),
                 }
             }
@@ -730,11 +757,11 @@ impl Session {
                 let work = (x.nrows() as f64).powi(3) + y.len() as f64 * x.nrows() as f64;
                 super::limits::check_work(work, "'\\'", s)?;
                 match x.clone().try_inverse() {
-                    Some(i) => Ok(Value::Num((i * &y).into())),
+                    Some(i) => Ok(Value::Num((i * y).into())),
                     None => err(s, "'\\': the left operand is singular"),
                 }
             }
-            BinOp::Pow if x.len() == 1 && y.len() == 1 => ew(&f64::powf),
+            BinOp::Pow if x.len() == 1 && y.len() == 1 => ew!(f64::powf),
             BinOp::Pow if x.nrows() == x.ncols() && y.len() == 1 && y[(0, 0)].fract() == 0.0 => {
                 let k = y[(0, 0)];
                 if k.abs() > 1e15 {
@@ -770,6 +797,30 @@ impl Session {
             ),
             _ => err(s, format!("'{op}' is not an operator on numbers")),
         }
+    }
+}
+
+/// `f` of each pair of entries of `x` and `y` (of one shape), or of each entry of one with
+/// the other's single entry (MATLAB's scalar expansion); `None` for other shapes. `f` is a
+/// function item or a closure without captures per operator, so each operator's loop is
+/// compiled on its own, inlined (`P + 1` over 3×10⁶ entries, pages reused: 4.5–6.9 ms,
+/// against 10.1–15.2 with a `&dyn Fn` call an entry and the operands copied).
+#[inline(always)]
+fn elementwise(
+    x: &DMatrix<f64>,
+    y: &DMatrix<f64>,
+    f: impl Fn(f64, f64) -> f64,
+) -> Option<DMatrix<f64>> {
+    if x.shape() == y.shape() {
+        Some(x.zip_map(y, f))
+    } else if y.len() == 1 {
+        let b = y[(0, 0)];
+        Some(x.map(|a| f(a, b)))
+    } else if x.len() == 1 {
+        let a = x[(0, 0)];
+        Some(y.map(|b| f(a, b)))
+    } else {
+        None
     }
 }
 
@@ -825,11 +876,13 @@ impl<T> Grid<T> {
 }
 
 impl Grid<f64> {
-    fn of_num(m: &DMatrix<f64>) -> Grid<f64> {
+    /// The matrix's own buffer (column-major, as a grid's), not copied.
+    fn from_num(m: DMatrix<f64>) -> Grid<f64> {
+        let (rows, cols) = m.shape();
         Grid {
-            rows: m.nrows(),
-            cols: m.ncols(),
-            data: m.as_slice().to_vec(),
+            rows,
+            cols,
+            data: m.data.into(),
         }
     }
 }
@@ -846,10 +899,17 @@ impl Grid<Expr> {
 }
 
 impl<T: Clone> Grid<T> {
-    /// The matrix grown to `rows × cols`, new places `zero`.
-    fn grow(self, rows: usize, cols: usize, zero: &T) -> Grid<T> {
+    /// The matrix grown to `rows × cols` in place, new places `zero`: new columns of as many
+    /// rows are appended to the buffer (column-major), so a loop appending columns does not
+    /// copy the matrix each time.
+    fn regrow(&mut self, rows: usize, cols: usize, zero: &T) {
         if (rows, cols) == (self.rows, self.cols) {
-            return self;
+            return;
+        }
+        if rows == self.rows {
+            self.data.resize(rows * cols, zero.clone());
+            self.cols = cols;
+            return;
         }
         let mut data = vec![zero.clone(); rows * cols];
         for j in 0..self.cols {
@@ -857,19 +917,20 @@ impl<T: Clone> Grid<T> {
                 data[i + j * rows] = self.data[i + j * self.rows].clone();
             }
         }
-        Grid { rows, cols, data }
+        *self = Grid { rows, cols, data };
     }
 }
 
 /// `m(want) = src`, MATLAB's rules: a scalar fills every place, a matrix must match, and the
-/// target grows to take indexes past its end.
+/// target grows to take indexes past its end. Everything is checked before the first write,
+/// so on an error `m` is as it was.
 fn assign<T: Clone>(
-    mut m: Grid<T>,
+    m: &mut Grid<T>,
     want: &[Option<Vec<usize>>],
     src: Grid<T>,
     zero: T,
     s: Span,
-) -> R<Grid<T>> {
+) -> R<()> {
     let one = src.data.len() == 1;
     // The size the assignment grows the matrix to, checked before anything is allocated.
     let (gr, gc) = match want {
@@ -897,24 +958,11 @@ fn assign<T: Clone>(
     match want {
         [Some(k)] => {
             let top = *k.iter().max().unwrap_or(&0);
-            if m.data.is_empty() {
-                m = Grid {
-                    rows: 1,
-                    cols: 0,
-                    data: vec![],
-                }
-                .grow(1, top, &zero);
-            } else if top > m.data.len() {
-                if m.rows == 1 {
-                    m = m.grow(1, top, &zero);
-                } else if m.cols == 1 {
-                    m = m.grow(top, 1, &zero);
-                } else {
-                    return err(
-                        s,
-                        format!("index {top} is out of range 1..{}", m.data.len()),
-                    );
-                }
+            if !m.data.is_empty() && top > m.data.len() && m.rows != 1 && m.cols != 1 {
+                return err(
+                    s,
+                    format!("index {top} is out of range 1..{}", m.data.len()),
+                );
             }
             if !one && src.data.len() != k.len() {
                 return err(
@@ -922,8 +970,44 @@ fn assign<T: Clone>(
                     format!("{} indexes but {} values", k.len(), src.data.len()),
                 );
             }
+        }
+        [a, b] => {
+            let (ra, rb) = (
+                a.as_ref().map_or(m.rows, Vec::len),
+                b.as_ref().map_or(m.cols, Vec::len),
+            );
+            if !one && src.shape() != (ra, rb) && src.data.len() != ra * rb {
+                return err(
+                    s,
+                    format!(
+                        "assigning {}x{} values into {}x{} places",
+                        src.rows, src.cols, ra, rb
+                    ),
+                );
+            }
+        }
+        [None] => {
+            if !one && src.data.len() != m.data.len() {
+                return err(s, "A(:) = v needs as many values as A has elements");
+            }
+        }
+        _ => return err(s, "use one or two indexes: A(k) = v or A(i, j) = v"),
+    }
+    let value = |n: usize| src.data[if one { 0 } else { n }].clone();
+    match want {
+        [Some(k)] => {
+            let top = *k.iter().max().unwrap_or(&0);
+            if m.data.is_empty() {
+                m.regrow(1, top, &zero);
+            } else if top > m.data.len() {
+                if m.rows == 1 {
+                    m.regrow(1, top, &zero);
+                } else {
+                    m.regrow(top, 1, &zero);
+                }
+            }
             for (n, i) in k.iter().enumerate() {
-                m.data[i - 1] = src.data[if one { 0 } else { n }].clone();
+                m.data[i - 1] = value(n);
             }
         }
         [a, b] => {
@@ -933,37 +1017,20 @@ fn assign<T: Clone>(
                 m.rows.max(*a.iter().max().unwrap_or(&0)),
                 m.cols.max(*b.iter().max().unwrap_or(&0)),
             );
-            m = m.grow(r, c, &zero);
-            if !one && src.shape() != (a.len(), b.len()) && src.data.len() != a.len() * b.len() {
-                return err(
-                    s,
-                    format!(
-                        "assigning {}x{} values into {}x{} places",
-                        src.rows,
-                        src.cols,
-                        a.len(),
-                        b.len()
-                    ),
-                );
-            }
+            m.regrow(r, c, &zero);
             for (jj, j) in b.iter().enumerate() {
                 for (ii, i) in a.iter().enumerate() {
-                    let x = if one { 0 } else { ii + jj * a.len() };
-                    m.data[(i - 1) + (j - 1) * m.rows] = src.data[x].clone();
+                    m.data[(i - 1) + (j - 1) * m.rows] = value(ii + jj * a.len());
                 }
             }
         }
-        [None] => {
-            if !one && src.data.len() != m.data.len() {
-                return err(s, "A(:) = v needs as many values as A has elements");
-            }
+        _ => {
             for k in 0..m.data.len() {
-                m.data[k] = src.data[if one { 0 } else { k }].clone();
+                m.data[k] = value(k);
             }
         }
-        _ => return err(s, "use one or two indexes: A(k) = v or A(i, j) = v"),
     }
-    Ok(m)
+    Ok(())
 }
 
 /// The entries `ix` picks from a matrix of `shape` (`get(i, j)`, 0-based), built row-major

@@ -130,9 +130,7 @@ impl Session {
     /// Any binary operator: numbers, then the objects' `*`, `/` and `.*`.
     pub(super) fn binary(&mut self, op: BinOp, x: Value, y: Value, s: Span) -> R<Value> {
         match (op, x, y) {
-            (_, Value::Num(a), Value::Num(b)) => {
-                self.num_binary(op, a.into_matrix(), b.into_matrix(), s)
-            }
+            (_, Value::Num(a), Value::Num(b)) => self.num_binary(op, &a, &b, s),
             (_, x, y) if x.is_symbolic() || y.is_symbolic() => self.sym_binary(op, &x, &y, s),
             (BinOp::Mul, Value::Pose(a), Value::Pose(b)) if a.kind() == b.kind() => {
                 Ok(Value::Pose(a.compose(&b).expect("one class")))
