@@ -360,3 +360,65 @@ fn block_comments_quaternion_signs_and_points_on_lines() {
     let p = out("L = Plucker([1 1 0], [1 1 4]); disp(L.point([0 2])')");
     assert_eq!(p, "     1     1     0\n     1     1    -2\n");
 }
+
+#[test]
+fn reductions_along_a_dimension_and_elementwise_extrema() {
+    // MATLAB: sum(A, 2) a column of row sums, sum(A, 1) the column sums (also of a row),
+    // a dimension past the matrix's each element itself; max(A, [], dim); max(a, b)
+    // elementwise with scalar expansion, a number winning over NaN.
+    assert_eq!(out("sum([1 2; 3 4], 2)"), "ans =\n    3\n    7\n");
+    assert_eq!(out("sum([1 2; 3 4], 1)"), "ans =\n    4    6\n");
+    assert_eq!(out("sum([1 2 3], 1)"), "ans =\n    1    2    3\n");
+    assert_eq!(
+        out("mean([1 2; 3 5], 2)"),
+        "ans =\n    1.5000\n    4.0000\n"
+    );
+    assert_eq!(out("prod([1 2; 3 4], 2)'"), "ans =\n     2    12\n");
+    assert_eq!(
+        out("prod([1 2; 3 4], 3)"),
+        "ans =\n    1    2\n    3    4\n"
+    );
+    assert_eq!(out("max([1 7; 3 4], [], 2)'"), "ans =\n    7    4\n");
+    assert_eq!(out("min([1 7; 3 4], [], 1)"), "ans =\n    1    4\n");
+    assert_eq!(
+        out("max([1 5; 2 0], [3 2; 1 1])"),
+        "ans =\n    3    5\n    2    1\n"
+    );
+    assert_eq!(out("min([1 NaN 3], 2)"), "ans =\n    1    2    2\n");
+    assert_eq!(out("max(4, [1 5])"), "ans =\n    4    5\n");
+    let mut s = Session::new();
+    for (line, want) in [
+        (
+            "max([1 2], [1 2 3])",
+            "max: shapes 1x2 and 1x3 do not match",
+        ),
+        (
+            "sum([1 2], 0)",
+            "the dimension must be a positive whole number, not 0",
+        ),
+        (
+            "mean([1 2], 1.5)",
+            "the dimension must be a positive whole number, not 1.5",
+        ),
+        (
+            "max([1 2], 3, 2)",
+            "max(A, [], dim): the second argument must be []",
+        ),
+        ("sum([1 2], 1, 2)", "sum takes 1 or 2 arguments, got 3"),
+    ] {
+        let e = s.run(line).unwrap_err();
+        assert!(e.message.contains(want), "{line}: {e}");
+    }
+}
+
+#[test]
+fn inf_and_nan_make_matrices_and_print_as_matlab() {
+    assert_eq!(out("Inf"), "ans =\n    Inf\n");
+    assert_eq!(out("size(Inf(2, 3))"), "ans =\n    2    3\n");
+    assert_eq!(out("nan(2) == nan(2)"), "ans =\n    0    0\n    0    0\n");
+    assert_eq!(
+        out("[1 Inf; -Inf 2]"),
+        "ans =\n     1   Inf\n  -Inf     2\n"
+    );
+    assert_eq!(out("[0.5 NaN]"), "ans =\n    0.5000       NaN\n");
+}

@@ -10,18 +10,24 @@ use std::fmt::Write;
 /// use pose_runtime::format::format_short;
 /// assert_eq!(format_short(&[vec![0.0, -2.0], vec![2.0, 0.0]]), "     0    -2\n     2     0");
 /// assert_eq!(format_short(&[vec![0.98006, -0.19867]]), "    0.9801   -0.1987");
+/// assert_eq!(format_short(&[vec![1.0, f64::INFINITY], vec![f64::NEG_INFINITY, f64::NAN]]), "     1   Inf\n  -Inf   NaN");
+/// assert_eq!(format_short(&[vec![0.5, f64::INFINITY]]), "    0.5000       Inf");
 /// ```
 pub fn format_short(rows: &[Vec<f64>]) -> String {
+    // Inf and NaN print as MATLAB's words and leave the other entries' format alone.
     let all_int = rows
         .iter()
         .flatten()
+        .filter(|v| v.is_finite())
         .all(|v| v.fract() == 0.0 && v.abs() < 1e9);
     let cells: Vec<Vec<String>> = rows
         .iter()
         .map(|r| {
             r.iter()
                 .map(|v| {
-                    if all_int {
+                    if !v.is_finite() {
+                        format_scalar(*v)
+                    } else if all_int {
                         format!("{}", *v as i64)
                     } else if *v == 0.0 {
                         // An exact zero prints bare; a rounding residue prints 0.0000.
@@ -36,7 +42,12 @@ pub fn format_short(rows: &[Vec<f64>]) -> String {
         })
         .collect();
     let width = if all_int {
-        cells.iter().flatten().map(String::len).max().unwrap_or(1) + 4
+        let finite = rows.iter().flatten().zip(cells.iter().flatten());
+        let (ints, words): (Vec<_>, Vec<_>) = finite.partition(|(v, _)| v.is_finite());
+        let most = |c: Vec<(&f64, &String)>| c.iter().map(|(_, s)| s.len()).max();
+        (most(ints).map_or(0, |n| n + 4))
+            .max(most(words).map_or(0, |n| n + 2))
+            .max(5)
     } else {
         10
     };

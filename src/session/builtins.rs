@@ -81,14 +81,6 @@ impl Session {
                 a.count(&[0])?;
                 scalar(f64::EPSILON)
             }
-            "Inf" | "inf" => {
-                a.count(&[0])?;
-                scalar(f64::INFINITY)
-            }
-            "NaN" | "nan" => {
-                a.count(&[0])?;
-                scalar(f64::NAN)
-            }
             "true" | "false" => {
                 a.count(&[0])?;
                 scalar((name == "true") as u8 as f64)
@@ -646,7 +638,7 @@ impl Session {
                 self.random = super::random::Twister::new(seed as u32);
                 Value::Nothing
             }
-            "eye" | "zeros" | "ones" | "rand" | "randn" => {
+            "eye" | "zeros" | "ones" | "rand" | "randn" | "Inf" | "inf" | "NaN" | "nan" => {
                 let d = match a.len() {
                     0 => vec![1.0, 1.0],
                     1 => {
@@ -677,6 +669,8 @@ impl Session {
                     // Column-major, as MATLAB fills them.
                     "rand" => DMatrix::from_vec(r, k, self.random.uniforms(r * k)).into(),
                     "randn" => DMatrix::from_fn(r, k, |_, _| self.random.normal()).into(),
+                    "Inf" | "inf" => DMatrix::from_element(r, k, f64::INFINITY).into(),
+                    "NaN" | "nan" => DMatrix::from_element(r, k, f64::NAN).into(),
                     _ => DMatrix::from_element(r, k, 1.0).into(),
                 })
             }
@@ -910,12 +904,47 @@ impl Session {
                     _ => k,
                 } as f64)
             }
+            "max" | "min" if a.len() == 2 => {
+                // Elementwise, with scalar expansion; NaN loses to a number, as in MATLAB.
+                let (x, y) = (a.mat(0)?, a.mat(1)?);
+                let f = if name == "max" { f64::max } else { f64::min };
+                match super::eval::elementwise(&x, &y, f) {
+                    Some(m) => Value::Num(m.into()),
+                    None => {
+                        return a.fail(
+                            1,
+                            format!(
+                                "{name}: shapes {}x{} and {}x{} do not match",
+                                x.nrows(),
+                                x.ncols(),
+                                y.nrows(),
+                                y.ncols()
+                            ),
+                        )
+                    }
+                }
+            }
             "sum" | "max" | "min" | "mean" | "prod" => {
-                a.count(&[1])?;
+                // sum(A, dim), mean(A, dim), prod(A, dim); max(A, [], dim), min(A, [], dim).
+                let extremum = matches!(name, "max" | "min");
+                a.count(if extremum { &[1, 3] } else { &[1, 2] })?;
                 let m = a.mat(0)?;
                 if m.is_empty() {
                     return a.fail(0, format!("{name} of an empty matrix"));
                 }
+                let dim = match a.len() {
+                    1 => None,
+                    n => {
+                        if extremum && !a.mat(1)?.is_empty() {
+                            return a.fail(1, format!("{name}(A, [], dim): the second argument must be []"));
+                        }
+                        let d = a.num(n - 1)?;
+                        if d.fract() != 0.0 || d < 1.0 {
+                            return a.fail(n - 1, format!("{name}: the dimension must be a positive whole number, not {d}"));
+                        }
+                        Some(d as usize)
+                    }
+                };
                 let f = |v: &[f64]| -> f64 {
                     match name {
                         "sum" => v.iter().sum(),
@@ -925,12 +954,21 @@ impl Session {
                         _ => v.iter().copied().fold(f64::INFINITY, f64::min),
                     }
                 };
-                if m.nrows() == 1 || m.ncols() == 1 {
-                    scalar(f(m.as_slice()))
-                } else {
-                    // Each column in place (column-major: a slice of the buffer).
-                    let v: Vec<f64> = m.as_slice().chunks_exact(m.nrows()).map(f).collect();
-                    rows(1, v.len(), &v)
+                // Each column in place (column-major: a slice of the buffer); rows as the
+                // columns of the transpose.
+                let by_columns = |m: &DMatrix<f64>| -> Vec<f64> { m.as_slice().chunks_exact(m.nrows()).map(f).collect() };
+                match dim {
+                    None if m.nrows() == 1 || m.ncols() == 1 => scalar(f(m.as_slice())),
+                    None | Some(1) => {
+                        let v = by_columns(&m);
+                        rows(1, v.len(), &v)
+                    }
+                    Some(2) => {
+                        let v = by_columns(&m.transpose());
+                        rows(v.len(), 1, &v)
+                    }
+                    // Along a dimension of length 1: each element is its own.
+                    Some(_) => Value::Num(m.map(|x| f(&[x])).into()),
                 }
             }
             "diag" => {

@@ -656,13 +656,15 @@ impl Session {
                         {
                             Some(k.iter().map(|x| *x as usize).collect::<Vec<_>>())
                         }
-                        Some(k) if k.iter().all(|x| x.fract() == 0.0 && *x >= 1.0) => return err(
-                            a.span,
-                            format!(
+                        Some(k) if k.iter().all(|x| x.fract() == 0.0 && *x >= 1.0) => {
+                            return err(
+                                a.span,
+                                format!(
                                 "an index past {}, the session's limit on the elements of a matrix",
                                 super::limits::MAX_ELEMENTS
                             ),
-                        ),
+                            )
+                        }
                         _ => {
                             return err(
                                 a.span,
@@ -806,7 +808,7 @@ impl Session {
 /// compiled on its own, inlined (`P + 1` over 3×10⁶ entries, pages reused: 4.5–6.9 ms,
 /// against 10.1–15.2 with a `&dyn Fn` call an entry and the operands copied).
 #[inline(always)]
-fn elementwise(
+pub(super) fn elementwise(
     x: &DMatrix<f64>,
     y: &DMatrix<f64>,
     f: impl Fn(f64, f64) -> f64,
