@@ -422,3 +422,129 @@ fn inf_and_nan_make_matrices_and_print_as_matlab() {
     );
     assert_eq!(out("[0.5 NaN]"), "ans =\n    0.5000       NaN\n");
 }
+
+#[test]
+fn array_functions_behave_as_matlabs() {
+    // Each expectation is MATLAB's documented result for the same call.
+    let cases: &[(&str, &str)] = &[
+        ("isnan([1 NaN Inf])", "ans =\n    0    1    0\n"),
+        ("isinf([1 NaN -Inf])", "ans =\n    0    0    1\n"),
+        ("isfinite([1 NaN -Inf])", "ans =\n    1    0    0\n"),
+        (
+            "[isempty([]) isempty(zeros(0, 3)) isempty('') isempty(3)]",
+            "ans =\n    1    1    1    0\n",
+        ),
+        (
+            "[any([0 0 NaN]) all([1 NaN]) any([]) all([])]",
+            "ans =\n    0    1    0    1\n",
+        ),
+        ("any([0 1; 0 0])", "ans =\n    0    1\n"),
+        ("all([1 1; 0 1], 2)'", "ans =\n    1    0\n"),
+        ("median([3 1 2 10])", "ans =\n    2.5000\n"),
+        ("median([3 1; 2 5; 9 0])", "ans =\n    3    1\n"),
+        ("median([1 NaN 3])", "ans =\n    NaN\n"),
+        ("var([1 2; 3 5])", "ans =\n    2.0000    4.5000\n"),
+        ("std([2 4 4 4 5 5 7 9], 1)", "ans =\n    2\n"),
+        ("var([2 4 4 4 5 5 7 9], 0) * 7", "ans =\n    32\n"),
+        ("std([1 3; 5 7], 0, 2)'", "ans =\n    1.4142    1.4142\n"),
+        ("std(5)", "ans =\n    0\n"),
+        ("cumsum([1 2; 3 4])", "ans =\n    1    2\n    4    6\n"),
+        ("cumsum([1 2 3])", "ans =\n    1    3    6\n"),
+        ("cumsum([1 2; 3 4], 2)", "ans =\n    1    3\n    3    7\n"),
+        ("cumprod([1 2 3 4])", "ans =\n     1     2     6    24\n"),
+        ("sort([3 1 2])", "ans =\n    1    2    3\n"),
+        ("sort([3 NaN 1 2])", "ans =\n    1    2    3  NaN\n"),
+        (
+            "sort([3 1; 1 0; 2 5])",
+            "ans =\n    1    0\n    2    1\n    3    5\n",
+        ),
+        (
+            "sort([3 1 2; 0 5 4], 2, 'descend')",
+            "ans =\n    3    2    1\n    5    4    0\n",
+        ),
+        (
+            "[B, I] = sort([3 1 NaN 2], 'descend')",
+            "B =\n  NaN    3    2    1\nI =\n    3    1    4    2\n",
+        ),
+        (
+            "[B, I] = sort([3 1; 1 0; 2 5]); I",
+            "I =\n    2    2\n    3    1\n    1    3\n",
+        ),
+        (
+            "[B, I] = sort([3 1 2; 0 5 4], 2); I",
+            "I =\n    2    3    1\n    1    3    2\n",
+        ),
+        ("[B, I] = sort([2 1 2 1]); I", "I =\n    2    4    1    3\n"),
+        ("find([0 3 0 5])", "ans =\n    2    4\n"),
+        ("find([0; 3; 0; 5])'", "ans =\n    2    4\n"),
+        ("find([0 1; 1 1], 2)'", "ans =\n    2    3\n"),
+        ("size(find([0 0]))", "ans =\n    1    0\n"),
+        (
+            "[r, c] = find([0 1; 1 1]); [r c]",
+            "ans =\n    2    1\n    1    2\n    2    2\n",
+        ),
+        ("[r, c, v] = find([0 7; 8 0]); v'", "ans =\n    8    7\n"),
+        ("[m, i] = max([1 5 5 2])", "m =\n    5\ni =\n    2\n"),
+        (
+            "[m, i] = min([4 2; 1 3], [], 2); [m i]",
+            "ans =\n    2    2\n    1    1\n",
+        ),
+        ("[m, i] = max([NaN 1 NaN])", "m =\n    1\ni =\n    2\n"),
+        ("max([NaN NaN])", "ans =\n    NaN\n"),
+        ("vecnorm([3 4])", "ans =\n    5\n"),
+        ("vecnorm([3 0; 4 2])", "ans =\n    5    2\n"),
+        ("vecnorm([3 4; 4 3], 1, 2)'", "ans =\n    7    7\n"),
+        ("vecnorm([3 -4], Inf)", "ans =\n    4\n"),
+        (
+            "reshape(1:6, 2, 3)",
+            "ans =\n    1    3    5\n    2    4    6\n",
+        ),
+        (
+            "reshape(1:6, [], 2)'",
+            "ans =\n    1    2    3\n    4    5    6\n",
+        ),
+        ("size(reshape(1:6, [3 2]))", "ans =\n    3    2\n"),
+        (
+            "repmat([1 2], 2, 2)",
+            "ans =\n    1    2    1    2\n    1    2    1    2\n",
+        ),
+        (
+            "repmat([1; 2], [1 3])",
+            "ans =\n    1    1    1\n    2    2    2\n",
+        ),
+        ("repmat(7, 2)", "ans =\n    7    7\n    7    7\n"),
+        ("fliplr([1 2 3])", "ans =\n    3    2    1\n"),
+        ("flipud([1 2; 3 4])", "ans =\n    3    4\n    1    2\n"),
+    ];
+    for (script, want) in cases {
+        assert_eq!(out(script), *want, "{script}");
+    }
+    let mut s = Session::new();
+    for (line, want) in [
+        (
+            "reshape(1:6, 4, 2)",
+            "reshape: 6 elements cannot make a 4x2 matrix",
+        ),
+        (
+            "reshape(1:6, [], 4)",
+            "reshape: 6 elements cannot be split into 4 parts",
+        ),
+        ("repmat([1 2], 1e4, 1e4)", "limit"),
+        ("repmat([1 2], -1, 2)", "a size must be a whole number"),
+        (
+            "vecnorm([1 2], 0)",
+            "vecnorm: the norm's p must be positive",
+        ),
+        ("std([1 2], 2)", "std(A, w): w must be 0 (n - 1) or 1 (n)"),
+        (
+            "max([1 2], [], 0)",
+            "the dimension must be a positive whole number, not 0",
+        ),
+        ("find([1 2], -1)", "find: the count must be a whole number"),
+        ("sort([1 2], 'sideways')", "unknown option 'sideways'"),
+        ("isnan(1, 2)", "isnan takes 1 argument, got 2"),
+    ] {
+        let e = s.run(line).unwrap_err();
+        assert!(e.message.contains(want), "{line}: {e}");
+    }
+}

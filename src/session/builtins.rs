@@ -71,6 +71,9 @@ impl Session {
                 return Ok(v);
             }
         }
+        if let Some(v) = super::numeric::function(name, a, nargout)? {
+            return Ok(v);
+        }
         Ok(match name {
             // Constants (MATLAB lets them be called: pi, eps).
             "pi" => {
@@ -903,73 +906,6 @@ impl Session {
                     "numrows" => r,
                     _ => k,
                 } as f64)
-            }
-            "max" | "min" if a.len() == 2 => {
-                // Elementwise, with scalar expansion; NaN loses to a number, as in MATLAB.
-                let (x, y) = (a.mat(0)?, a.mat(1)?);
-                let f = if name == "max" { f64::max } else { f64::min };
-                match super::eval::elementwise(&x, &y, f) {
-                    Some(m) => Value::Num(m.into()),
-                    None => {
-                        return a.fail(
-                            1,
-                            format!(
-                                "{name}: shapes {}x{} and {}x{} do not match",
-                                x.nrows(),
-                                x.ncols(),
-                                y.nrows(),
-                                y.ncols()
-                            ),
-                        )
-                    }
-                }
-            }
-            "sum" | "max" | "min" | "mean" | "prod" => {
-                // sum(A, dim), mean(A, dim), prod(A, dim); max(A, [], dim), min(A, [], dim).
-                let extremum = matches!(name, "max" | "min");
-                a.count(if extremum { &[1, 3] } else { &[1, 2] })?;
-                let m = a.mat(0)?;
-                if m.is_empty() {
-                    return a.fail(0, format!("{name} of an empty matrix"));
-                }
-                let dim = match a.len() {
-                    1 => None,
-                    n => {
-                        if extremum && !a.mat(1)?.is_empty() {
-                            return a.fail(1, format!("{name}(A, [], dim): the second argument must be []"));
-                        }
-                        let d = a.num(n - 1)?;
-                        if d.fract() != 0.0 || d < 1.0 {
-                            return a.fail(n - 1, format!("{name}: the dimension must be a positive whole number, not {d}"));
-                        }
-                        Some(d as usize)
-                    }
-                };
-                let f = |v: &[f64]| -> f64 {
-                    match name {
-                        "sum" => v.iter().sum(),
-                        "prod" => v.iter().product(),
-                        "mean" => v.iter().sum::<f64>() / v.len() as f64,
-                        "max" => v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-                        _ => v.iter().copied().fold(f64::INFINITY, f64::min),
-                    }
-                };
-                // Each column in place (column-major: a slice of the buffer); rows as the
-                // columns of the transpose.
-                let by_columns = |m: &DMatrix<f64>| -> Vec<f64> { m.as_slice().chunks_exact(m.nrows()).map(f).collect() };
-                match dim {
-                    None if m.nrows() == 1 || m.ncols() == 1 => scalar(f(m.as_slice())),
-                    None | Some(1) => {
-                        let v = by_columns(&m);
-                        rows(1, v.len(), &v)
-                    }
-                    Some(2) => {
-                        let v = by_columns(&m.transpose());
-                        rows(v.len(), 1, &v)
-                    }
-                    // Along a dimension of length 1: each element is its own.
-                    Some(_) => Value::Num(m.map(|x| f(&[x])).into()),
-                }
             }
             "diag" => {
                 a.count(&[1])?;

@@ -29,6 +29,7 @@ mod eval;
 mod files;
 pub mod interrupt;
 pub mod limits;
+mod numeric;
 mod objects;
 pub mod plot;
 mod printf;

@@ -224,11 +224,28 @@ pub static FUNCTIONS: &[Function] = &[
     f!(MAT, "rem", "rem(a, m)", "the remainder after truncated division", "", false),
     f!(MAT, "power", "power(a, b)", "a .^ b", "", false),
     f!(MAT, "hypot", "hypot(a, b)", "sqrt(a^2 + b^2) without overflow", "", false),
-    f!(MAT, "min", "min(v) | min(a, b) | min(A, [], dim)", "the smallest element (of each column, or along dim), or the elementwise minimum", "", true),
-    f!(MAT, "max", "max(v) | max(a, b) | max(A, [], dim)", "the largest element (of each column, or along dim), or the elementwise maximum", "", true),
+    f!(MAT, "min", "min(v) | min(a, b) | min(A, [], dim) | [m, i] = min(A)", "the smallest element (of each column, or along dim), or the elementwise minimum; i where it is", "", true),
+    f!(MAT, "max", "max(v) | max(a, b) | max(A, [], dim) | [m, i] = max(A)", "the largest element (of each column, or along dim), or the elementwise maximum; i where it is", "", true),
     f!(MAT, "sum", "sum(v) | sum(A, dim)", "the sum of the elements (of each column, or along dim)", "", false),
     f!(MAT, "prod", "prod(v) | prod(A, dim)", "the product of the elements (of each column, or along dim)", "", false),
     f!(MAT, "mean", "mean(v) | mean(A, dim)", "the mean of the elements (of each column, or along dim)", "", false),
+    f!(MAT, "median", "median(v) | median(A, dim)", "the middle value (of each column, or along dim); NaN if any is NaN", "", false),
+    f!(MAT, "std", "std(v) | std(A, w) | std(A, w, dim)", "the standard deviation (of each column, or along dim); w 0 divides by n - 1, 1 by n", "", false),
+    f!(MAT, "var", "var(v) | var(A, w) | var(A, w, dim)", "the variance (of each column, or along dim); w 0 divides by n - 1, 1 by n", "", false),
+    f!(MAT, "any", "any(v) | any(A, dim)", "1 if any element is nonzero (NaN not counted; of each column, or along dim)", "", false),
+    f!(MAT, "all", "all(v) | all(A, dim)", "1 if every element is nonzero (of each column, or along dim)", "", false),
+    f!(MAT, "cumsum", "cumsum(v) | cumsum(A, dim)", "the running sums (down each column, or along dim)", "", false),
+    f!(MAT, "cumprod", "cumprod(v) | cumprod(A, dim)", "the running products (down each column, or along dim)", "", false),
+    f!(MAT, "sort", "sort(v) | sort(A, dim) | sort(A, 'descend') | [B, I] = sort(A)", "the elements in order (each column, or along dim), NaN last; I where each came from", "", flags: &["ascend", "descend"], keys: &[], Options, false),
+    f!(MAT, "find", "find(A) | find(A, k) | [r, c] = find(A) | [r, c, v] = find(A)", "the linear indices (or rows and columns) of the nonzero elements, the first k of them", "", false),
+    f!(MAT, "vecnorm", "vecnorm(A) | vecnorm(A, p) | vecnorm(A, p, dim)", "the p-norm (default 2; 1, Inf) of each column (or along dim; a vector's own)", "", false),
+    f!(MAT, "isnan", "isnan(A)", "1 where an element is NaN", "", false),
+    f!(MAT, "isinf", "isinf(A)", "1 where an element is Inf or -Inf", "", false),
+    f!(MAT, "isfinite", "isfinite(A)", "1 where an element is neither Inf nor NaN", "", false),
+    f!(MAT, "reshape", "reshape(A, m, n) | reshape(A, [m n]) | reshape(A, [], n)", "the elements (in column order) as an m×n matrix; [] for the size that fits", "", false),
+    f!(MAT, "repmat", "repmat(A, m, n) | repmat(A, [m n]) | repmat(A, n)", "A tiled m times down and n across", "", false),
+    f!(MAT, "fliplr", "fliplr(A)", "the columns in reverse order", "", false),
+    f!(MAT, "flipud", "flipud(A)", "the rows in reverse order", "", false),
     f!(MAT, "norm", "norm(v)", "the Euclidean norm", "", true),
     f!(MAT, "cross", "cross(a, b)", "the cross product of two 3-vectors", "Eq. 2.12", true),
     f!(MAT, "dot", "dot(a, b)", "the dot product", "", true),
@@ -239,7 +256,7 @@ pub static FUNCTIONS: &[Function] = &[
     f!(MAT, "length", "length(A)", "the larger dimension", "", true),
     f!(MAT, "numrows", "numrows(A)", "the number of rows", "", false),
     f!(MAT, "numcols", "numcols(A)", "the number of columns", "", false),
-    f!(MAT, "isempty", "isempty(A)", "whether A has no elements", "", true),
+    f!(MAT, "isempty", "isempty(A)", "1 if A (a matrix, a string, an expression) has no elements", "", flags: &[], keys: &[], Data, true),
     f!(MAT, "class", "class(x)", "the kind of a value: double, sym, char, SE3 …", "", true),
     f!(OUT, "disp", "disp(x)", "prints a value without its name", "", flags: &[], keys: &[], Data, true),
     f!(OUT, "display", "display(x)", "prints a value without its name", "", flags: &[], keys: &[], Data, true),
@@ -436,7 +453,8 @@ mod tests {
             assert!(seen.insert(f.name), "{} declared twice", f.name);
         }
         // The numeric side answers for every declared name, and for no other.
-        let numeric = arm_names(include_str!("builtins.rs"));
+        let mut numeric = arm_names(include_str!("builtins.rs"));
+        numeric.extend(arm_names(include_str!("numeric.rs")));
         assert!(numeric.len() > 100 && numeric.contains("tr2rpy") && numeric.contains("abs"));
         let own: BTreeSet<String> = super::super::symbolic::SESSION_FUNCTIONS
             .iter()
