@@ -548,3 +548,46 @@ fn array_functions_behave_as_matlabs() {
         assert!(e.message.contains(want), "{line}: {e}");
     }
 }
+
+#[test]
+fn implicit_expansion_stretches_dimensions_of_one() {
+    // MATLAB (R2016b on): a dimension of 1 stretches to the other operand's.
+    assert_eq!(
+        out("[1 2; 3 4] - [1; 2]"),
+        "ans =\n    0    1\n    1    2\n"
+    );
+    assert_eq!(
+        out("[1 2; 3 4] .* [10 100]"),
+        "ans =\n     10    200\n     30    400\n"
+    );
+    assert_eq!(
+        out("[1; 2] + [10 20 30]"),
+        "ans =\n    11    21    31\n    12    22    32\n"
+    );
+    assert_eq!(
+        out("[1 2; 3 4] >= [2 2]"),
+        "ans =\n    0    1\n    1    1\n"
+    );
+    assert_eq!(
+        out("max([1 5; 2 0], [3; 1])"),
+        "ans =\n    3    5\n    2    1\n"
+    );
+    assert_eq!(
+        out("size(zeros(0, 1) + zeros(1, 3))"),
+        "ans =\n    0    3\n"
+    );
+    // Centring a point set on its centroid.
+    assert_eq!(
+        out("P = [1 2 3; 4 6 8]; Q = P - mean(P, 2)"),
+        "Q =\n    -1     0     1\n    -2     0     2\n"
+    );
+    let mut s = Session::new();
+    for line in [
+        "[1 2 3] - [1 2]",
+        "[1 2; 3 4] + [1 2 3]",
+        "zeros(0, 2) + [1; 2]",
+    ] {
+        let e = s.run(line).unwrap_err();
+        assert!(e.message.contains("do not match"), "{line}: {e}");
+    }
+}

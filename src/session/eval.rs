@@ -802,11 +802,13 @@ impl Session {
     }
 }
 
-/// `f` of each pair of entries of `x` and `y` (of one shape), or of each entry of one with
-/// the other's single entry (MATLAB's scalar expansion); `None` for other shapes. `f` is a
-/// function item or a closure without captures per operator, so each operator's loop is
-/// compiled on its own, inlined (`P + 1` over 3×10⁶ entries, pages reused: 4.5–6.9 ms,
-/// against 10.1–15.2 with a `&dyn Fn` call an entry and the operands copied).
+/// `f` of each pair of entries of `x` and `y`, with MATLAB's implicit expansion: a dimension
+/// of 1 in one operand stretches to the other's (a scalar with anything; `P - c`, a 3×N
+/// point set less a 3×1 centroid; a column with a row gives their table); `None` where a
+/// dimension differs and neither is 1. `f` is a function item or a closure without
+/// captures per operator, so each operator's loop is compiled on its own, inlined (`P + 1`
+/// over 3×10⁶ entries, pages reused: 4.5–6.9 ms, against 10.1–15.2 with a `&dyn Fn` call an
+/// entry and the operands copied).
 #[inline(always)]
 pub(super) fn elementwise(
     x: &DMatrix<f64>,
@@ -814,16 +816,40 @@ pub(super) fn elementwise(
     f: impl Fn(f64, f64) -> f64,
 ) -> Option<DMatrix<f64>> {
     if x.shape() == y.shape() {
-        Some(x.zip_map(y, f))
+        return Some(x.zip_map(y, f));
     } else if y.len() == 1 {
         let b = y[(0, 0)];
-        Some(x.map(|a| f(a, b)))
+        return Some(x.map(|a| f(a, b)));
     } else if x.len() == 1 {
         let a = x[(0, 0)];
-        Some(y.map(|b| f(a, b)))
-    } else {
-        None
+        return Some(y.map(|b| f(a, b)));
     }
+    let stretch = |p: usize, q: usize| match (p, q) {
+        _ if p == q => Some(p),
+        (1, _) => Some(q),
+        (_, 1) => Some(p),
+        _ => None,
+    };
+    let (r, c) = (
+        stretch(x.nrows(), y.nrows())?,
+        stretch(x.ncols(), y.ncols())?,
+    );
+    // Column by column: each operand's column j (or its only one), each entry i (or its only
+    // one).
+    fn column(m: &DMatrix<f64>, j: usize) -> &[f64] {
+        let k = if m.ncols() == 1 { 0 } else { j };
+        &m.as_slice()[k * m.nrows()..(k + 1) * m.nrows()]
+    }
+    let mut out = Vec::with_capacity(r * c);
+    for j in 0..c {
+        let (a, b) = (column(x, j), column(y, j));
+        match (a.len(), b.len()) {
+            (p, q) if p == q => out.extend(a.iter().zip(b).map(|(a, b)| f(*a, *b))),
+            (1, _) => out.extend(b.iter().map(|b| f(a[0], *b))),
+            _ => out.extend(a.iter().map(|a| f(*a, b[0]))),
+        }
+    }
+    Some(DMatrix::from_vec(r, c, out))
 }
 
 /// Whether `obj.name(…)` passes arguments to a method (`tw.T(2)`, `q.plot('frame', 'q')`)
