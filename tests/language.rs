@@ -514,6 +514,14 @@ fn array_functions_behave_as_matlabs() {
         ),
         ("repmat(7, 2)", "ans =\n    7    7\n    7    7\n"),
         ("fliplr([1 2 3])", "ans =\n    3    2    1\n"),
+        (
+            "[isequal([1 2], [1 2]) isequal([1 2], [1 2], [1 3]) isequal([1 2], [1; 2])]",
+            "ans =\n    1    0    0\n",
+        ),
+        (
+            "[isequal(NaN, NaN) isequal('ab', 'ab') isequal(rotx(0.1), rotx(0.1))]",
+            "ans =\n    0    1    1\n",
+        ),
         ("flipud([1 2; 3 4])", "ans =\n    3    4\n    1    2\n"),
     ];
     for (script, want) in cases {

@@ -24,15 +24,19 @@ pub fn read(path: &str, at: Span) -> R<DMatrix<f64>> {
     let mut data = Vec::new();
     let mut cols = None;
     let mut rows = 0;
+    // One buffer for every line's fields (a million lines, a million vectors otherwise).
+    let mut fields: Vec<&str> = Vec::new();
     for (l, line) in text.lines().enumerate() {
         let line = line.trim();
         if line.is_empty() {
             continue;
         }
-        let fields: Vec<&str> = line
-            .split([',', ';', '\t', ' '])
-            .filter(|f| !f.is_empty())
-            .collect();
+        fields.clear();
+        // A closure, not the array of separators clippy suggests: that read 1M rows in
+        // 420-437 ms, this in 257-299.
+        #[allow(clippy::manual_pattern_char_comparison)]
+        let separator = |c: char| matches!(c, ',' | ';' | '\t' | ' ');
+        fields.extend(line.split(separator).filter(|f| !f.is_empty()));
         match cols {
             None => cols = Some(fields.len()),
             Some(n) if n != fields.len() => {
@@ -48,12 +52,10 @@ pub fn read(path: &str, at: Span) -> R<DMatrix<f64>> {
             _ => {}
         }
         for (k, f) in fields.iter().enumerate() {
-            let v = match f.to_ascii_lowercase().as_str() {
-                "nan" => f64::NAN,
-                "inf" | "+inf" => f64::INFINITY,
-                "-inf" => f64::NEG_INFINITY,
-                _ => f.parse::<f64>().or_else(|_| {
-                    err(
+            let v = match number(f) {
+                Some(v) => v,
+                None => {
+                    return err(
                         at,
                         format!(
                             "readmatrix: {path} line {}, field {}: '{f}' is not a number",
@@ -61,7 +63,7 @@ pub fn read(path: &str, at: Span) -> R<DMatrix<f64>> {
                             k + 1
                         ),
                     )
-                })?,
+                }
             };
             data.push(v);
         }
@@ -72,14 +74,10 @@ pub fn read(path: &str, at: Span) -> R<DMatrix<f64>> {
     Ok(DMatrix::from_row_slice(rows, cols, &data))
 }
 
-fn field(v: f64) -> String {
-    if v.is_nan() {
-        "NaN".into()
-    } else if v.is_infinite() {
-        if v > 0.0 { "Inf" } else { "-Inf" }.into()
-    } else {
-        format!("{v}")
-    }
+/// A field's number: decimal (Rust's `f64` syntax: `1e-7`, `.5`, `+3`), or `NaN`, `Inf`,
+/// `-Inf`, `Infinity` in any case — all of which Rust's parser takes.
+fn number(f: &str) -> Option<f64> {
+    f.parse::<f64>().ok()
 }
 
 /// Writes a matrix as CSV (shortest decimals that read back exactly).
@@ -90,7 +88,14 @@ pub fn write(m: &DMatrix<f64>, path: &str, at: Span) -> R<()> {
             if j > 0 {
                 s.push(',');
             }
-            let _ = write!(s, "{}", field(m[(i, j)]));
+            let v = m[(i, j)];
+            if v.is_nan() {
+                s.push_str("NaN");
+            } else if v.is_infinite() {
+                s.push_str(if v > 0.0 { "Inf" } else { "-Inf" });
+            } else {
+                let _ = write!(s, "{v}");
+            }
         }
         s.push('\n');
     }

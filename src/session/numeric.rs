@@ -1,5 +1,5 @@
 //! MATLAB's core array functions beside the chapter's, as a user with point sets reaches for
-//! them: tests (`isnan`, `isinf`, `isfinite`, `isempty`), reductions of each column or along
+//! them: tests (`isnan`, `isinf`, `isfinite`, `isempty`, `isequal`), reductions of each column or along
 //! a dimension (`sum`, `prod`, `mean`, `median`, `std`, `var`, `max`, `min`, `any`, `all`,
 //! `[m, i] = max(…)`), the elementwise `max(a, b)` / `min(a, b)`, `cumsum` / `cumprod`,
 //! `sort` (`[B, I] = sort(…)`), `find`, `vecnorm`, and `reshape`, `repmat`, `fliplr`,
@@ -43,6 +43,22 @@ pub(super) fn function(name: &str, a: &mut Args, nargout: usize) -> R<Option<Val
                 Value::Array(v) => v.is_empty(),
                 _ => false,
             }))
+        }
+        "isequal" => {
+            // Same class, shape and values (NaN equal to nothing), as MATLAB's.
+            if a.len() < 2 {
+                return a.fail(
+                    0,
+                    format!("isequal needs at least 2 arguments, got {}", a.len()),
+                );
+            }
+            let first = a.val(0);
+            scalar(truth((1..a.len()).all(|i| match (first, a.val(i)) {
+                (Value::Num(x), Value::Num(y)) => {
+                    x.shape() == y.shape() && x.iter().zip(y.iter()).all(|(p, q)| p == q)
+                }
+                (x, y) => x == y,
+            })))
         }
         "max" | "min" if a.len() == 2 => {
             // Elementwise, with scalar expansion; a number wins over NaN, as in MATLAB.

@@ -239,6 +239,7 @@ pub static FUNCTIONS: &[Function] = &[
     f!(MAT, "sort", "sort(v) | sort(A, dim) | sort(A, 'descend') | [B, I] = sort(A)", "the elements in order (each column, or along dim), NaN last; I where each came from", "", flags: &["ascend", "descend"], keys: &[], Options, false),
     f!(MAT, "find", "find(A) | find(A, k) | [r, c] = find(A) | [r, c, v] = find(A)", "the linear indices (or rows and columns) of the nonzero elements, the first k of them", "", false),
     f!(MAT, "vecnorm", "vecnorm(A) | vecnorm(A, p) | vecnorm(A, p, dim)", "the p-norm (default 2; 1, Inf) of each column (or along dim; a vector's own)", "", false),
+    f!(MAT, "isequal", "isequal(A, B, …)", "1 if every argument has A's class, shape and values (NaN equals nothing)", "", flags: &[], keys: &[], Data, false),
     f!(MAT, "isnan", "isnan(A)", "1 where an element is NaN", "", false),
     f!(MAT, "isinf", "isinf(A)", "1 where an element is Inf or -Inf", "", false),
     f!(MAT, "isfinite", "isfinite(A)", "1 where an element is neither Inf nor NaN", "", false),
