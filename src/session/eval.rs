@@ -357,61 +357,90 @@ impl Session {
         if vals.iter().flatten().any(|(v, _)| v.is_symbolic()) {
             return sym_literal(&vals);
         }
-        let mut out: Option<DMatrix<f64>> = None;
-        for (row, ex) in vals.into_iter().zip(rows) {
-            let mut r: Option<DMatrix<f64>> = None;
+        // The shapes checked first, row by row; then the result written once, column by
+        // column, each a run of the parts' columns (`[P; P]` of 3×10⁶ points copied its
+        // parts four times over).
+        let mut blocks: Vec<(usize, Vec<&DMatrix<f64>>)> = Vec::new();
+        let mut width = None;
+        for (row, ex) in vals.iter().zip(rows) {
+            let mut height = None;
+            let mut parts = Vec::new();
             for (v, at) in row {
                 let m = match v {
-                    Value::Num(m) => m,
-                    v => return err(at, format!("a {} cannot go inside [ ]", v.type_name())),
+                    Value::Num(m) => &**m,
+                    v => return err(*at, format!("a {} cannot go inside [ ]", v.type_name())),
                 };
                 if m.is_empty() {
                     continue;
                 }
-                r = Some(match r {
-                    None => m.into_matrix(),
-                    Some(p) if p.nrows() == m.nrows() => {
-                        let mut q = p.clone().resize_horizontally(p.ncols() + m.ncols(), 0.0);
-                        q.view_mut((0, p.ncols()), (m.nrows(), m.ncols()))
-                            .copy_from(&m);
-                        q
-                    }
-                    Some(p) => {
+                match height {
+                    Some(h) if h != m.nrows() => {
                         return err(
-                            at,
+                            *at,
                             format!(
-                                "horizontal concatenation: this element has {} rows, the ones before it {}",
+                                "horizontal concatenation: this element has {} rows, the ones before it {h}",
                                 m.nrows(),
-                                p.nrows()
                             ),
                         )
                     }
-                });
+                    _ => height = Some(m.nrows()),
+                }
+                parts.push(m);
             }
-            if let Some(r) = r {
-                out = Some(match out {
-                    None => r,
-                    Some(p) if p.ncols() == r.ncols() => {
-                        let mut q = p.clone().resize_vertically(p.nrows() + r.nrows(), 0.0);
-                        q.view_mut((p.nrows(), 0), (r.nrows(), r.ncols()))
-                            .copy_from(&r);
-                        q
-                    }
-                    Some(p) => {
-                        return err(
-                            ex[0].span,
-                            format!(
-                            "vertical concatenation: this row has {} columns, the rows above {}",
-                            r.ncols(),
-                            p.ncols()
+            let Some(h) = height else { continue };
+            let w: usize = parts.iter().map(|m| m.ncols()).sum();
+            match width {
+                Some(c) if c != w => {
+                    return err(
+                        ex[0].span,
+                        format!(
+                            "vertical concatenation: this row has {w} columns, the rows above {c}"
                         ),
-                        )
-                    }
-                });
+                    )
+                }
+                _ => width = Some(w),
             }
+            blocks.push((h, parts));
         }
+        let (r, c) = (
+            blocks.iter().map(|b| b.0).sum::<usize>(),
+            width.unwrap_or(0),
+        );
+        if let Some(first) = rows.iter().flatten().next() {
+            super::limits::check(r, c, first.span)?;
+        }
+        let data = if let [(_, parts)] = &blocks[..] {
+            // One row of parts, joined by growing a copy of what is joined so far. Kept as it
+            // was measured: [P, P] of 3×10⁶ points 15–21 ms a statement, against 31–38 with
+            // the result's buffer asked for whole, past glibc's 32 MB mapping threshold
+            // (fresh pages each time); growing a buffer can extend it into the heap's top.
+            let mut q = parts[0].clone();
+            for m in &parts[1..] {
+                let n = q.ncols();
+                let mut g = q.clone().resize_horizontally(n + m.ncols(), 0.0);
+                g.view_mut((0, n), m.shape()).copy_from(*m);
+                q = g;
+            }
+            q.data.into()
+        } else {
+            let mut data = Vec::with_capacity(r * c);
+            // For each row of parts: which part, and which of its columns, is next.
+            let mut at = vec![(0usize, 0usize); blocks.len()];
+            for _ in 0..c {
+                for ((h, parts), (k, j)) in blocks.iter().zip(at.iter_mut()) {
+                    let m = parts[*k];
+                    // A few entries: copied in a loop, not a call of memcpy each.
+                    data.extend(m.as_slice()[*j * h..(*j + 1) * h].iter().copied());
+                    *j += 1;
+                    if *j == m.ncols() {
+                        (*k, *j) = (*k + 1, 0);
+                    }
+                }
+            }
+            data
+        };
         Ok(Value::Num(
-            out.unwrap_or_else(|| DMatrix::zeros(0, 0)).into(),
+            DMatrix::from_vec(if c == 0 { 0 } else { r }, c, data).into(),
         ))
     }
 
