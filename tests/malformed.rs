@@ -158,6 +158,10 @@ const BAD: &[(&str, &str)] = &[
     ("P(1.5)", "not a positive integer"),
     ("R(4, 1)", "index 4 is out of range 1..3"),
     ("R(1, 2, 3)", "use one or two indexes"),
+    (
+        "x = [zeros(6e6, 1); zeros(6e6, 1)]",
+        "a 12000000x1 matrix has too many elements (the session's limit is 10000000)",
+    ),
     // Indexed assignment: every check before the first write.
     ("P(2, 1) = [1 2 3]", "assigning 1x3 values into 1x1 places"),
     ("P([1 2]) = [1 2 3]", "2 indexes but 3 values"),
