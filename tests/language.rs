@@ -453,6 +453,8 @@ fn array_functions_behave_as_matlabs() {
         ("cumsum([1 2; 3 4], 2)", "ans =\n    1    3\n    3    7\n"),
         ("cumprod([1 2 3 4])", "ans =\n     1     2     6    24\n"),
         ("sort([3 1 2])", "ans =\n    1    2    3\n"),
+        ("sort([0 NaN -Inf 2], 'descend')", "ans =\n   NaN     2     0  -Inf\n"),
+        ("rng(3); x = rand(1, 5000); x(7) = NaN; s = sort(x, 'descend'); [t, i] = sort(x, 'descend'); isequaln = @(a, b) all(a == b | (isnan(a) & isnan(b))); [isequaln(s, t) isequaln(x(i), t) isnan(s(1))]", "ans =\n    1    1    1\n"),
         ("sort([3 NaN 1 2])", "ans =\n    1    2    3  NaN\n"),
         (
             "sort([3 1; 1 0; 2 5])",

@@ -89,26 +89,29 @@ pub(super) fn function(name: &str, a: &mut Args, nargout: usize) -> R<Option<Val
             a.count(&[1, 2])?;
             let m = a.mat(0)?;
             let dim = dimension(a, 1)?;
-            let mut order: Vec<f64> = Vec::new();
+            let mut places: Vec<f64> = Vec::new();
             let out = along_each(&m, dim, |v| match name {
                 "cumsum" => running(v, |s, x| s + x),
                 "cumprod" => running(v, |s, x| s * x),
+                // The values alone where no one asks where they came from (1M: 49-64 ms,
+                // against 229-297 through their indices).
+                _ if nargout < 2 => sorted_values(v, descend),
                 _ => {
                     let (sorted, index) = sorted(v, descend);
-                    order.extend(index.into_iter().map(|i| i as f64 + 1.0));
+                    places.extend(index.into_iter().map(|i| i as f64 + 1.0));
                     sorted
                 }
             });
             if name == "sort" && nargout >= 2 {
                 let (r, c) = out.shape();
-                let index = if order.len() != out.len() {
+                let index = if places.len() != out.len() {
                     // Along a dimension past 2: each element is its own, first.
                     DMatrix::from_element(r, c, 1.0)
                 } else if along_rows(&m, dim) {
                     // Gathered row by row, as `along_each` took them.
-                    DMatrix::from_vec(c, r, order).transpose()
+                    DMatrix::from_vec(c, r, places).transpose()
                 } else {
-                    DMatrix::from_vec(r, c, order)
+                    DMatrix::from_vec(r, c, places)
                 };
                 Value::List(vec![Value::Num(out.into()), Value::Num(index.into())])
             } else {
@@ -402,22 +405,50 @@ fn running(v: &[f64], op: impl Fn(f64, f64) -> f64) -> Vec<f64> {
     out
 }
 
-/// `v` sorted (stably), NaN last ascending and first descending as MATLAB places them, and
-/// where each value came from.
+/// MATLAB's sorting order: ascending, or descending, with NaN last ascending and first
+/// descending.
+fn order(x: f64, y: f64, descend: bool) -> std::cmp::Ordering {
+    use std::cmp::Ordering::{Equal, Greater, Less};
+    match (x.is_nan(), y.is_nan()) {
+        (true, true) => Equal,
+        (true, false) => {
+            if descend {
+                Less
+            } else {
+                Greater
+            }
+        }
+        (false, true) => {
+            if descend {
+                Greater
+            } else {
+                Less
+            }
+        }
+        _ if descend => y.partial_cmp(&x).expect("not NaN"),
+        _ => x.partial_cmp(&y).expect("not NaN"),
+    }
+}
+
+/// `v` sorted in [`order`]: by IEEE total order with every NaN made a positive quiet one,
+/// so NaN goes last, then reversed for descending (equal values are indistinguishable but
+/// for the sign of zero, which this orders −0 before +0 ascending).
+fn sorted_values(v: &[f64], descend: bool) -> Vec<f64> {
+    let mut s: Vec<f64> = v
+        .iter()
+        .map(|x| if x.is_nan() { f64::NAN } else { *x })
+        .collect();
+    s.sort_unstable_by(f64::total_cmp);
+    if descend {
+        s.reverse();
+    }
+    s
+}
+
+/// `v` sorted (stably) in [`order`], and where each value came from.
 fn sorted(v: &[f64], descend: bool) -> (Vec<f64>, Vec<usize>) {
     let mut index: Vec<usize> = (0..v.len()).collect();
-    index.sort_by(|&i, &j| {
-        let (x, y) = (v[i], v[j]);
-        match (x.is_nan(), y.is_nan()) {
-            (true, true) => std::cmp::Ordering::Equal,
-            (true, false) if descend => std::cmp::Ordering::Less,
-            (true, false) => std::cmp::Ordering::Greater,
-            (false, true) if descend => std::cmp::Ordering::Greater,
-            (false, true) => std::cmp::Ordering::Less,
-            _ if descend => y.partial_cmp(&x).expect("not NaN"),
-            _ => x.partial_cmp(&y).expect("not NaN"),
-        }
-    });
+    index.sort_by(|&i, &j| order(v[i], v[j], descend));
     (index.iter().map(|&i| v[i]).collect(), index)
 }
 
@@ -427,7 +458,7 @@ fn median(v: &[f64]) -> f64 {
     if v.iter().any(|x| x.is_nan()) {
         return f64::NAN;
     }
-    let (s, _) = sorted(v, false);
+    let s = sorted_values(v, false);
     let n = s.len();
     if n % 2 == 1 {
         s[n / 2]
