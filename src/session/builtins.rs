@@ -671,7 +671,7 @@ impl Session {
                     "zeros" => DMatrix::zeros(r, k).into(),
                     // Column-major, as MATLAB fills them.
                     "rand" => DMatrix::from_vec(r, k, self.random.uniforms(r * k)).into(),
-                    "randn" => DMatrix::from_fn(r, k, |_, _| self.random.normal()).into(),
+                    "randn" => DMatrix::from_vec(r, k, self.random.normals(r * k)).into(),
                     "Inf" | "inf" => DMatrix::from_element(r, k, f64::INFINITY).into(),
                     "NaN" | "nan" => DMatrix::from_element(r, k, f64::NAN).into(),
                     _ => DMatrix::from_element(r, k, 1.0).into(),

@@ -102,22 +102,60 @@ impl Twister {
         out
     }
 
-    /// A standard normal deviate.
+    /// `n` standard normal deviates by the polar method, in order, the state (and the spare
+    /// deviate) left as by `n` draws of one at a time (`normal`, which the tests keep as the
+    /// definition): the uniforms drawn in rounds of as many pairs as could
+    /// still be needed — every one of which the one-at-a-time loop would draw too, since it
+    /// needs that many accepted — through [`Twister::uniforms`] (`randn(3, 1e6)` 51–90 ms,
+    /// against 60–106 one at a time; the logarithms and square roots are most of it).
+    pub fn normals(&mut self, n: usize) -> Vec<f64> {
+        let mut out = Vec::with_capacity(n);
+        if n > 0 {
+            out.extend(self.spare.take());
+        }
+        while out.len() < n {
+            let pairs = (n - out.len()).div_ceil(2);
+            for w in self.uniforms(2 * pairs).chunks_exact(2) {
+                if let Some((a, b)) = polar(w[0], w[1]) {
+                    out.push(a);
+                    if out.len() < n {
+                        out.push(b);
+                    } else {
+                        self.spare = Some(b);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// A standard normal deviate, drawn alone: the definition [`Twister::normals`] is tested
+    /// against.
+    #[cfg(test)]
     pub fn normal(&mut self) -> f64 {
         if let Some(z) = self.spare.take() {
             return z;
         }
         loop {
-            let u = 2.0 * self.uniform() - 1.0;
-            let v = 2.0 * self.uniform() - 1.0;
-            let s = u * u + v * v;
-            if s > 0.0 && s < 1.0 {
-                let k = (-2.0 * s.ln() / s).sqrt();
-                self.spare = Some(v * k);
-                return u * k;
+            let (p, q) = (self.uniform(), self.uniform());
+            if let Some((a, b)) = polar(p, q) {
+                self.spare = Some(b);
+                return a;
             }
         }
     }
+}
+
+/// The polar method's two normal deviates from two uniforms in (0, 1), or `None` where the
+/// point they make falls outside the unit disc (or at its centre).
+#[inline]
+fn polar(p: f64, q: f64) -> Option<(f64, f64)> {
+    let (u, v) = (2.0 * p - 1.0, 2.0 * q - 1.0);
+    let s = u * u + v * v;
+    (s > 0.0 && s < 1.0).then(|| {
+        let k = (-2.0 * s.ln() / s).sqrt();
+        (u * k, v * k)
+    })
 }
 
 /// MT19937's tempering of a state word into an output.
@@ -184,6 +222,40 @@ mod tests {
                     "seed {seed} skew {skew} n {n}"
                 );
                 assert_eq!(a.next_u32(), b.next_u32(), "seed {seed} skew {skew} n {n}");
+            }
+        }
+    }
+
+    #[test]
+    fn drawn_normals_are_the_one_at_a_time_stream() {
+        // With and without a spare deviate to start from, over lengths odd and even: the
+        // same bits, then the same spare and state after.
+        for (seed, spare) in [(0, false), (3, true), (9, false), (9, true)] {
+            for n in [0, 1, 2, 3, 311, 1000, 4097] {
+                let mut a = Twister::new(seed);
+                if spare {
+                    a.normal();
+                }
+                let mut b = a.clone();
+                let one: Vec<f64> = (0..n).map(|_| a.normal()).collect();
+                let drawn = b.normals(n);
+                assert!(
+                    one.iter()
+                        .zip(&drawn)
+                        .all(|(x, y)| x.to_bits() == y.to_bits())
+                        && one.len() == drawn.len(),
+                    "seed {seed} spare {spare} n {n}"
+                );
+                assert_eq!(
+                    a.normal().to_bits(),
+                    b.normal().to_bits(),
+                    "seed {seed} spare {spare} n {n}"
+                );
+                assert_eq!(
+                    a.uniform().to_bits(),
+                    b.uniform().to_bits(),
+                    "seed {seed} spare {spare} n {n}"
+                );
             }
         }
     }
