@@ -601,3 +601,60 @@ fn implicit_expansion_stretches_dimensions_of_one() {
         assert!(e.message.contains("do not match"), "{line}: {e}");
     }
 }
+
+#[test]
+fn logical_values_index_as_masks() {
+    // MATLAB: comparisons, ~, &, |, isnan, any/all, true/false and logical() give logical
+    // values, which index by where they are true; numbers index by position.
+    let cases: &[(&str, &str)] = &[
+        ("class(1 == 1)", "ans =\n    'logical'\n"),
+        ("class(~[1 0 2])", "ans =\n    'logical'\n"),
+        ("class([1 2] & [0 1])", "ans =\n    'logical'\n"),
+        ("class(isnan(1))", "ans =\n    'logical'\n"),
+        ("class(any([1 0]))", "ans =\n    'logical'\n"),
+        ("class(true(2))", "ans =\n    'logical'\n"),
+        ("class([true false])", "ans =\n    'logical'\n"),
+        ("class([true 2])", "ans =\n    'double'\n"),
+        ("class((1 == 1) + 1)", "ans =\n    'double'\n"),
+        ("class(logical([2 0]))", "ans =\n    'logical'\n"),
+        ("logical([2 0 -1])", "ans =\n    1    0    1\n"),
+        (
+            "P = [1 2 3 4; 5 6 7 8]; P(:, P(1, :) > 2)",
+            "ans =\n    3    4\n    7    8\n",
+        ),
+        ("x = [5 6 7]; x([true false true])", "ans =\n    5    7\n"),
+        ("x = 1:5; x(logical([1 0 1]))", "ans =\n    1    3\n"),
+        ("A = [1 2; 3 4]; A(A > 1)'", "ans =\n    3    2    4\n"),
+        ("x = 1:4; m = x > 2; x(m')", "ans =\n    3    4\n"),
+        (
+            "x = 1:4; m = x > 2; y = m(2:end); x(y)",
+            "ans =\n    2    3\n",
+        ),
+        ("x = [1 NaN 3]; x(~isnan(x))", "ans =\n    1    3\n"),
+        ("x = [5 6 7]; x(x > 5) = 0", "x =\n    5    0    0\n"),
+        (
+            "A = [1 -2; -3 4]; A(A < 0) = [10 20]",
+            "A =\n     1    20\n    10     4\n",
+        ),
+        (
+            "x = 1:3; x(logical([0 0 0 0 1])) = 9",
+            "x =\n    1    2    3    0    9\n",
+        ),
+        ("size(zeros(3, 4)(:, false(1, 4)))", "ans =\n    3    0\n"),
+    ];
+    for (script, want) in cases {
+        assert_eq!(out(script), *want, "{script}");
+    }
+    let mut s = Session::new();
+    for (line, want) in [
+        (
+            "x = 1:3; x(logical([0 0 0 1]))",
+            "a logical index is true at 4, past the end of a dimension of 3",
+        ),
+        ("x = 1:3; x([1 0 1])", "index 0 is not a positive integer"),
+        ("logical([1 NaN])", "logical: element 2 is NaN"),
+    ] {
+        let e = s.run(line).unwrap_err();
+        assert!(e.message.contains(want), "{line}: {e}");
+    }
+}

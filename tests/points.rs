@@ -235,3 +235,20 @@ fn indexed_assignment_into_a_million_columns_writes_in_place_and_fails_cleanly()
     assert_eq!(a.shape(), (2, 5000));
     assert!((0..5000).all(|j| a[(0, j)] == (j + 1) as f64 && a[(1, j)] == -((j + 1) as f64)));
 }
+
+#[test]
+fn a_million_points_filtered_by_a_mask_agree_with_a_loop() {
+    let mut s = Session::with_plot_dir(std::env::temp_dir());
+    s.run("rng(8); P = rand(3, 1e6); Q = P(:, P(3, :) > 0.5); n = sum(P(3, :) > 0.5); C = P; C(C < 0.1) = 0;")
+        .unwrap();
+    let (p, q, c) = (num(&s, "P"), num(&s, "Q"), num(&s, "C"));
+    let kept: Vec<usize> = (0..1_000_000).filter(|&j| p[(2, j)] > 0.5).collect();
+    assert_eq!(q.shape(), (3, kept.len()));
+    assert_eq!(num(&s, "n")[(0, 0)], kept.len() as f64);
+    for (k, &j) in kept.iter().enumerate() {
+        assert!((0..3).all(|i| q[(i, k)] == p[(i, j)]), "column {j}");
+    }
+    for (a, b) in p.iter().zip(c.iter()) {
+        assert_eq!(*b, if *a < 0.1 { 0.0 } else { *a });
+    }
+}

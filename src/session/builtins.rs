@@ -84,10 +84,6 @@ impl Session {
                 a.count(&[0])?;
                 scalar(f64::EPSILON)
             }
-            "true" | "false" => {
-                a.count(&[0])?;
-                scalar((name == "true") as u8 as f64)
-            }
             // 2D.
             "rot2" => fixed(&c::rot2(ang(a.nums(1)?[0]))),
             "trot2" => fixed(&c::trot2(ang(a.nums(1)?[0]))),
@@ -641,7 +637,7 @@ impl Session {
                 self.random = super::random::Twister::new(seed as u32);
                 Value::Nothing
             }
-            "eye" | "zeros" | "ones" | "rand" | "randn" | "Inf" | "inf" | "NaN" | "nan" => {
+            "eye" | "zeros" | "ones" | "rand" | "randn" | "Inf" | "inf" | "NaN" | "nan" | "true" | "false" => {
                 let d = match a.len() {
                     0 => vec![1.0, 1.0],
                     1 => {
@@ -674,6 +670,8 @@ impl Session {
                     "randn" => DMatrix::from_vec(r, k, self.random.normals(r * k)).into(),
                     "Inf" | "inf" => DMatrix::from_element(r, k, f64::INFINITY).into(),
                     "NaN" | "nan" => DMatrix::from_element(r, k, f64::NAN).into(),
+                    "true" => super::value::Mat::mask(DMatrix::from_element(r, k, 1.0)),
+                    "false" => super::value::Mat::mask(DMatrix::zeros(r, k)),
                     _ => DMatrix::from_element(r, k, 1.0).into(),
                 })
             }

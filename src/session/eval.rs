@@ -2,7 +2,7 @@
 //! anonymous functions.
 
 use super::symbolic::{self as sym, constant, lift, sym_err};
-use super::value::{scalar, Lambda, Value};
+use super::value::{scalar, Lambda, Mat, Value};
 use super::{err, idents, Session, R};
 use nalgebra::DMatrix;
 use pose_sym::lang::ast::{BinOp, Ex, ExKind, FunctionDef, Span, UnOp};
@@ -73,9 +73,13 @@ impl Session {
                             .map(Value::Sym)
                             .map_err(sym_err)
                     }
-                    (UnOp::Not, Value::Num(m)) => Ok(Value::Num(
-                        m.map(|a| if a == 0.0 { 1.0 } else { 0.0 }).into(),
-                    )),
+                    (UnOp::Not, Value::Num(m)) => Ok(Value::Num(Mat::mask(m.map(|a| {
+                        if a == 0.0 {
+                            1.0
+                        } else {
+                            0.0
+                        }
+                    })))),
                     (op, v) => err(
                         e.span,
                         format!("'{op}' is not defined for a {}", v.type_name()),
@@ -83,7 +87,7 @@ impl Session {
                 }
             }
             ExKind::Transpose(x) => match self.eval(x)? {
-                Value::Num(m) => Ok(Value::Num(m.transpose().into())),
+                Value::Num(m) => Ok(Value::Num(Mat::like(m.transpose(), &m))),
                 // MATLAB's ' on complex values is the conjugate transpose.
                 Value::Complex(m) => Ok(Value::Complex(m.adjoint())),
                 Value::Sym(SymValue::Matrix(m)) => Ok(Value::Sym(SymValue::Matrix(m.transpose()))),
@@ -439,9 +443,14 @@ impl Session {
             }
             data
         };
-        Ok(Value::Num(
-            DMatrix::from_vec(if c == 0 { 0 } else { r }, c, data).into(),
-        ))
+        let m = DMatrix::from_vec(if c == 0 { 0 } else { r }, c, data);
+        // Logical parts make a logical whole ([true false]); any number makes numbers.
+        let logical = !blocks.is_empty()
+            && vals.iter().flatten().all(|(v, _)| match v {
+                Value::Num(p) => p.is_empty() || p.is_logical(),
+                _ => false,
+            });
+        Ok(Value::Num(if logical { Mat::mask(m) } else { m.into() }))
     }
 
     /// The positions an index expression picks in a dimension of size `dim`.
@@ -468,6 +477,9 @@ impl Session {
                 )
             }
         };
+        if m.is_logical() {
+            return mask_positions(&m, dim, a.span);
+        }
         let mut out = Vec::with_capacity(m.len());
         for x in m.iter() {
             if x.fract() != 0.0 || *x < 1.0 {
@@ -530,17 +542,16 @@ impl Session {
         )))
     }
 
-    pub(super) fn index(&mut self, m: &DMatrix<f64>, args: &[Ex], s: Span) -> R<Value> {
+    /// `m(…)`: the entries the indexes pick (logical if `m` is).
+    pub(super) fn index(&mut self, m: &Mat, args: &[Ex], s: Span) -> R<Value> {
         let ix = self.index_lists(m.shape(), args, s)?;
-        Ok(Value::Num(
-            (pick(
-                m.shape(),
-                &ix,
-                |i, j| m[(i, j)],
-                |r, c, d| DMatrix::from_row_slice(r, c, &d),
-            ))
-            .into(),
-        ))
+        let picked = pick(
+            m.shape(),
+            &ix,
+            |i, j| m[(i, j)],
+            |r, c, d| DMatrix::from_row_slice(r, c, &d),
+        );
+        Ok(Value::Num(Mat::like(picked, m)))
     }
 
     /// `R(i)` of a pose array: one value (the object), or an array of several (`R(2:end)`).
@@ -673,6 +684,16 @@ impl Session {
                 ExKind::Colon => None,
                 _ => {
                     let k = match self.with_end(dim, a)? {
+                        // A mask: the positions where it is true (past the end they grow
+                        // the matrix, as positions do).
+                        Value::Num(k) if k.is_logical() => Some(DMatrix::from_iterator(
+                            1,
+                            k.iter().filter(|x| **x != 0.0).count(),
+                            k.iter()
+                                .enumerate()
+                                .filter(|(_, x)| **x != 0.0)
+                                .map(|(i, _)| (i + 1) as f64),
+                        )),
                         Value::Num(k) => Some(k.into_matrix()),
                         Value::Sym(v) => constant(&v),
                         _ => None,
@@ -729,11 +750,20 @@ impl Session {
             )
         };
         // A macro, not a closure taking the operator: each arm's loop is then its own,
-        // the operator inlined.
+        // the operator inlined. `lg!` for the comparisons and logical operators, whose
+        // result is logical.
         macro_rules! ew {
             ($f:expr) => {
                 match elementwise(x, y, $f) {
                     Some(m) => Ok(Value::Num(m.into())),
+                    None => shape_err(&format!("'{op}'")),
+                }
+            };
+        }
+        macro_rules! lg {
+            ($f:expr) => {
+                match elementwise(x, y, $f) {
+                    Some(m) => Ok(Value::Num(Mat::mask(m))),
                     None => shape_err(&format!("'{op}'")),
                 }
             };
@@ -751,14 +781,14 @@ impl Session {
             BinOp::ElMul => ew!(|a, b| a * b),
             BinOp::ElDiv => ew!(|a, b| a / b),
             BinOp::ElPow => ew!(f64::powf),
-            BinOp::Eq => ew!(|p, q| b(p == q)),
-            BinOp::Ne => ew!(|p, q| b(p != q)),
-            BinOp::Lt => ew!(|p, q| b(p < q)),
-            BinOp::Le => ew!(|p, q| b(p <= q)),
-            BinOp::Gt => ew!(|p, q| b(p > q)),
-            BinOp::Ge => ew!(|p, q| b(p >= q)),
-            BinOp::And => ew!(|p, q| b(p != 0.0 && q != 0.0)),
-            BinOp::Or => ew!(|p, q| b(p != 0.0 || q != 0.0)),
+            BinOp::Eq => lg!(|p, q| b(p == q)),
+            BinOp::Ne => lg!(|p, q| b(p != q)),
+            BinOp::Lt => lg!(|p, q| b(p < q)),
+            BinOp::Le => lg!(|p, q| b(p <= q)),
+            BinOp::Gt => lg!(|p, q| b(p > q)),
+            BinOp::Ge => lg!(|p, q| b(p >= q)),
+            BinOp::And => lg!(|p, q| b(p != 0.0 && q != 0.0)),
+            BinOp::Or => lg!(|p, q| b(p != 0.0 || q != 0.0)),
             BinOp::Mul if x.len() == 1 || y.len() == 1 => ew!(|a, b| a * b),
             BinOp::Mul if x.ncols() == y.nrows() => {
                 super::limits::check(x.nrows(), y.ncols(), s)?;
@@ -828,6 +858,24 @@ impl Session {
             ),
             _ => err(s, format!("'{op}' is not an operator on numbers")),
         }
+    }
+}
+
+/// The positions (1-based) where a logical mask is true, in a dimension of `dim`: a mask
+/// may be shorter than the dimension, but not true past it.
+fn mask_positions(m: &DMatrix<f64>, dim: usize, s: Span) -> R<Vec<usize>> {
+    let out: Vec<usize> = m
+        .iter()
+        .enumerate()
+        .filter(|(_, x)| **x != 0.0)
+        .map(|(i, _)| i + 1)
+        .collect();
+    match out.last() {
+        Some(&i) if i > dim => err(
+            s,
+            format!("a logical index is true at {i}, past the end of a dimension of {dim}"),
+        ),
+        _ => Ok(out),
     }
 }
 

@@ -1,5 +1,6 @@
 //! MATLAB's core array functions beside the chapter's, as a user with point sets reaches for
-//! them: tests (`isnan`, `isinf`, `isfinite`, `isempty`, `isequal`), reductions of each column or along
+//! them: tests (`isnan`, `isinf`, `isfinite`, `isempty`, `isequal`, each logical, and
+//! `logical(x)`), reductions of each column or along
 //! a dimension (`sum`, `prod`, `mean`, `median`, `std`, `var`, `max`, `min`, `any`, `all`,
 //! `[m, i] = max(…)`), the elementwise `max(a, b)` / `min(a, b)`, `cumsum` / `cumprod`,
 //! `sort` (`[B, I] = sort(…)`), `find`, `vecnorm`, and `reshape`, `repmat`, `fliplr`,
@@ -16,7 +17,7 @@
 //! ```
 
 use super::args::Args;
-use super::value::{scalar, Value};
+use super::value::{Mat, Value};
 use super::R;
 use nalgebra::DMatrix;
 
@@ -26,23 +27,20 @@ pub(super) fn function(name: &str, a: &mut Args, nargout: usize) -> R<Option<Val
         "isnan" | "isinf" | "isfinite" => {
             a.count(&[1])?;
             let m = a.mat(0)?;
-            Value::Num(
-                match name {
-                    "isnan" => m.map(|x| truth(x.is_nan())),
-                    "isinf" => m.map(|x| truth(x.is_infinite())),
-                    _ => m.map(|x| truth(x.is_finite())),
-                }
-                .into(),
-            )
+            Value::Num(Mat::mask(match name {
+                "isnan" => m.map(|x| truth(x.is_nan())),
+                "isinf" => m.map(|x| truth(x.is_infinite())),
+                _ => m.map(|x| truth(x.is_finite())),
+            }))
         }
         "isempty" => {
             a.arity(&[1])?;
-            scalar(truth(match a.val(0) {
+            yes(match a.val(0) {
                 Value::Num(m) => m.is_empty(),
                 Value::Str(t) => t.is_empty(),
                 Value::Array(v) => v.is_empty(),
                 _ => false,
-            }))
+            })
         }
         "isequal" => {
             // Same class, shape and values (NaN equal to nothing), as MATLAB's.
@@ -53,12 +51,26 @@ pub(super) fn function(name: &str, a: &mut Args, nargout: usize) -> R<Option<Val
                 );
             }
             let first = a.val(0);
-            scalar(truth((1..a.len()).all(|i| match (first, a.val(i)) {
+            yes((1..a.len()).all(|i| match (first, a.val(i)) {
                 (Value::Num(x), Value::Num(y)) => {
                     x.shape() == y.shape() && x.iter().zip(y.iter()).all(|(p, q)| p == q)
                 }
                 (x, y) => x == y,
-            })))
+            }))
+        }
+        "logical" => {
+            a.count(&[1])?;
+            let m = a.mat(0)?;
+            if let Some(k) = m.iter().position(|x| x.is_nan()) {
+                return a.fail(
+                    0,
+                    format!(
+                        "logical: element {} is NaN, which is neither true nor false",
+                        k + 1
+                    ),
+                );
+            }
+            Value::Num(Mat::logical(m.into_owned()))
         }
         "max" | "min" if a.len() == 2 => {
             // Elementwise, with scalar expansion; a number wins over NaN, as in MATLAB.
@@ -238,6 +250,11 @@ pub(super) fn function(name: &str, a: &mut Args, nargout: usize) -> R<Option<Val
     }))
 }
 
+/// A logical scalar.
+fn yes(c: bool) -> Value {
+    Value::Num(Mat::mask(DMatrix::from_element(1, 1, truth(c))))
+}
+
 /// 1 for true, 0 for false: MATLAB's logical values as numbers.
 fn truth(c: bool) -> f64 {
     if c {
@@ -265,8 +282,8 @@ fn reduce(name: &str, a: &mut Args, nargout: usize) -> R<Value> {
     let m = a.mat(0)?;
     if m.is_empty() {
         return match name {
-            "any" => Ok(scalar(0.0)),
-            "all" => Ok(scalar(1.0)),
+            "any" => Ok(yes(false)),
+            "all" => Ok(yes(true)),
             _ => a.fail(0, format!("{name} of an empty matrix")),
         };
     }
@@ -313,7 +330,12 @@ fn reduce(name: &str, a: &mut Args, nargout: usize) -> R<Value> {
         }
     };
     let (v, shape) = along(&m, dim, f);
-    Ok(Value::Num(DMatrix::from_vec(shape.0, shape.1, v).into()))
+    let out = DMatrix::from_vec(shape.0, shape.1, v);
+    Ok(Value::Num(if matches!(name, "any" | "all") {
+        Mat::mask(out)
+    } else {
+        out.into()
+    }))
 }
 
 /// Argument `i` as a dimension (1 down the columns, 2 along the rows, more: each element),

@@ -430,6 +430,7 @@ impl Session {
                 Ok(Value::Str(
                     match &vals[0].0 {
                         Value::Sym(_) => "sym",
+                        Value::Num(m) if m.is_logical() => "logical",
                         Value::Num(_) => "double",
                         Value::Str(_) => "char",
                         Value::Func(_) => "function_handle",

@@ -233,19 +233,44 @@ pub struct Lambda {
 /// b[(0, 0)] = 5.0;
 /// assert_eq!((a[(0, 0)], b[(0, 0)]), (1.0, 5.0));
 /// ```
+///
+/// A matrix of 0s and 1s may be MATLAB's `logical` class — what comparisons, `~`, `&`, `|`,
+/// `isnan`, `any`, `true`, `logical(x)` give — which indexes as a mask (`P(:, P(3, :) > 0)`
+/// picks the columns where it is 1) where a matrix of numbers indexes by position.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Mat(Rc<DMatrix<f64>>);
+pub struct Mat(Rc<DMatrix<f64>>, bool);
 
 impl Mat {
     /// The matrix itself, copied only if it is shared.
     pub fn into_matrix(self) -> DMatrix<f64> {
         Rc::try_unwrap(self.0).unwrap_or_else(|m| (*m).clone())
     }
+
+    /// A logical matrix: `m`'s entries made 1 where nonzero (NaN too) and 0 elsewhere.
+    pub fn logical(m: DMatrix<f64>) -> Mat {
+        Mat(Rc::new(m.map(|x| if x != 0.0 { 1.0 } else { 0.0 })), true)
+    }
+
+    /// A logical matrix of entries that are already 0 or 1 (a comparison's).
+    pub(super) fn mask(m: DMatrix<f64>) -> Mat {
+        debug_assert!(m.iter().all(|x| *x == 0.0 || *x == 1.0));
+        Mat(Rc::new(m), true)
+    }
+
+    /// The same entries, logical or not as `of` is (a transpose or an index of it).
+    pub(super) fn like(m: DMatrix<f64>, of: &Mat) -> Mat {
+        Mat(Rc::new(m), of.1)
+    }
+
+    /// Whether this is a logical matrix (a mask when it indexes).
+    pub fn is_logical(&self) -> bool {
+        self.1
+    }
 }
 
 impl From<DMatrix<f64>> for Mat {
     fn from(m: DMatrix<f64>) -> Mat {
-        Mat(Rc::new(m))
+        Mat(Rc::new(m), false)
     }
 }
 
