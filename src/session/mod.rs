@@ -27,6 +27,7 @@ mod builtins;
 mod complex;
 mod eval;
 mod files;
+mod indexing;
 pub mod interrupt;
 pub mod limits;
 mod numeric;
