@@ -542,6 +542,10 @@ fn array_functions_behave_as_matlabs() {
         ("repmat([1 2], 1e4, 1e4)", "limit"),
         ("repmat([1 2], -1, 2)", "a size must be a whole number"),
         (
+            "reshape(1:6, [2 3], 1)",
+            "reshape: a size must be one number",
+        ),
+        (
             "vecnorm([1 2], 0)",
             "vecnorm: the norm's p must be positive",
         ),
@@ -613,6 +617,9 @@ fn logical_values_index_as_masks() {
         ("class(isnan(1))", "ans =\n    'logical'\n"),
         ("class(any([1 0]))", "ans =\n    'logical'\n"),
         ("class(true(2))", "ans =\n    'logical'\n"),
+        ("class(1 && 0)", "ans =\n    'logical'\n"),
+        ("class(isrot(eye(3)))", "ans =\n    'logical'\n"),
+        ("x = [4 5]; x([1 && 1, 0 || 0])", "ans =\n    4\n"),
         ("class([true false])", "ans =\n    'logical'\n"),
         ("class([true 2])", "ans =\n    'double'\n"),
         ("class((1 == 1) + 1)", "ans =\n    'double'\n"),

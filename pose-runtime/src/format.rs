@@ -42,12 +42,10 @@ pub fn format_short(rows: &[Vec<f64>]) -> String {
         })
         .collect();
     let width = if all_int {
-        let finite = rows.iter().flatten().zip(cells.iter().flatten());
-        let (ints, words): (Vec<_>, Vec<_>) = finite.partition(|(v, _)| v.is_finite());
-        let most = |c: Vec<(&f64, &String)>| c.iter().map(|(_, s)| s.len()).max();
-        (most(ints).map_or(0, |n| n + 4))
-            .max(most(words).map_or(0, |n| n + 2))
-            .max(5)
+        // An integer's digits and four spaces; Inf, -Inf or NaN and two.
+        let room = |(v, c): (&f64, &String)| c.len() + if v.is_finite() { 4 } else { 2 };
+        let cells_of = rows.iter().flatten().zip(cells.iter().flatten());
+        cells_of.map(room).max().unwrap_or(5).max(5)
     } else {
         10
     };

@@ -943,7 +943,7 @@ impl Session {
                     let r = m.view((0, 0), (k, k)).transpose();
                     pose_runtime::group::check_rotation(r.as_slice(), k).is_ok()
                 };
-                scalar(ok as u8 as f64)
+                super::value::yes(ok)
             }
             "disp" => {
                 a.arity(&[1])?;

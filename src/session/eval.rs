@@ -1,8 +1,9 @@
 //! Numeric expressions: literals, names, operators, matrix literals, ranges and anonymous
 //! functions (indexing and indexed assignment are `indexing.rs`).
 
+use super::numeric::truth;
 use super::symbolic::{self as sym, constant, lift, sym_err};
-use super::value::{scalar, Lambda, Mat, Value};
+use super::value::{scalar, yes, Lambda, Mat, Value};
 use super::{err, idents, Session, R};
 use nalgebra::DMatrix;
 use pose_sym::lang::ast::{BinOp, Ex, ExKind, FunctionDef, Span, UnOp};
@@ -98,9 +99,9 @@ impl Session {
                 if matches!(op, BinOp::AndAnd | BinOp::OrOr) {
                     let x = self.truth(a)?;
                     if (*op == BinOp::AndAnd && !x) || (*op == BinOp::OrOr && x) {
-                        return Ok(scalar(x as u8 as f64));
+                        return Ok(yes(x));
                     }
-                    return Ok(scalar(self.truth(b)? as u8 as f64));
+                    return Ok(yes(self.truth(b)?));
                 }
                 // A chain `a + b + c …` is a left spine: walked without recursion, so its
                 // length is bounded by the parser's chain limit, not by the stack.
@@ -474,30 +475,23 @@ impl Session {
             )
         };
         // A macro, not a closure taking the operator: each arm's loop is then its own,
-        // the operator inlined. `lg!` for the comparisons and logical operators, whose
-        // result is logical.
+        // the operator inlined. `lg!` for the comparisons and logical operators: a
+        // predicate, whose results make a logical matrix.
         macro_rules! ew {
             ($f:expr) => {
+                ew!($f, Mat::from)
+            };
+            ($f:expr, $make:expr) => {
                 match elementwise(x, y, $f) {
-                    Some(m) => Ok(Value::Num(m.into())),
+                    Some(m) => Ok(Value::Num($make(m))),
                     None => shape_err(&format!("'{op}'")),
                 }
             };
         }
         macro_rules! lg {
-            ($f:expr) => {
-                match elementwise(x, y, $f) {
-                    Some(m) => Ok(Value::Num(Mat::mask(m))),
-                    None => shape_err(&format!("'{op}'")),
-                }
+            ($p:expr) => {
+                ew!(|a, b| truth(($p)(a, b)), Mat::mask)
             };
-        }
-        fn b(c: bool) -> f64 {
-            if c {
-                1.0
-            } else {
-                0.0
-            }
         }
         match op {
             BinOp::Add => ew!(|a, b| a + b),
@@ -505,14 +499,14 @@ impl Session {
             BinOp::ElMul => ew!(|a, b| a * b),
             BinOp::ElDiv => ew!(|a, b| a / b),
             BinOp::ElPow => ew!(f64::powf),
-            BinOp::Eq => lg!(|p, q| b(p == q)),
-            BinOp::Ne => lg!(|p, q| b(p != q)),
-            BinOp::Lt => lg!(|p, q| b(p < q)),
-            BinOp::Le => lg!(|p, q| b(p <= q)),
-            BinOp::Gt => lg!(|p, q| b(p > q)),
-            BinOp::Ge => lg!(|p, q| b(p >= q)),
-            BinOp::And => lg!(|p, q| b(p != 0.0 && q != 0.0)),
-            BinOp::Or => lg!(|p, q| b(p != 0.0 || q != 0.0)),
+            BinOp::Eq => lg!(|p, q| p == q),
+            BinOp::Ne => lg!(|p, q| p != q),
+            BinOp::Lt => lg!(|p, q| p < q),
+            BinOp::Le => lg!(|p, q| p <= q),
+            BinOp::Gt => lg!(|p, q| p > q),
+            BinOp::Ge => lg!(|p, q| p >= q),
+            BinOp::And => lg!(|p: f64, q: f64| p != 0.0 && q != 0.0),
+            BinOp::Or => lg!(|p: f64, q: f64| p != 0.0 || q != 0.0),
             BinOp::Mul if x.len() == 1 || y.len() == 1 => ew!(|a, b| a * b),
             BinOp::Mul if x.ncols() == y.nrows() => {
                 super::limits::check(x.nrows(), y.ncols(), s)?;

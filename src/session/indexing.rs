@@ -76,12 +76,7 @@ impl Session {
         }
         let mut ix = Vec::new();
         for (k, a) in args.iter().enumerate() {
-            let dim = match (args.len(), k) {
-                (1, _) => shape.0 * shape.1,
-                (_, 0) => shape.0,
-                _ => shape.1,
-            };
-            ix.push(self.positions(a, dim)?);
+            ix.push(self.positions(a, extent(shape, args.len(), k))?);
         }
         Ok(ix)
     }
@@ -195,7 +190,7 @@ impl Session {
                 Some(Value::Num(m)) => Grid::from_num(m.into_matrix()),
                 _ => Grid::from_num(DMatrix::zeros(0, 0)),
             };
-            let done = assign(&mut grid, &want, Grid::from_num((*src).clone()), 0.0, s);
+            let done = assign(&mut grid, &want, Grid::from_num(src.into_matrix()), 0.0, s);
             if done.is_ok() || existed {
                 let m = DMatrix::from_vec(grid.rows, grid.cols, grid.data);
                 self.vars.insert(name.to_string(), Value::Num(m.into()));
@@ -235,27 +230,18 @@ impl Session {
         let mut want = Vec::new();
         for (d, a) in idx.iter().enumerate() {
             // `end` is the current size of this dimension (A(end + 1) = x appends).
-            let dim = match (idx.len(), d) {
-                (1, _) => shape.0 * shape.1,
-                (_, 0) => shape.0,
-                _ => shape.1,
-            };
+            let dim = extent(shape, idx.len(), d);
             let v = match a.kind {
                 ExKind::Colon => None,
                 _ => {
                     let k = match self.with_end(dim, a)? {
                         // A mask: the positions where it is true (past the end they grow
                         // the matrix, as positions do).
-                        Value::Num(k) if k.is_logical() => Some(DMatrix::from_iterator(
-                            1,
-                            k.iter().filter(|x| **x != 0.0).count(),
-                            k.iter()
-                                .enumerate()
-                                .filter(|(_, x)| **x != 0.0)
-                                .map(|(i, _)| (i + 1) as f64),
-                        )),
-                        Value::Num(k) => Some(k.into_matrix()),
-                        Value::Sym(v) => constant(&v),
+                        Value::Num(k) if k.is_logical() => {
+                            Some(trues(&k).into_iter().map(|i| i as f64).collect::<Vec<_>>())
+                        }
+                        Value::Num(k) => Some(k.into_matrix().data.into()),
+                        Value::Sym(v) => constant(&v).map(|m| m.data.into()),
                         _ => None,
                     };
                     let limit = super::limits::MAX_ELEMENTS as f64;
@@ -293,18 +279,30 @@ impl Session {
 /// The positions (1-based) where a logical mask is true, in a dimension of `dim`: a mask
 /// may be shorter than the dimension, but not true past it.
 fn mask_positions(m: &DMatrix<f64>, dim: usize, s: Span) -> R<Vec<usize>> {
-    let out: Vec<usize> = m
-        .iter()
-        .enumerate()
-        .filter(|(_, x)| **x != 0.0)
-        .map(|(i, _)| i + 1)
-        .collect();
+    let out = trues(m);
     match out.last() {
         Some(&i) if i > dim => err(
             s,
             format!("a logical index is true at {i}, past the end of a dimension of {dim}"),
         ),
         _ => Ok(out),
+    }
+}
+
+/// The positions (1-based, in column order) where a mask is true.
+fn trues(m: &DMatrix<f64>) -> Vec<usize> {
+    (1..=m.len())
+        .filter(|&i| m.as_slice()[i - 1] != 0.0)
+        .collect()
+}
+
+/// The size of the dimension index `k` of `count` runs over in a matrix of `shape`: all its
+/// elements for one index, its rows or columns for two.
+fn extent(shape: (usize, usize), count: usize, k: usize) -> usize {
+    match (count, k) {
+        (1, _) => shape.0 * shape.1,
+        (_, 0) => shape.0,
+        _ => shape.1,
     }
 }
 

@@ -17,7 +17,7 @@
 //! ```
 
 use super::args::Args;
-use super::value::{Mat, Value};
+use super::value::{yes, Mat, Value};
 use super::R;
 use nalgebra::DMatrix;
 
@@ -250,13 +250,8 @@ pub(super) fn function(name: &str, a: &mut Args, nargout: usize) -> R<Option<Val
     }))
 }
 
-/// A logical scalar.
-fn yes(c: bool) -> Value {
-    Value::Num(Mat::mask(DMatrix::from_element(1, 1, truth(c))))
-}
-
 /// 1 for true, 0 for false: MATLAB's logical values as numbers.
-fn truth(c: bool) -> f64 {
+pub(super) fn truth(c: bool) -> f64 {
     if c {
         1.0
     } else {
@@ -276,9 +271,7 @@ fn reduce(name: &str, a: &mut Args, nargout: usize) -> R<Value> {
     } else {
         &[1, 2]
     })?;
-    if extremum && a.len() == 2 {
-        return a.fail(1, format!("{name} takes (A), (a, b) or (A, [], dim)"));
-    }
+    // (Two arguments to max and min are the elementwise form, taken before this.)
     let m = a.mat(0)?;
     if m.is_empty() {
         return match name {
@@ -535,8 +528,13 @@ fn sizes(a: &Args, total: usize) -> R<(usize, usize)> {
         Ok(x as usize)
     };
     let given: Vec<(usize, Option<f64>)> = if a.len() == 3 {
+        // Each a number, or `[]` for reshape's size that fits.
         (1..3)
-            .map(|i| Ok((i, a.mat(i)?.iter().next().copied())))
+            .map(|i| match &*a.mat(i)? {
+                m if m.is_empty() => Ok((i, None)),
+                m if m.len() == 1 => Ok((i, Some(m[0]))),
+                _ => a.fail(i, format!("{}: a size must be one number", a.name)),
+            })
             .collect::<R<_>>()?
     } else {
         let v = a.mat(1)?;

@@ -454,7 +454,7 @@ impl Session {
                             "length" => {
                                 super::value::scalar(if n == 0.0 { 0.0 } else { r.max(c) as f64 })
                             }
-                            _ => super::value::scalar((n == 0.0) as u8 as f64),
+                            _ => super::value::yes(n == 0.0),
                         })
                     }
                     _ => self.call_values(name, vals, s, 1),

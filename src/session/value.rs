@@ -337,6 +337,15 @@ pub fn scalar(v: f64) -> Value {
     Value::Num(DMatrix::from_element(1, 1, v).into())
 }
 
+/// A 1×1 logical value (MATLAB's `true` or `false`).
+pub fn yes(c: bool) -> Value {
+    Value::Num(Mat::mask(DMatrix::from_element(
+        1,
+        1,
+        if c { 1.0 } else { 0.0 },
+    )))
+}
+
 /// A numeric matrix from row-major data.
 pub fn rows(r: usize, c: usize, data: &[f64]) -> Value {
     Value::Num(DMatrix::from_row_slice(r, c, data).into())
