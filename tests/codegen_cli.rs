@@ -220,6 +220,59 @@ fn generated_locals_never_capture_a_parameter() {
     }
 }
 
+// Parameters named like the generator's own intermediates (`l1`, `l2`, …, which every
+// operation's `let`s once drew from a supply that did not know the parameters): each kernel
+// against an independent reference and against the same spec with the parameter renamed.
+pose::kernel! {
+    pub fn exp_l1(l1: Scalar, w: Vec3) -> UnitQuaternion { exp(l1 * w) }
+    pub fn exp_zq(zq: Scalar, w: Vec3) -> UnitQuaternion { exp(zq * w) }
+    pub fn twist_l1(l1: Scalar, s: Twist3) -> SE3 { exp(l1 * s) }
+    pub fn act_l2(l2: Scalar, q: UnitQuaternion, p: Vec3) -> Vec3 { q * (l2 * p) }
+    pub fn jac_l1(l1: Scalar, w: Vec3) -> (UnitQuaternion, Mat3) { with_jacobians(exp(l1 * w), w) }
+    pub fn jac_zq(zq: Scalar, w: Vec3) -> (UnitQuaternion, Mat3) { with_jacobians(exp(zq * w), w) }
+}
+
+#[test]
+fn intermediates_never_capture_a_parameter_named_like_them() {
+    let w = [0.3f64, -0.5, 0.7];
+    for k in [0.0f64, 1e-9, 0.8, -2.5] {
+        // exp of k·w as a unit quaternion: [cos(θ/2), sin(θ/2) ŵ], θ = |k w|.
+        let kw = nalgebra::Vector3::new(k * w[0], k * w[1], k * w[2]);
+        let want = nalgebra::UnitQuaternion::from_scaled_axis(kw);
+        let got = exp_l1(k, &w);
+        let wq = [want.w, want.i, want.j, want.k];
+        for i in 0..4 {
+            assert!((got[i] - wq[i]).abs() < 1e-14, "k {k}: {got:?} {wq:?}");
+        }
+        assert_eq!(got, exp_zq(k, &w));
+        assert_eq!(jac_l1(k, &w), jac_zq(k, &w));
+        // SE(3) exp of k·s against nalgebra's matrix exponential of the twist matrix.
+        let s = [0.4f64, -0.2, 0.9, 0.3, -0.5, 0.7];
+        let m = nalgebra::Matrix4::new(
+            0.0, -k * s[5], k * s[4], k * s[0],
+            k * s[5], 0.0, -k * s[3], k * s[1],
+            -k * s[4], k * s[3], 0.0, k * s[2],
+            0.0, 0.0, 0.0, 0.0,
+        )
+        .exp();
+        let t = twist_l1(k, &s);
+        for r in 0..3 {
+            for c in 0..3 {
+                assert!((t[3 * r + c] - m[(r, c)]).abs() < 1e-13, "k {k}: {t:?}");
+            }
+            assert!((t[9 + r] - m[(r, 3)]).abs() < 1e-13, "k {k}: {t:?}");
+        }
+        // q · (k p) against nalgebra's rotation of the scaled point.
+        let q = nalgebra::UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3);
+        let p = [1.0f64, -2.0, 0.5];
+        let want = q * nalgebra::Vector3::new(k * p[0], k * p[1], k * p[2]);
+        let got = act_l2(k, &[q.w, q.i, q.j, q.k], &p);
+        for i in 0..3 {
+            assert!((got[i] - want[i]).abs() < 1e-14, "k {k}: {got:?}");
+        }
+    }
+}
+
 #[test]
 fn codegen_prints_c_and_javascript_from_the_same_form() {
     let spec = "pub fn compose(a: SO2, b: SO2) -> SO2 { a * b }";

@@ -463,7 +463,7 @@ pub fn build(
         "log_with_jacobian" if matches!(args[0].kind, Kind::UnitQuaternion | Kind::SO3) => {
             want(1)?;
             let q = match args[0].kind {
-                Kind::SO3 => super::model::shepperd(&entries[0]),
+                Kind::SO3 => super::model::shepperd(&entries[0], fresh),
                 _ => Body::Leaf(entries[0].clone()),
             };
             Ok((
@@ -475,7 +475,7 @@ pub fn build(
             want(1)?;
             let k = args[0].kind;
             let t = group_tangent(k)?;
-            let value = args[0].log()?;
+            let value = args[0].log(fresh)?;
             let n = t.dim();
             let body = append_exp_jacobian(fresh, t, Which::RightInverse, &value.body, true);
             Ok((vec![value.kind, Kind::matrix(n, n)], body))

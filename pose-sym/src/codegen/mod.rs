@@ -321,7 +321,7 @@ impl Eval<'_> {
             }
             "log" => {
                 want(1)?;
-                lift(vals[0].log())
+                lift(vals[0].log(&mut self.fresh))
             }
             "to_matrix" => {
                 want(1)?;
@@ -329,7 +329,7 @@ impl Eval<'_> {
             }
             "from_matrix" => {
                 want(1)?;
-                lift(vals[0].from_matrix_in(self.cases))
+                lift(vals[0].from_matrix_in(self.cases, &mut self.fresh))
             }
             "rotx" | "roty" | "rotz" => {
                 want(1)?;
@@ -342,7 +342,7 @@ impl Eval<'_> {
             }
             "tr2angvec" => {
                 want(1)?;
-                lift(vals[0].to_angvec())
+                lift(vals[0].to_angvec(&mut self.fresh))
             }
             "revolute" => {
                 let refs: Vec<&Value> = vals.iter().collect();
@@ -389,7 +389,7 @@ impl Eval<'_> {
                 if !top {
                     return err(span, "`convert` must be the whole body (its target is the return kind)");
                 }
-                lift(vals[0].convert(self.ret))
+                lift(vals[0].convert(self.ret, &mut self.fresh))
             }
             "angvec2r" => {
                 want(2)?;
@@ -583,7 +583,11 @@ fn generate_in(
     let mut ev = Eval {
         params: &params,
         ret: parts[0],
-        fresh: Fresh::default(),
+        fresh: Fresh::avoiding(params.iter().flat_map(|(p, k)| {
+            let mut names = vec![p.clone()];
+            names.extend(k.symbols(p).iter().map(|s| s.to_string()));
+            names
+        })),
         cases: match lanes {
             Some(_) => model::Cases::Selects,
             None => model::Cases::Branches,

@@ -226,17 +226,34 @@ fn rotation_product(a: &[Expr], b: &[Expr]) -> Vec<Expr> {
     [r0, r1, r2].concat()
 }
 
-/// Fresh names for intermediate values within one kernel.
+/// The one supply of names for the intermediate values of one kernel: every `let` of every
+/// operation draws from it, so no two share a name, and it skips the names it was told to
+/// avoid — the parameters and their elements — so no intermediate captures an input (a
+/// parameter named `l1` once became the first `let`'s value).
 #[derive(Default)]
-pub struct Fresh(usize);
+pub struct Fresh {
+    next: usize,
+    taken: std::collections::BTreeSet<String>,
+}
 
 impl Fresh {
-    /// `n` fresh names `l1`, `l2`, ….
+    /// A supply that never gives one of `taken`.
+    pub fn avoiding(taken: impl IntoIterator<Item = String>) -> Fresh {
+        Fresh {
+            next: 0,
+            taken: taken.into_iter().collect(),
+        }
+    }
+
+    /// `n` fresh names `l1`, `l2`, … (skipping the names to avoid).
     pub fn names(&mut self, n: usize) -> Vec<Symbol> {
         (0..n)
-            .map(|_| {
-                self.0 += 1;
-                Symbol::new(&format!("l{}", self.0))
+            .map(|_| loop {
+                self.next += 1;
+                let name = format!("l{}", self.next);
+                if !self.taken.contains(&name) {
+                    break Symbol::new(&name);
+                }
             })
             .collect()
     }
@@ -617,7 +634,7 @@ impl Value {
                 kind: VQPose,
                 body: self.body.flat_map(&mut |a| vq_exp(fresh, a)),
             },
-            (Twist3, UnitDualQuaternion) => self.exp(SE3, fresh)?.convert(target)?,
+            (Twist3, UnitDualQuaternion) => self.exp(SE3, fresh)?.convert(target, fresh)?,
             (k, t) => {
                 return Err(format!(
                     "exp from {} to {} is not defined",
@@ -629,7 +646,7 @@ impl Value {
     }
 
     /// The principal logarithm.
-    pub fn log(&self) -> Result<Value, OpError> {
+    pub fn log(&self, fresh: &mut Fresh) -> Result<Value, OpError> {
         use Kind::*;
         Ok(match self.kind {
             SO2 => self.map(Scalar, |a| vec![a[1].atan2(&a[0])]),
@@ -642,46 +659,40 @@ impl Value {
                 kind: Vec(3),
                 body: self
                     .body
-                    .flat_map(&mut shepperd)
+                    .flat_map(&mut |r| shepperd(r, fresh))
                     .flat_map(&mut |q| quat_log(q)),
             },
             SE2 => Value {
                 kind: Twist2,
                 body: self.body.flat_map(&mut |a| se2_log(a)),
             },
-            SE3 => {
-                let mut fresh = Fresh(1000);
-                Value {
-                    kind: Twist3,
-                    body: self.body.flat_map(&mut |a| {
-                        let t = a[9..12].to_vec();
-                        shepperd(&a[..9])
-                            .flat_map(&mut |q| quat_log(q))
-                            .flat_map(&mut |w| se3_log_translation(&mut fresh, w, &t))
-                    }),
-                }
-            }
-            VQPose => {
-                let mut fresh = Fresh(2000);
-                Value {
-                    kind: Twist3,
-                    body: self.body.flat_map(&mut |a| vq_log(&mut fresh, a)),
-                }
-            }
-            UnitDualQuaternion => self.convert(SE3)?.log()?,
+            SE3 => Value {
+                kind: Twist3,
+                body: self.body.flat_map(&mut |a| {
+                    let t = a[9..12].to_vec();
+                    shepperd(&a[..9], fresh)
+                        .flat_map(&mut |q| quat_log(q))
+                        .flat_map(&mut |w| se3_log_translation(fresh, w, &t))
+                }),
+            },
+            VQPose => Value {
+                kind: Twist3,
+                body: self.body.flat_map(&mut |a| vq_log(fresh, a)),
+            },
+            UnitDualQuaternion => self.convert(SE3, fresh)?.log(fresh)?,
             k => return Err(format!("log is not defined for {}", k.name())),
         })
     }
 
     /// The unit quaternion of a rotation matrix, scalar part made non-negative (the Toolbox's
     /// convention at construction), its cases as branches.
-    pub fn from_matrix(&self) -> Result<Value, OpError> {
-        self.from_matrix_in(Cases::Branches)
+    pub fn from_matrix(&self, fresh: &mut Fresh) -> Result<Value, OpError> {
+        self.from_matrix_in(Cases::Branches, fresh)
     }
 
     /// [`from_matrix`](Self::from_matrix) with Shepperd's four cases written as `cases` says
     /// (the lane kernels select them).
-    pub fn from_matrix_in(&self, cases: Cases) -> Result<Value, OpError> {
+    pub fn from_matrix_in(&self, cases: Cases, fresh: &mut Fresh) -> Result<Value, OpError> {
         match self.kind {
             Kind::Mat(2) => return Ok(self.map(Kind::SO2, |m| vec![m[0].clone(), m[2].clone()])),
             Kind::Mat(3) => {
@@ -709,7 +720,7 @@ impl Value {
         }
         Ok(Value {
             kind: Kind::UnitQuaternion,
-            body: self.body.flat_map(&mut |r| shepperd_nonneg(r, cases)),
+            body: self.body.flat_map(&mut |r| shepperd_nonneg(r, cases, fresh)),
         })
     }
 
@@ -748,17 +759,17 @@ impl Value {
     /// Conversion to another representation of the same group element: SE3 ↔ unit dual
     /// quaternion (real part q, dual part ½ t q), SE3 ↔ vector–quaternion pose, SO3 ↔ unit
     /// quaternion.
-    pub fn convert(&self, target: Kind) -> Result<Value, OpError> {
+    pub fn convert(&self, target: Kind, fresh: &mut Fresh) -> Result<Value, OpError> {
         use Kind::*;
         // The unit quaternion (s ≥ 0) of an SE3 leaf's rotation, then `f` of (q, t).
-        let from_se3 = |f: &LeafFn| {
+        let mut from_se3 = |f: &LeafFn| {
             self.body.flat_map(&mut |a| {
                 let t = a[9..12].to_vec();
-                shepperd_nonneg(&a[..9], Cases::Branches).map(&mut |q| f(q, &t))
+                shepperd_nonneg(&a[..9], Cases::Branches, fresh).map(&mut |q| f(q, &t))
             })
         };
         Ok(match (self.kind, target) {
-            (SO3, UnitQuaternion) => self.from_matrix()?,
+            (SO3, UnitQuaternion) => self.from_matrix(fresh)?,
             (UnitQuaternion, SO3) => self.to_matrix()?,
             (SE3, VQPose) => Value {
                 kind: VQPose,
@@ -887,8 +898,8 @@ impl Value {
     }
 
     /// `tr2angvec(R)`: `[θ, v̂]` with θ in [0, π]; the axis is 0 for the identity.
-    pub fn to_angvec(&self) -> Result<Value, OpError> {
-        let w = self.log()?;
+    pub fn to_angvec(&self, fresh: &mut Fresh) -> Result<Value, OpError> {
+        let w = self.log(fresh)?;
         if w.kind != Kind::Vec(3) {
             return Err(format!("tr2angvec needs an SO3, got {}", self.kind.name()));
         }
@@ -1202,16 +1213,16 @@ pub enum Cases {
 
 /// Shepperd's method: the quaternion of a rotation matrix from its largest of (trace,
 /// diagonal), so the square root is never of a small number.
-pub(super) fn shepperd(r: &[Expr]) -> Body {
-    shepperd_with(r, false, Cases::Branches)
+pub(super) fn shepperd(r: &[Expr], fresh: &mut Fresh) -> Body {
+    shepperd_with(r, false, Cases::Branches, fresh)
 }
 
 /// Shepperd's method with the representative s ≥ 0: the trace case's s = √(1 + tr)/2 is
 /// never negative, and each diagonal case is multiplied by select(s < 0, −1, 1) — a product,
 /// not a branch, since a random rotation's sign is random (the branch mispredicted half the
 /// time: R → q at 1M rotations ran at 0.78× nalgebra).
-pub(super) fn shepperd_nonneg(r: &[Expr], cases: Cases) -> Body {
-    shepperd_with(r, true, cases)
+pub(super) fn shepperd_nonneg(r: &[Expr], cases: Cases, fresh: &mut Fresh) -> Body {
+    shepperd_with(r, true, cases, fresh)
 }
 
 /// One case of Shepperd's method: the argument of its square root, and where each of
@@ -1220,7 +1231,7 @@ pub(super) fn shepperd_nonneg(r: &[Expr], cases: Cases) -> Body {
 /// lane form selects the numerators (the argument among them) before one product each.
 type ShepperdCase = (Expr, [Option<Expr>; 4]);
 
-fn shepperd_with(r: &[Expr], nonneg: bool, cases: Cases) -> Body {
+fn shepperd_with(r: &[Expr], nonneg: bool, cases: Cases, fresh: &mut Fresh) -> Body {
     let e = |i: usize, j: usize| r[i * 3 + j].clone();
     let one = Expr::one();
     let trace = e(0, 0) + e(1, 1) + e(2, 2);
@@ -1298,7 +1309,7 @@ fn shepperd_with(r: &[Expr], nonneg: bool, cases: Cases) -> Body {
         }
         Cases::Selects => {
             // The halves, and r00 + r11 of the trace (as the branch form sums it), by lets.
-            let names = Fresh(3000).names(9);
+            let names = fresh.names(9);
             let h: Vec<Expr> = names.iter().map(Expr::symbol).collect();
             conds[0] = positive(&h[8] + e(2, 2));
             // The same choice as the branches, as nested selects of the four cases' values.
