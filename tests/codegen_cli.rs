@@ -249,10 +249,22 @@ fn intermediates_never_capture_a_parameter_named_like_them() {
         // SE(3) exp of k·s against nalgebra's matrix exponential of the twist matrix.
         let s = [0.4f64, -0.2, 0.9, 0.3, -0.5, 0.7];
         let m = nalgebra::Matrix4::new(
-            0.0, -k * s[5], k * s[4], k * s[0],
-            k * s[5], 0.0, -k * s[3], k * s[1],
-            -k * s[4], k * s[3], 0.0, k * s[2],
-            0.0, 0.0, 0.0, 0.0,
+            0.0,
+            -k * s[5],
+            k * s[4],
+            k * s[0],
+            k * s[5],
+            0.0,
+            -k * s[3],
+            k * s[1],
+            -k * s[4],
+            k * s[3],
+            0.0,
+            k * s[2],
+            0.0,
+            0.0,
+            0.0,
+            0.0,
         )
         .exp();
         let t = twist_l1(k, &s);

@@ -305,7 +305,8 @@ pub fn tr2rpy(r: &Matrix3<f64>, order: RpyOrder) -> Vector3<f64> {
 
 /// `angvec2r(θ, v)`: Rodrigues' formula about `v` normalised (Eq. 2.18).
 pub fn angvec2r(theta: f64, v: &Vector3<f64>) -> Matrix3<f64> {
-    m3(&k::so3_from_angvec(theta, &[v[0], v[1], v[2]]))
+    let v = crate::group::in_norm_range([v[0], v[1], v[2]]);
+    m3(&k::so3_from_angvec(theta, &v))
 }
 
 /// `angvec2tr(θ, v)`.

@@ -209,3 +209,24 @@ fn det(r: &[f64], n: usize) -> f64 {
             + r[2] * (r[3] * r[7] - r[4] * r[6])
     }
 }
+
+/// `v` brought into the range where the sum of its squares neither overflows nor underflows,
+/// for a kernel that divides by its norm (a direction or a unit quaternion is the same for
+/// every positive multiple): divided by its largest magnitude when that lies outside
+/// [1e-18, 1e18] (whose squares, four of them summed, are normal in f32 as in f64), else
+/// unchanged. `[1e308, 1e308, 0, 0]` as a quaternion is then ½√2 (1, 1, 0, 0), not 0.
+///
+/// ```
+/// use pose_runtime::group::in_norm_range;
+/// assert_eq!(in_norm_range([1e308, -1e308, 0.0]), [1.0, -1.0, 0.0]);
+/// assert_eq!(in_norm_range([3.0, 4.0]), [3.0, 4.0]);
+/// ```
+pub fn in_norm_range<T: Real, const N: usize>(v: [T; N]) -> [T; N] {
+    let m = v.iter().fold(T::lit(0.0), |a, x| a.max(x.abs()));
+    let f = m.to_f64();
+    if f == 0.0 || !f.is_finite() || (1e-18..=1e18).contains(&f) {
+        v
+    } else {
+        v.map(|x| x / m)
+    }
+}

@@ -263,7 +263,7 @@ impl Session {
                 a.count(&[2])?;
                 let t = ang(a.num(0)?);
                 let v = a.vec3(1)?;
-                if v.norm() == 0.0 {
+                if v.iter().all(|x| *x == 0.0) {
                     return a.fail(1, format!("{name}: the axis has zero length"));
                 }
                 let r = c::angvec2r(t, &v);
@@ -276,9 +276,11 @@ impl Session {
             "tr2angvec" => {
                 a.count(&[1])?;
                 let (t, v) = c::tr2angvec(&a.rot3(0)?);
+                // The angle in the unit asked for ('deg' as the Toolbox's option).
+                let (t, unit) = if deg { (t.to_degrees(), "deg") } else { (t, "rad") };
                 if nargout == 0 {
                     self.out.push_str(&format!(
-                        "Rotation: {t:.6} rad x [{:.6} {:.6} {:.6}]\n",
+                        "Rotation: {t:.6} {unit} x [{:.6} {:.6} {:.6}]\n",
                         v[0], v[1], v[2]
                     ));
                     return Ok(Value::Nothing);
@@ -566,16 +568,16 @@ impl Session {
                             if v.iter().any(|x| !x.is_finite()) {
                                 return a.fail(0, "UnitQuaternion: an element is NaN or infinite");
                             }
-                            let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-                            if n == 0.0 {
+                            if v.iter().all(|x| *x == 0.0) {
                                 return a.fail(
                                     0,
                                     "UnitQuaternion: [0 0 0 0] has zero norm: a rotation needs a non-zero quaternion",
                                 );
                             }
-                            // As given, normalised: the Toolbox keeps the sign (only
+                            // As given, normalised (a norm that neither overflows nor
+                            // underflows): the Toolbox keeps the sign (only
                             // UnitQuaternion(R) chooses s >= 0).
-                            Value::Quat([v[0] / n, v[1] / n, v[2] / n, v[3] / n])
+                            Value::Quat(super::objects::qunit(&[v[0], v[1], v[2], v[3]]))
                         }
                     }
                 }
@@ -930,6 +932,9 @@ impl Session {
                 rows(1, n, &v)
             }
             "isrot" | "ishomog" | "isrot2" | "ishomog2" => {
+                // As the Toolbox: the shape alone, and with 'check' the rotation part
+                // (‖RᵀR − I‖₂ and |det R − 1| within 10 eps) and a homogeneous bottom row.
+                let check = a.flag("check");
                 a.count(&[1])?;
                 let m = a.mat(0)?;
                 let n = match name {
@@ -938,11 +943,19 @@ impl Session {
                     "isrot2" => 2,
                     _ => 3,
                 };
-                let ok = m.shape() == (n, n) && {
-                    let k = if name.starts_with("ishomog") { n - 1 } else { n };
-                    let r = m.view((0, 0), (k, k)).transpose();
-                    pose_runtime::group::check_rotation(r.as_slice(), k).is_ok()
-                };
+                let homog = name.starts_with("ishomog");
+                let ok = m.shape() == (n, n)
+                    && (!check || {
+                        let k = if homog { n - 1 } else { n };
+                        let r = m.view((0, 0), (k, k)).into_owned();
+                        let e = r.transpose() * &r - DMatrix::identity(k, k);
+                        let tol = 10.0 * f64::EPSILON;
+                        let bottom = (0..n).all(|j| m[(n - 1, j)] == if j == n - 1 { 1.0 } else { 0.0 });
+                        e.iter().all(|x| x.is_finite())
+                            && e.clone().symmetric_eigenvalues().amax() <= tol
+                            && (r.determinant() - 1.0).abs() <= tol
+                            && (!homog || bottom)
+                    });
                 super::value::yes(ok)
             }
             "disp" => {

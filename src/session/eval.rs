@@ -1,7 +1,7 @@
 //! Numeric expressions: literals, names, operators, matrix literals, ranges and anonymous
 //! functions (indexing and indexed assignment are `indexing.rs`).
 
-use super::numeric::truth;
+use super::numeric::{no_nan_truth, truth};
 use super::symbolic::{self as sym, constant, lift, sym_err};
 use super::value::{scalar, yes, Lambda, Mat, Value};
 use super::{err, idents, Session, R};
@@ -74,13 +74,16 @@ impl Session {
                             .map(Value::Sym)
                             .map_err(sym_err)
                     }
-                    (UnOp::Not, Value::Num(m)) => Ok(Value::Num(Mat::mask(m.map(|a| {
-                        if a == 0.0 {
-                            1.0
-                        } else {
-                            0.0
-                        }
-                    })))),
+                    (UnOp::Not, Value::Num(m)) => {
+                        no_nan_truth(&m, "'~'", e.span)?;
+                        Ok(Value::Num(Mat::mask(m.map(|a| {
+                            if a == 0.0 {
+                                1.0
+                            } else {
+                                0.0
+                            }
+                        }))))
+                    }
                     (op, v) => err(
                         e.span,
                         format!("'{op}' is not defined for a {}", v.type_name()),
@@ -505,8 +508,15 @@ impl Session {
             BinOp::Le => lg!(|p, q| p <= q),
             BinOp::Gt => lg!(|p, q| p > q),
             BinOp::Ge => lg!(|p, q| p >= q),
-            BinOp::And => lg!(|p: f64, q: f64| p != 0.0 && q != 0.0),
-            BinOp::Or => lg!(|p: f64, q: f64| p != 0.0 || q != 0.0),
+            BinOp::And | BinOp::Or => {
+                no_nan_truth(x, &format!("'{op}'"), s)?;
+                no_nan_truth(y, &format!("'{op}'"), s)?;
+                if op == BinOp::And {
+                    lg!(|p: f64, q: f64| p != 0.0 && q != 0.0)
+                } else {
+                    lg!(|p: f64, q: f64| p != 0.0 || q != 0.0)
+                }
+            }
             BinOp::Mul if x.len() == 1 || y.len() == 1 => ew!(|a, b| a * b),
             BinOp::Mul if x.ncols() == y.nrows() => {
                 super::limits::check(x.nrows(), y.ncols(), s)?;

@@ -12,31 +12,43 @@ use std::path::Path;
 /// Reads a matrix from a CSV file; every field must be a number and every row as long as
 /// the first.
 pub fn read(path: &str, at: Span) -> R<DMatrix<f64>> {
-    let meta = std::fs::metadata(path).or_else(|e| err(at, format!("readmatrix: {path}: {e}")))?;
-    if meta.len() > MAX_SCRIPT {
+    // Read at most one byte past the limit, whatever the file is: a device such as
+    // /dev/zero reports no length and never ends.
+    let file = std::fs::File::open(Path::new(path))
+        .or_else(|e| err(at, format!("readmatrix: {path}: {e}")))?;
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut std::io::Read::take(file, MAX_SCRIPT + 1), &mut bytes)
+        .or_else(|e| err(at, format!("readmatrix: {path}: {e}")))?;
+    if bytes.len() as u64 > MAX_SCRIPT {
         return err(
             at,
             format!("readmatrix: {path} is more than {MAX_SCRIPT} bytes, the session's limit"),
         );
     }
-    let text = std::fs::read_to_string(Path::new(path))
-        .or_else(|e| err(at, format!("readmatrix: {path}: {e}")))?;
+    let text = match String::from_utf8(bytes) {
+        Ok(t) => t,
+        Err(e) => {
+            return err(
+                at,
+                format!(
+                    "readmatrix: {path}: byte {} is not UTF-8 text",
+                    e.utf8_error().valid_up_to() + 1
+                ),
+            )
+        }
+    };
     let mut data = Vec::new();
     let mut cols = None;
     let mut rows = 0;
     // One buffer for every line's fields (a million lines, a million vectors otherwise).
     let mut fields: Vec<&str> = Vec::new();
     for (l, line) in text.lines().enumerate() {
-        let line = line.trim();
+        let line = line.trim_matches(|c: char| c == ' ' || c == '\r');
         if line.is_empty() {
             continue;
         }
         fields.clear();
-        // A closure, not the array of separators clippy suggests: that read 1M rows in
-        // 420-437 ms, this in 257-299.
-        #[allow(clippy::manual_pattern_char_comparison)]
-        let separator = |c: char| matches!(c, ',' | ';' | '\t' | ' ');
-        fields.extend(line.split(separator).filter(|f| !f.is_empty()));
+        split_fields(line, &mut fields);
         match cols {
             None => cols = Some(fields.len()),
             Some(n) if n != fields.len() => {
@@ -74,9 +86,34 @@ pub fn read(path: &str, at: Span) -> R<DMatrix<f64>> {
     Ok(DMatrix::from_row_slice(rows, cols, &data))
 }
 
+/// The fields of a line as MATLAB's readmatrix reads them: a comma, semicolon or tab ends
+/// a field, so two in a row leave an empty field between them (read as NaN); runs of spaces
+/// separate fields as one.
+fn split_fields<'a>(line: &'a str, fields: &mut Vec<&'a str>) {
+    // Closures, not the arrays of separators clippy suggests: those read 1M rows in
+    // 420-437 ms, these in 257-299.
+    #[allow(clippy::manual_pattern_char_comparison)]
+    let hard = |c: char| matches!(c, ',' | ';' | '\t');
+    if !line.contains(hard) {
+        fields.extend(line.split(' ').filter(|f| !f.is_empty()));
+        return;
+    }
+    for part in line.split(hard) {
+        let part = part.trim_matches(' ');
+        if part.is_empty() {
+            fields.push("");
+        } else {
+            fields.extend(part.split(' ').filter(|f| !f.is_empty()));
+        }
+    }
+}
+
 /// A field's number: decimal (Rust's `f64` syntax: `1e-7`, `.5`, `+3`), or `NaN`, `Inf`,
 /// `-Inf`, `Infinity` in any case — all of which Rust's parser takes.
 fn number(f: &str) -> Option<f64> {
+    if f.is_empty() {
+        return Some(f64::NAN);
+    }
     f.parse::<f64>().ok()
 }
 

@@ -477,7 +477,10 @@ impl Session {
 
     fn truth(&mut self, c: &Ex) -> R<bool> {
         match self.eval(c)? {
-            Value::Num(m) => Ok(!m.is_empty() && m.iter().all(|x| *x != 0.0)),
+            Value::Num(m) => {
+                numeric::no_nan_truth(&m, "a condition", c.span)?;
+                Ok(!m.is_empty() && m.iter().all(|x| *x != 0.0))
+            }
             Value::Str(s) => Ok(!s.is_empty()),
             Value::Sym(v) => {
                 let simple = self.simplify_sym(&v);
@@ -514,24 +517,30 @@ impl Session {
         match name {
             "syms" => {
                 let mut names: Vec<String> = Vec::new();
+                let mut flags: Vec<&String> = Vec::new();
                 for w in words {
                     match w.as_str() {
-                        "real" | "positive" => {
+                        "real" | "positive" | "clear" => {
                             if names.is_empty() {
                                 return err(
                                     span,
                                     format!("syms: '{w}' comes after the names: syms x y {w}"),
                                 );
                             }
-                            for n in &names {
-                                self.assume_word(n, &Value::Str(w.clone()), span)?;
-                            }
+                            flags.push(w);
                         }
                         _ => names.push(self.symbol_name(w, span)?),
                     }
                 }
                 if names.is_empty() {
                     return err(span, "syms needs names: syms theta");
+                }
+                // As MATLAB's syms: a fresh variable, nothing assumed about it but the flags.
+                for n in &names {
+                    self.assumptions.forget(n);
+                    for w in &flags {
+                        self.assume_word(n, &Value::Str((*w).clone()), span)?;
+                    }
                 }
                 for n in names {
                     let v = Value::Sym(SymValue::Scalar(pose_sym::Expr::sym(&n)));

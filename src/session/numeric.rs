@@ -18,8 +18,9 @@
 
 use super::args::Args;
 use super::value::{yes, Mat, Value};
-use super::R;
+use super::{err, R};
 use nalgebra::DMatrix;
+use pose_sym::lang::ast::Span;
 
 /// The numeric side of one of this module's functions, or `None` for another name.
 pub(super) fn function(name: &str, a: &mut Args, nargout: usize) -> R<Option<Value>> {
@@ -248,6 +249,27 @@ pub(super) fn function(name: &str, a: &mut Args, nargout: usize) -> R<Option<Val
         }
         _ => return Ok(None),
     }))
+}
+
+/// MATLAB's refusal to read NaN as a truth value (`if NaN`, `~NaN`, `NaN & 1`, `NaN && 1`:
+/// "NaN's cannot be converted to logicals"): the error naming the first NaN element.
+pub(super) fn no_nan_truth(m: &nalgebra::DMatrix<f64>, what: &str, s: Span) -> R<()> {
+    match m.iter().position(|x| x.is_nan()) {
+        None => Ok(()),
+        Some(_) if m.len() == 1 => err(
+            s,
+            format!(
+                "{what}: NaN cannot be converted to a logical value (it is neither true nor false)"
+            ),
+        ),
+        Some(k) => err(
+            s,
+            format!(
+                "{what}: element {} is NaN, which cannot be converted to a logical value",
+                k + 1
+            ),
+        ),
+    }
 }
 
 /// 1 for true, 0 for false: MATLAB's logical values as numbers.

@@ -117,8 +117,8 @@ fn qinv(a: &[f64; 4]) -> [f64; 4] {
     quat(&c::qinv(&qv(a)))
 }
 
-fn qunit(a: &[f64; 4]) -> [f64; 4] {
-    k::quat_normalize(a)
+pub(super) fn qunit(a: &[f64; 4]) -> [f64; 4] {
+    k::quat_normalize(&pose_runtime::group::in_norm_range(*a))
 }
 
 /// A unit quaternion from a rotation matrix, scalar part made non-negative.

@@ -674,15 +674,22 @@ impl Session {
     pub(super) fn assume_word(&mut self, n: &str, w: &Value, s: Span) -> R<()> {
         match w {
             Value::Str(k) if k == "real" => Ok(()),
+            // MATLAB's assume(x, 'clear') and syms x clear: nothing assumed about x.
+            Value::Str(k) if k == "clear" => {
+                self.assumptions.forget(n);
+                Ok(())
+            }
             Value::Str(k) if k == "positive" => {
                 self.assumptions.assume_positive(n);
                 Ok(())
             }
             Value::Str(k) => err(
                 s,
-                format!("unknown assumption '{k}': use 'real' or 'positive', or assume(x > 0)"),
+                format!(
+                    "unknown assumption '{k}': use 'real', 'positive' or 'clear', or assume(x > 0)"
+                ),
             ),
-            _ => err(s, "the assumption must be 'real' or 'positive'"),
+            _ => err(s, "the assumption must be 'real', 'positive' or 'clear'"),
         }
     }
 }

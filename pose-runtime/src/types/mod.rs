@@ -218,7 +218,10 @@ impl<T: Real> SO3<T> {
         if v.iter().all(|x| x.to_f64() == 0.0) {
             return Err(PoseError::ZeroNorm);
         }
-        Ok(SO3(k::so3_from_angvec(theta, &v)))
+        Ok(SO3(k::so3_from_angvec(
+            theta,
+            &crate::group::in_norm_range(v),
+        )))
     }
     /// From a row-major matrix, validated (finite, orthonormal within
     /// [`crate::group::ORTHONORMAL_TOLERANCE`], determinant +1).
@@ -394,7 +397,7 @@ impl<T: Real> UnitQuaternion<T> {
         if q.iter().all(|x| x.to_f64() == 0.0) {
             return Err(PoseError::ZeroNorm);
         }
-        let u = k::quat_normalize(&q);
+        let u = k::quat_normalize(&crate::group::in_norm_range(q));
         Ok(UnitQuaternion(if u[0].to_f64() < 0.0 {
             u.map(|x| -x)
         } else {

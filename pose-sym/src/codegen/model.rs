@@ -720,7 +720,9 @@ impl Value {
         }
         Ok(Value {
             kind: Kind::UnitQuaternion,
-            body: self.body.flat_map(&mut |r| shepperd_nonneg(r, cases, fresh)),
+            body: self
+                .body
+                .flat_map(&mut |r| shepperd_nonneg(r, cases, fresh)),
         })
     }
 

@@ -59,6 +59,19 @@ pub fn parse(src: &str) -> Result<Vec<Stmt>, ParseError> {
         index_depth: 0,
     };
     let body = p.block(&[])?;
+    // MATLAB refuses two local functions of one name in a file.
+    let mut defined = std::collections::BTreeSet::new();
+    for st in &body {
+        if let StmtKind::Function(f) = &st.kind {
+            if !defined.insert(f.name.as_str()) {
+                return Err(ParseError::new(
+                    st.span.line,
+                    st.span.col,
+                    &format!("the function '{}' is defined twice in this script", f.name),
+                ));
+            }
+        }
+    }
     if !matches!(p.peek().tok, Tok::Eof) {
         let t = p.peek();
         return Err(ParseError::new(
@@ -364,12 +377,28 @@ impl Parser {
                 )),
             }
         };
+        // MATLAB refuses a name used twice among the inputs or among the outputs.
+        let once = |names: &[String], n: &str, at: Span, what: &str| {
+            if names.iter().any(|m| m == n) {
+                Err(ParseError::new(
+                    at.line,
+                    at.col,
+                    &format!("the {what} '{n}' is named twice in the function line"),
+                ))
+            } else {
+                Ok(())
+            }
+        };
         let mut outputs = Vec::new();
         if self.is_op("[") {
             self.next();
             loop {
+                let at = self.span();
                 match self.next().tok {
-                    Tok::Ident(n) => outputs.push(n),
+                    Tok::Ident(n) => {
+                        once(&outputs, &n, at, "output")?;
+                        outputs.push(n)
+                    }
                     Tok::Op(",") => {}
                     Tok::Op("]") => break,
                     t => {
@@ -391,8 +420,12 @@ impl Parser {
             let open = self.span();
             self.next();
             loop {
+                let at = self.span();
                 match self.next().tok {
-                    Tok::Ident(n) => params.push(n),
+                    Tok::Ident(n) => {
+                        once(&params, &n, at, "input")?;
+                        params.push(n)
+                    }
                     Tok::Op(",") => {}
                     Tok::Op(")") => break,
                     Tok::Op("~") => params.push("~".into()),

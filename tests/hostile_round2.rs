@@ -1,0 +1,237 @@
+//! The second hostile round (issue 27): each class where pose once printed a confident,
+//! wrong answer, now the documented behaviour of MATLAB, the Symbolic Math Toolbox or the
+//! book's Toolbox, or a clear error. One test a class; the documentation each follows is
+//! cited in it.
+
+use pose::session::Session;
+
+fn session() -> Session {
+    Session::with_plot_dir(std::env::temp_dir().join("pose-hostile2"))
+}
+
+/// Runs `src` in a fresh session: its printed output, or the error's message.
+fn run(src: &str) -> Result<String, String> {
+    let mut s = session();
+    match s.run(src) {
+        Ok(()) => Ok(s.take_output()),
+        Err(e) => Err(e.message),
+    }
+}
+
+/// The numbers `src` prints last as `name = …`, read back.
+fn numbers(src: &str) -> Vec<f64> {
+    let out = run(src).unwrap_or_else(|e| panic!("{src}: {e}"));
+    let body = out.rsplit(" =\n").next().unwrap();
+    body.split_whitespace()
+        .map(|w| w.trim_matches('\''))
+        .map(|w| w.parse::<f64>().unwrap_or_else(|_| panic!("{src}: {out}")))
+        .collect()
+}
+
+fn fails_with(src: &str, phrase: &str) {
+    match run(src) {
+        Ok(out) => panic!("{src}: expected an error with '{phrase}', printed {out}"),
+        Err(m) => assert!(m.contains(phrase), "{src}: {m}"),
+    }
+}
+
+#[test]
+fn syms_makes_a_fresh_variable_without_assumptions() {
+    // MATLAB, syms: "syms x … clears all assumptions" on x (and 'clear' as an option of
+    // assume and syms removes them).
+    assert_eq!(
+        run("syms x; assume(x > 0); syms x; y = simplify(sqrt(x^2))").unwrap(),
+        "y =\n    abs(x)\n"
+    );
+    assert_eq!(
+        run("syms x; assume(x > 0); assume(x, 'clear'); y = simplify(sqrt(x^2))").unwrap(),
+        "y =\n    abs(x)\n"
+    );
+    assert_eq!(
+        run("syms x; assume(x > 0); syms x clear; y = simplify(sqrt(x^2))").unwrap(),
+        "y =\n    abs(x)\n"
+    );
+    // What is assumed still holds until then, and syms x positive sets it afresh.
+    assert_eq!(
+        run("syms x; assume(x > 0); y = simplify(sqrt(x^2))").unwrap(),
+        "y =\n    x\n"
+    );
+    assert_eq!(
+        run("syms x; assume(x < 0); syms x positive; y = simplify(sqrt(x^2))").unwrap(),
+        "y =\n    x\n"
+    );
+}
+
+#[test]
+fn nan_is_neither_true_nor_false() {
+    // MATLAB: "NaN's cannot be converted to logicals" for if, while, ~, &, |, && and ||.
+    for src in [
+        "if NaN, x = 1; end",
+        "while NaN, x = 1; end",
+        "x = ~NaN",
+        "x = NaN && 1",
+        "x = 1 && NaN",
+        "x = 0 || NaN",
+        "x = [1 NaN] & 1",
+        "x = 1 | [0 NaN]",
+        "if [1 NaN], x = 1; end",
+    ] {
+        fails_with(src, "NaN");
+    }
+    // Short-circuiting never looks at what it skips, as in MATLAB.
+    assert_eq!(numbers("x = 0 && NaN"), [0.0]);
+    assert_eq!(numbers("x = 1 || NaN"), [1.0]);
+    // Other values as before: nonzero true, empty false.
+    assert_eq!(numbers("if [1 2], x = 1; else, x = 2; end; x"), [1.0]);
+    assert_eq!(numbers("if [], x = 1; else, x = 2; end; x"), [2.0]);
+    assert_eq!(numbers("x = ~[0 3 Inf]"), [1.0, 0.0, 0.0]);
+}
+
+#[test]
+fn ishomog_and_isrot_test_the_shape_and_with_check_the_contents() {
+    // The Toolbox's ishomog(T) tests the size alone; ishomog(T, 'check') also the rotation
+    // (‖RᵀR − I‖ and |det R − 1| within 10 eps) and the bottom row [0 0 0 1]. Likewise isrot,
+    // isrot2 and ishomog2.
+    let bad_row = "T = [rotx(0.3) [1;2;3]; 1 0 0 1];";
+    assert_eq!(numbers(&format!("{bad_row} x = ishomog(T)")), [1.0]);
+    assert_eq!(
+        numbers(&format!("{bad_row} x = ishomog(T, 'check')")),
+        [0.0]
+    );
+    assert_eq!(
+        numbers("x = ishomog(transl(1, 2, 3) * trotx(0.4), 'check')"),
+        [1.0]
+    );
+    assert_eq!(numbers("x = ishomog(ones(4))"), [1.0]);
+    assert_eq!(numbers("x = ishomog(ones(4), 'check')"), [0.0]);
+    assert_eq!(numbers("x = ishomog(eye(3))"), [0.0]);
+    assert_eq!(numbers("x = isrot(ones(3))"), [1.0]);
+    assert_eq!(numbers("x = isrot(ones(3), 'check')"), [0.0]);
+    assert_eq!(numbers("x = isrot(rotz(2), 'check')"), [1.0]);
+    // A reflection is orthonormal but has det −1.
+    assert_eq!(numbers("x = isrot(diag([1 1 -1]), 'check')"), [0.0]);
+    assert_eq!(numbers("x = isrot2(rot2(1), 'check')"), [1.0]);
+    assert_eq!(numbers("x = isrot2(2 * rot2(1), 'check')"), [0.0]);
+    assert_eq!(numbers("x = ishomog2(trot2(1), 'check')"), [1.0]);
+    assert_eq!(
+        numbers("T = trot2(1); T(3, 1) = 1e-3; x = [ishomog2(T) ishomog2(T, 'check')]"),
+        [1.0, 0.0]
+    );
+    // 1e-13 off orthonormal is past 10 eps.
+    assert_eq!(
+        numbers("R = rotx(0.3); R(1, 1) = R(1, 1) + 1e-13; x = [isrot(R) isrot(R, 'check')]"),
+        [1.0, 0.0]
+    );
+    fails_with("x = isrot(eye(3), 'verify')", "unknown option");
+}
+
+#[test]
+fn norms_of_huge_and_tiny_vectors_neither_overflow_nor_underflow() {
+    // The direction of [1e308 1e308 0 0] is that of [1 1 0 0].
+    let h = 0.5f64.sqrt();
+    for (src, want) in [
+        (
+            "q = UnitQuaternion([1e308 1e308 0 0]); x = q.double",
+            [h, h, 0.0, 0.0],
+        ),
+        (
+            "q = UnitQuaternion([1e-310 -1e-310 0 0]); x = q.double",
+            [h, -h, 0.0, 0.0],
+        ),
+    ] {
+        let got = numbers(src);
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < 1e-4, "{src}: {got:?}");
+        }
+    }
+    let want = numbers("x = angvec2r(1, [1 1 0])");
+    for v in ["[1e308 1e308 0]", "[1e-310 1e-310 0]", "[1e200 1e200 0]"] {
+        let got = numbers(&format!("x = angvec2r(1, {v})"));
+        assert_eq!(got.len(), 9);
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).abs() < 1e-4, "{v}: {got:?}");
+        }
+    }
+    fails_with("q = UnitQuaternion([0 0 0 0])", "zero norm");
+    // In the typed API too, to full precision, against the rotation about [1 1 0].
+    use pose_runtime::types::{UnitQuaternion, SO3};
+    let q = UnitQuaternion::new([1e308, 1e308, 0.0, 0.0]).unwrap();
+    assert!((q.as_array()[0] - h).abs() < 1e-15 && (q.as_array()[1] - h).abs() < 1e-15);
+    let r = SO3::<f64>::angvec(1.0, [1e-300, 1e-300, 0.0]).unwrap();
+    let s = SO3::angvec(1.0, [1.0, 1.0, 0.0]).unwrap();
+    for (a, b) in r.as_array().iter().zip(s.as_array()) {
+        assert!((a - b).abs() < 1e-15, "{r:?} {s:?}");
+    }
+}
+
+#[test]
+fn a_function_or_a_parameter_named_twice_is_refused() {
+    // MATLAB: "Function 'f' has already been declared within this scope", and a name may be
+    // an input, or an output, only once.
+    fails_with(
+        "x = f(1)\nfunction y = f(a)\ny = 1;\nend\nfunction y = f(a)\ny = 2;\nend\n",
+        "the function 'f' is defined twice",
+    );
+    fails_with(
+        "x = f(1, 2)\nfunction y = f(a, a)\ny = a;\nend\n",
+        "the input 'a' is named twice",
+    );
+    fails_with(
+        "x = f(1)\nfunction [y, y] = f(a)\ny = a;\nend\n",
+        "the output 'y' is named twice",
+    );
+    // Ignored inputs may repeat; an input may also be an output.
+    assert_eq!(
+        numbers("x = f(1, 2)\nfunction y = f(~, ~)\ny = 3;\nend\n"),
+        [3.0]
+    );
+    assert_eq!(
+        numbers("x = f(4)\nfunction a = f(a)\na = a + 1;\nend\n"),
+        [5.0]
+    );
+}
+
+#[test]
+fn tr2angvec_gives_degrees_when_asked() {
+    // The Toolbox's tr2angvec(R, 'deg'): "the angle in degrees".
+    assert_eq!(
+        run("tr2angvec(rotx(0.5), 'deg')").unwrap(),
+        format!(
+            "Rotation: {:.6} deg x [1.000000 0.000000 0.000000]\n",
+            0.5f64.to_degrees()
+        )
+    );
+    // The value itself, printed to 15 digits.
+    let got = numbers("[th, v] = tr2angvec(roty(-1.2), 'deg'); x = sprintf('%.15g', th)");
+    assert!((got[0] - 1.2f64.to_degrees()).abs() < 1e-12, "{got:?}");
+    let got = numbers("[th, v] = tr2angvec(roty(-1.2)); x = sprintf('%.15g', th)");
+    assert!((got[0] - 1.2).abs() < 1e-12, "{got:?}");
+}
+
+#[test]
+fn readmatrix_keeps_empty_fields_and_bounds_what_it_reads() {
+    // MATLAB's readmatrix: an empty field between delimiters is NaN, so no column shifts;
+    // runs of spaces separate as one.
+    let dir = std::env::temp_dir().join(format!("pose-hostile2-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("empty.csv");
+    std::fs::write(&csv, "1,,3\n,5,6\n7,8,\n").unwrap();
+    let got = numbers(&format!("x = readmatrix('{}')", csv.display()));
+    let nan = f64::NAN;
+    let want = [1.0, nan, 3.0, nan, 5.0, 6.0, 7.0, 8.0, nan];
+    assert_eq!(got.len(), 9);
+    for (g, w) in got.iter().zip(want) {
+        assert!(g == &w || (g.is_nan() && w.is_nan()), "{got:?}");
+    }
+    let ws = dir.join("spaces.csv");
+    std::fs::write(&ws, "1 2   3\n  4\t5\t6\n").unwrap();
+    assert_eq!(
+        numbers(&format!("x = readmatrix('{}')", ws.display())),
+        [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+    );
+    // A device with no end is read up to the limit, then refused.
+    let t = std::time::Instant::now();
+    fails_with("x = readmatrix('/dev/zero')", "more than");
+    assert!(t.elapsed() < std::time::Duration::from_secs(20));
+    std::fs::remove_dir_all(&dir).ok();
+}
