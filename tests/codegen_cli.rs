@@ -285,6 +285,39 @@ fn intermediates_never_capture_a_parameter_named_like_them() {
     }
 }
 
+// A general matrix kind says nothing of orthonormality: its inverse is the matrix inverse
+// (it was the transpose).
+pose::kernel! {
+    pub fn inverse_mat2(m: Mat2) -> Mat2 { inverse(m) }
+    pub fn inverse_mat3(m: Mat3) -> Mat3 { inverse(m) }
+    pub fn inverse_mat4(m: Mat4) -> Mat4 { inverse(m) }
+}
+
+#[test]
+fn the_inverse_of_a_matrix_kind_is_the_matrix_inverse() {
+    let entry =
+        |i: usize| ((i * 7 + 3) % 11) as f64 / 3.0 - 1.5 + if i % 5 == 0 { 2.0 } else { 0.0 };
+    let m2: [f64; 4] = std::array::from_fn(entry);
+    let m3: [f64; 9] = std::array::from_fn(entry);
+    let m4: [f64; 16] = std::array::from_fn(entry);
+    let check = |got: &[f64], m: &[f64], n: usize| {
+        let want = nalgebra::DMatrix::from_row_slice(n, n, m)
+            .try_inverse()
+            .unwrap();
+        for r in 0..n {
+            for c in 0..n {
+                assert!(
+                    (got[n * r + c] - want[(r, c)]).abs() < 1e-12,
+                    "{n}: {got:?} {want}"
+                );
+            }
+        }
+    };
+    check(&inverse_mat2(&m2), &m2, 2);
+    check(&inverse_mat3(&m3), &m3, 3);
+    check(&inverse_mat4(&m4), &m4, 4);
+}
+
 #[test]
 fn codegen_prints_c_and_javascript_from_the_same_form() {
     let spec = "pub fn compose(a: SO2, b: SO2) -> SO2 { a * b }";

@@ -35,23 +35,29 @@ use crate::expr::{Expr, Func, Symbol};
 use crate::lie::{self, hat3, mul, Form, Tangent, Which};
 use crate::matrix::Matrix;
 
-/// The spec functions this module defines.
-pub const NAMES: &[&str] = &[
-    "compose_with_jacobians",
-    "between_with_jacobians",
-    "inverse_with_jacobian",
-    "act_with_jacobians",
-    "exp_with_jacobian",
-    "log_with_jacobian",
-    "right_jacobian",
-    "left_jacobian",
-    "right_jacobian_inverse",
-    "left_jacobian_inverse",
-    "adjoint",
-    "ad",
-    "hat",
-    "vee",
+/// The spec functions this module defines, each with the number of values it takes:
+/// checked once, before any argument is looked at.
+pub const FUNCTIONS: &[(&str, usize)] = &[
+    ("compose_with_jacobians", 2),
+    ("between_with_jacobians", 2),
+    ("inverse_with_jacobian", 1),
+    ("act_with_jacobians", 2),
+    ("exp_with_jacobian", 1),
+    ("log_with_jacobian", 1),
+    ("right_jacobian", 1),
+    ("left_jacobian", 1),
+    ("right_jacobian_inverse", 1),
+    ("left_jacobian_inverse", 1),
+    ("adjoint", 1),
+    ("ad", 1),
+    ("hat", 1),
+    ("vee", 1),
 ];
+
+/// Whether `name` is one of this module's spec functions.
+pub fn defines(name: &str) -> bool {
+    FUNCTIONS.iter().any(|(n, _)| *n == name)
+}
 
 /// The tangent space of a group kind (or of a tangent kind itself).
 pub fn tangent_of(kind: Kind) -> Option<Tangent> {
@@ -341,6 +347,10 @@ pub fn build(
             ))
         }
     };
+    match FUNCTIONS.iter().find(|(n, _)| *n == op) {
+        Some((_, n)) => want(*n)?,
+        None => return Err(format!("`{op}` is not a Jacobian function")),
+    }
     let is_split = match opts {
         [] => false,
         [o] if o == "split" => true,
@@ -360,7 +370,6 @@ pub fn build(
             ));
         }
         if op == "act_with_jacobians" {
-            want(2)?;
             if args[1].kind != Kind::Vec(3) {
                 return Err(format!(
                     "`{op}` acts on a Vec3, not {}",
@@ -368,7 +377,6 @@ pub fn build(
                 ));
             }
         } else {
-            want(if op == "inverse_with_jacobian" { 1 } else { 2 })?;
             if args.iter().any(|a| a.kind != kind) {
                 return Err(format!("`{op}` needs two {}", kind.name()));
             }
@@ -376,7 +384,6 @@ pub fn build(
         return split(op, kind, &entries, fresh);
     }
     let jacobian_of_exp = |which: Which, fresh: &mut Fresh| -> Result<(Vec<Kind>, Body), OpError> {
-        want(1)?;
         let t = tangent_arg(op, args[0].kind)?;
         let n = t.dim();
         Ok((
@@ -390,7 +397,6 @@ pub fn build(
         "right_jacobian_inverse" => jacobian_of_exp(Which::RightInverse, fresh),
         "left_jacobian_inverse" => jacobian_of_exp(Which::LeftInverse, fresh),
         "ad" => {
-            want(1)?;
             let t = tangent_arg(op, args[0].kind)?;
             let n = t.dim();
             Ok((
@@ -399,7 +405,6 @@ pub fn build(
             ))
         }
         "hat" => {
-            want(1)?;
             let t = tangent_arg(op, args[0].kind)?;
             let m = match t {
                 Tangent::SO2 | Tangent::SO3 => crate::construct::skew(&entries[0]),
@@ -409,7 +414,6 @@ pub fn build(
             Ok((vec![Kind::matrix(m.rows(), m.cols())], leaf(&[], &[m])))
         }
         "vee" => {
-            want(1)?;
             // The tangent kind of an algebra matrix: Mat2 → so(2), Mat3 → so(3) (se(2) when
             // the spec returns a Twist2), Mat4 → se(3).
             let n = match args[0].kind {
@@ -431,7 +435,6 @@ pub fn build(
             Ok((vec![kind], Body::Leaf(v.map_err(|e| e.0)?)))
         }
         "adjoint" => {
-            want(1)?;
             let k = args[0].kind;
             let n = group_tangent(k)?.dim();
             let (r, t) = rt(k, &entries[0]);
@@ -441,7 +444,6 @@ pub fn build(
             ))
         }
         "exp_with_jacobian" => {
-            want(1)?;
             let value = args[0].exp(target, fresh)?;
             let t = group_tangent(target)?;
             if tangent_of(args[0].kind) != Some(t) {
@@ -461,7 +463,6 @@ pub fn build(
             Ok((vec![target, Kind::matrix(n, n)], body))
         }
         "log_with_jacobian" if matches!(args[0].kind, Kind::UnitQuaternion | Kind::SO3) => {
-            want(1)?;
             let q = match args[0].kind {
                 Kind::SO3 => super::model::shepperd(&entries[0], fresh),
                 _ => Body::Leaf(entries[0].clone()),
@@ -472,7 +473,6 @@ pub fn build(
             ))
         }
         "log_with_jacobian" => {
-            want(1)?;
             let k = args[0].kind;
             let t = group_tangent(k)?;
             let value = args[0].log(fresh)?;
@@ -481,7 +481,6 @@ pub fn build(
             Ok((vec![value.kind, Kind::matrix(n, n)], body))
         }
         "inverse_with_jacobian" => {
-            want(1)?;
             let k = args[0].kind;
             let t = group_tangent(k)?;
             let value = args[0].inverse(fresh)?;
@@ -496,7 +495,6 @@ pub fn build(
             ))
         }
         "compose_with_jacobians" | "between_with_jacobians" => {
-            want(2)?;
             let k = args[0].kind;
             let t = group_tangent(k)?;
             if args[1].kind != k {
@@ -526,7 +524,6 @@ pub fn build(
             Ok((vec![k, Kind::matrix(n, n), Kind::matrix(n, n)], body))
         }
         "act_with_jacobians" => {
-            want(2)?;
             let k = args[0].kind;
             let t = group_tangent(k)?;
             let value = args[0].mul(&args[1], fresh)?;

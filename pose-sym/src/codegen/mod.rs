@@ -178,7 +178,7 @@ impl Eval<'_> {
             }
             return Ok((kinds, body));
         }
-        if !jacobian::NAMES.contains(&name.as_str()) {
+        if !jacobian::defines(&name) {
             let v = self.expr(e, true)?;
             return Ok((vec![v.kind], v.body));
         }
@@ -297,7 +297,7 @@ impl Eval<'_> {
             }
         };
         let opt = |d: &str| opts.first().cloned().unwrap_or_else(|| d.to_string());
-        if jacobian::NAMES.contains(&name) || name == "with_jacobians" || name == "jacobian" {
+        if jacobian::defines(name) || name == "with_jacobians" || name == "jacobian" {
             return err(
                 span,
                 format!("`{name}` must be the whole body (a Jacobian, or a value with its Jacobians, is the kernel's whole result)"),

@@ -484,7 +484,22 @@ impl Value {
                 v.extend(quat(&a[4..]).conj().to_vec());
                 v
             }),
-            Mat(n) => self.map(Mat(n), |a| mat(n, a).transpose().entries().to_vec()),
+            // A general matrix: the adjugate over the determinant (a matrix kind says nothing
+            // of orthonormality, so not the transpose), refused where the determinant is 0.
+            Mat(n) => {
+                let mut failed = None;
+                let v = self.map(Mat(n), |a| match mat(n, a).inverse() {
+                    Ok(m) => m.entries().to_vec(),
+                    Err(e) => {
+                        failed = Some(e);
+                        a.to_vec()
+                    }
+                });
+                if let Some(e) = failed {
+                    return Err(format!("inverse of a {}: {e}", self.kind.name()));
+                }
+                v
+            }
             k => return Err(format!("inverse is not defined for {}", k.name())),
         })
     }
