@@ -235,3 +235,73 @@ fn readmatrix_keeps_empty_fields_and_bounds_what_it_reads() {
     assert!(t.elapsed() < std::time::Duration::from_secs(20));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_symbolic_division_checks_shapes_before_inverting_and_bounds_the_expansion() {
+    // MATLAB: A/B needs as many columns in A as B has, B square; the inverse is not begun
+    // where they do not fit (it took a second for eye(99)).
+    let t = std::time::Instant::now();
+    fails_with(
+        "syms theta; S = rot2(theta); x = S/(-eye(99))",
+        "shapes 2x2 and 99x99 do not fit",
+    );
+    fails_with(
+        "syms theta; S = rot2(theta); x = S\\ones(3, 1)",
+        "do not fit",
+    );
+    assert!(
+        t.elapsed() < std::time::Duration::from_millis(500),
+        "{:?}",
+        t.elapsed()
+    );
+    // A general symbolic matrix past 8x8 has n! terms: an error naming the limit.
+    fails_with("syms a; M = a*ones(9) + eye(9); x = det(M)", "at most 8x8");
+    fails_with("syms a; M = a*ones(9) + eye(9); x = [1:9]/M", "at most 8x8");
+    // What fits still works: [1 2]/R = [1 2] Rᵀ for a rotation.
+    assert_eq!(
+        run("syms theta; S = rot2(theta); x = [1 2]/S").unwrap(),
+        "x =\n [ cos(theta) - 2*sin(theta), 2*cos(theta) + sin(theta)]\n"
+    );
+}
+
+#[test]
+fn strings_commas_and_braces_mean_what_matlab_says() {
+    // MATLAB: a char row vector is 1xN ('' is 0x0); class 'char'.
+    assert_eq!(numbers("x = numel('abc')"), [3.0]);
+    assert_eq!(numbers("x = length('abcd')"), [4.0]);
+    assert_eq!(numbers("x = size('abc')"), [1.0, 3.0]);
+    assert_eq!(numbers("x = size('')"), [0.0, 0.0]);
+    assert_eq!(numbers("[r, c] = size('abcd'); x = [r c]"), [1.0, 4.0]);
+    assert_eq!(numbers("[r, c] = size(ones(2, 3)); x = [r c]"), [2.0, 3.0]);
+    assert_eq!(run("x = class('abc')").unwrap(), "x =\n    'char'\n");
+    // [1,,2] is a parse error in MATLAB, not [1 2]; a trailing comma is allowed.
+    fails_with("x = [1,,2]", "expected a value before ','");
+    fails_with("x = [,1]", "expected a value before ','");
+    fails_with("x = [1;,2]", "expected a value before ','");
+    assert_eq!(numbers("x = [1,2,]"), [1.0, 2.0]);
+    // {1, 2} is a cell array in MATLAB, which pose does not have: an error, not [1 2].
+    fails_with("x = {1, 2}", "cell arrays");
+}
+
+#[test]
+fn control_characters_in_titles_leave_the_figure_well_formed() {
+    // XML 1.0 allows no control character but tab, line feed and carriage return, nor
+    // U+FFFE/U+FFFF, even escaped: each becomes U+FFFD.
+    let dir = std::env::temp_dir().join(format!("pose-hostile2-svg-{}", std::process::id()));
+    let mut s = Session::with_plot_dir(dir.clone());
+    s.run("plot([1 2], [3 4]); title('a\u{1}b\u{b}c\u{fffe}<&>'); xlabel('\u{0}q')")
+        .unwrap();
+    let svg = std::fs::read_to_string(dir.join("figure1.svg")).unwrap();
+    for c in svg.chars() {
+        let ok = !((c as u32) < 0x20 && !matches!(c, '\t' | '\n' | '\r'))
+            && c != '\u{fffe}'
+            && c != '\u{ffff}';
+        assert!(ok, "{:?} in the figure", c);
+    }
+    assert!(
+        svg.contains("a\u{fffd}b\u{fffd}c\u{fffd}&lt;&amp;&gt;"),
+        "{svg}"
+    );
+    assert!(svg.contains("\u{fffd}q"), "{svg}");
+    std::fs::remove_dir_all(&dir).ok();
+}

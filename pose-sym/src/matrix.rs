@@ -55,7 +55,19 @@ pub enum MatrixError {
     },
     /// Rows of a literal have different lengths.
     Ragged,
+    /// A determinant or inverse by cofactor expansion past [`MAX_EXPANDED`] rows (its terms
+    /// grow as n!).
+    TooLarge {
+        /// The operation.
+        op: &'static str,
+        /// The matrix's order.
+        n: usize,
+    },
 }
+
+/// The largest general matrix whose determinant or inverse is expanded symbolically: an 8x8
+/// has 40,320 terms, a 12x12 half a billion.
+pub const MAX_EXPANDED: usize = 8;
 
 impl fmt::Display for MatrixError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -75,6 +87,10 @@ impl fmt::Display for MatrixError {
                 shape.0, shape.1
             ),
             MatrixError::Ragged => write!(f, "rows have different numbers of columns"),
+            MatrixError::TooLarge { op, n } => write!(
+                f,
+                "{op} of a general {n}x{n} matrix: at most {MAX_EXPANDED}x{MAX_EXPANDED} symbolically (its expansion has n! terms; substitute numbers first)"
+            ),
         }
     }
 }
@@ -408,6 +424,9 @@ impl Matrix {
                 return Ok(w.det());
             }
         }
+        if n > MAX_EXPANDED {
+            return Err(MatrixError::TooLarge { op: "det", n });
+        }
         let idx: Vec<usize> = (0..n).collect();
         Ok(self.minor_det(&idx, &idx))
     }
@@ -452,6 +471,9 @@ impl Matrix {
                 Ok(Matrix::homogeneous(&rt, &mt).with_word(word))
             }
             Kind::General => {
+                if n > MAX_EXPANDED {
+                    return Err(MatrixError::TooLarge { op: "inv", n });
+                }
                 let det = crate::simplify::Simplifier::new().simplify(&self.det()?);
                 if det.is_zero() {
                     return Err(MatrixError::Singular);

@@ -299,11 +299,27 @@ pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVa
             }
             elementwise(x, y, span, |a, b| a / b)
         }
+        // The shapes first: inverting is the expensive part, and is wasted where they do
+        // not fit.
         (BinOp::Div, Matrix(a), Matrix(b)) => {
+            if a.shape().1 != b.shape().1 || b.shape().0 != b.shape().1 {
+                return Err(mat_err(crate::matrix::MatrixError::Shape {
+                    op: "/",
+                    left: a.shape(),
+                    right: b.shape(),
+                }));
+            }
             let inv = b.inverse().map_err(mat_err)?;
             a.try_mul(&inv).map(SymValue::from_matrix).map_err(mat_err)
         }
         (BinOp::LeftDiv, Matrix(a), Matrix(b)) => {
+            if a.shape().0 != b.shape().0 || a.shape().0 != a.shape().1 {
+                return Err(mat_err(crate::matrix::MatrixError::Shape {
+                    op: "\\",
+                    left: a.shape(),
+                    right: b.shape(),
+                }));
+            }
             let inv = a.inverse().map_err(mat_err)?;
             inv.try_mul(b).map(SymValue::from_matrix).map_err(mat_err)
         }

@@ -875,6 +875,8 @@ impl Session {
                 a.arity(&[1, 2])?;
                 let (r, k) = match a.val(0) {
                     Value::Num(m) => m.shape(),
+                    // MATLAB's '' is 0x0; any other string a row of characters.
+                    Value::Str(t) if t.is_empty() => (0, 0),
                     Value::Str(t) => (1, t.chars().count()),
                     Value::Array(v) => (1, v.len()),
                     _ => (1, 1),

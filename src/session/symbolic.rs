@@ -242,7 +242,7 @@ impl Session {
         nargout: usize,
     ) -> R<Value> {
         if is_session_function(name) {
-            return self.session_function(name, vals, s);
+            return self.session_function(name, vals, s, nargout);
         }
         if SYMBOLIC_CLASSES.contains(&name) {
             return self.sym_object(name, &vals, s);
@@ -268,7 +268,13 @@ impl Session {
         self.call_values(name, nums, s, nargout)
     }
 
-    fn session_function(&mut self, name: &str, vals: Vec<(Value, Span)>, s: Span) -> R<Value> {
+    fn session_function(
+        &mut self,
+        name: &str,
+        vals: Vec<(Value, Span)>,
+        s: Span,
+        nargout: usize,
+    ) -> R<Value> {
         let arity = |ok: &[usize]| -> R<()> {
             if ok.contains(&vals.len()) {
                 Ok(())
@@ -449,6 +455,10 @@ impl Session {
                     Some((r, c)) if vals.len() == 1 => {
                         let n = (r * c) as f64;
                         Ok(match name {
+                            "size" if nargout >= 2 => Value::List(vec![
+                                super::value::scalar(r as f64),
+                                super::value::scalar(c as f64),
+                            ]),
                             "size" => super::value::rows(1, 2, &[r as f64, c as f64]),
                             "numel" => super::value::scalar(n),
                             "length" => {
@@ -457,7 +467,7 @@ impl Session {
                             _ => super::value::yes(n == 0.0),
                         })
                     }
-                    _ => self.call_values(name, vals, s, 1),
+                    _ => self.call_values(name, vals, s, nargout),
                 }
             }
         }
@@ -856,7 +866,7 @@ impl Session {
                     t.as_deref(),
                 )))
             }
-            "double" => self.session_function("double", args, s)?,
+            "double" => self.session_function("double", args, s, 1)?,
             "torpy" => self.sym_call("tr2rpy", args, s, 1)?,
             "toeul" => self.sym_call("tr2eul", args, s, 1)?,
             "SO3" if (r, c) == (4, 4) => self.sym_object("SO3", &args, s)?,

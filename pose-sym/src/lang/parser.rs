@@ -742,12 +742,18 @@ impl Parser {
                     span,
                 });
             }
-            Tok::Op(b @ ("[" | "{")) => {
-                let close = if b == "[" { "]" } else { "}" };
+            Tok::Op("{") => {
+                return Err(ParseError::new(
+                    span.line,
+                    span.col,
+                    "cell arrays ({…}) are not in the pose language: use [ ] for a matrix, or a variable each",
+                ))
+            }
+            Tok::Op("[") => {
                 self.ctx.push(true);
                 let saved = self.index_depth;
                 self.index_depth = 0;
-                let rows = self.matrix_rows(close, span);
+                let rows = self.matrix_rows("]", span);
                 self.index_depth = saved;
                 self.ctx.pop();
                 ExKind::Matrix(rows?)
@@ -790,6 +796,8 @@ impl Parser {
 
     fn matrix_rows(&mut self, close: &str, open: Span) -> Result<Vec<Vec<Ex>>, ParseError> {
         let mut rows: Vec<Vec<Ex>> = vec![Vec::new()];
+        // How many elements the row had at its last comma (0 at a row's start).
+        let mut elements_at_comma = 0;
         loop {
             match &self.peek().tok {
                 Tok::Op(c) if *c == close => {
@@ -801,9 +809,17 @@ impl Parser {
                     if rows.last().is_some_and(|r| !r.is_empty()) {
                         rows.push(Vec::new());
                     }
+                    elements_at_comma = 0;
                 }
                 Tok::Op(",") => {
+                    // A comma ends an element: one with none before it ([1,,2], [,1]) is
+                    // MATLAB's parse error, not an empty element.
+                    let after_element = rows.last().is_some_and(|r| r.len() > elements_at_comma);
+                    if !after_element {
+                        return Err(self.err_here("expected a value before ','"));
+                    }
                     self.next();
+                    elements_at_comma = rows.last().map_or(0, Vec::len);
                 }
                 Tok::Eof => {
                     return Err(self.err_here(&format!(

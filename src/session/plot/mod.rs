@@ -284,15 +284,36 @@ impl Plots {
     }
 }
 
+/// Text as XML character data or an attribute value: the five markup characters escaped,
+/// and every character XML 1.0 does not allow in a document (controls other than tab, line
+/// feed and carriage return; U+FFFE, U+FFFF) replaced by U+FFFD, so a title of any bytes
+/// leaves the figure well-formed.
+///
+/// ```
+/// use pose::session::plot::xml_text;
+/// assert_eq!(xml_text("a<b & \u{1}"), "a&lt;b &amp; \u{fffd}");
+/// ```
+pub fn xml_text(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            '\t' | '\n' | '\r' => out.push(c),
+            c if (c as u32) < 0x20 || c == '\u{fffe}' || c == '\u{ffff}' => out.push('\u{fffd}'),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 /// The index page of a run's figures and pages (`pose run --html`): each SVG figure shown in
 /// place, each page linked, by their names in the plot directory.
 pub fn index_page(title: &str, files: &[PathBuf]) -> String {
-    let esc = |s: &str| {
-        s.replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-            .replace('"', "&quot;")
-    };
+    let esc = xml_text;
     let mut body = String::new();
     for f in files {
         let Some(name) = f.file_name().and_then(|n| n.to_str()) else {

@@ -2,6 +2,7 @@
 //! the chapter's Fig. 2.8 and 2.13 (`X1`, `Y1`, `{1}`), 3D seen from MATLAB's default view
 //! (azimuth −37.5°, elevation 30°), animations as SMIL `<set>` steps.
 
+use super::xml_text as esc;
 use super::{Figure, Frame, Item};
 use std::fmt::Write;
 
@@ -119,13 +120,6 @@ fn minmax(it: impl Iterator<Item = f64>) -> (f64, f64) {
     it.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
         (a.min(x), b.max(x))
     })
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 fn marker_id(color: &str) -> String {

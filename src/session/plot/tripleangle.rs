@@ -8,6 +8,7 @@
 //! writes a formula again. The page reads `?seq=rpy&a1=…&a2=…&a3=…` (degrees) from its
 //! address, so a browser can be driven without clicking.
 
+use super::xml_text as escape;
 use pose_sym::codegen::catalog::CATALOG;
 use pose_sym::codegen::foreign::{js_expression_function, js_source};
 use pose_sym::codegen::generate_str;
@@ -73,13 +74,6 @@ fn kernel_js(name: &str) -> Result<String, String> {
         .ok_or_else(|| format!("no catalog kernel {name}"))?;
     let k = generate_str(e.spec).map_err(|e| e.to_string())?;
     Ok(js_source(&k).replacen("export function", "function", 1))
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 /// The page, opening on `initial` with the angles `deg` (degrees).
