@@ -419,3 +419,70 @@ fn jacobian_specs_print_tuples_and_bad_ones_say_why() {
         assert!(err.contains(want), "{spec}\n{err}");
     }
 }
+
+/// `rustcode` of comparisons used as numbers (MATLAB's 1 or 0) compiles with rustc and
+/// agrees with MATLAB's values; a comparison once printed as a `bool` where `T` was expected.
+#[test]
+fn rustcode_of_comparisons_compiles_and_gives_one_or_zero() {
+    let exprs: [(&str, fn(f64, f64) -> f64); 5] = [
+        ("a > b", |a, b| (a > b) as u8 as f64),
+        ("(a > b) + 1", |a, b| (a > b) as u8 as f64 + 1.0),
+        ("abs(a) <= b", |a, b| (a.abs() <= b) as u8 as f64),
+        ("(a < b)*(b < 3) - (a == b)", |a, b| {
+            ((a < b) as u8 * (b < 3.0) as u8) as f64 - (a == b) as u8 as f64
+        }),
+        ("2*(a ~= b)", |a, b| 2.0 * (a != b) as u8 as f64),
+    ];
+    let mut src = String::from(
+        "pub trait Real: Copy + PartialOrd + std::ops::Add<Output = Self> + std::ops::Sub<Output = Self>\n\
+         + std::ops::Mul<Output = Self> + std::ops::Neg<Output = Self> {\n\
+         fn lit(v: f64) -> Self;\n fn abs(self) -> Self;\n}\n\
+         impl Real for f64 {\n fn lit(v: f64) -> f64 { v }\n fn abs(self) -> f64 { f64::abs(self) }\n}\n",
+    );
+    for (i, (e, _)) in exprs.iter().enumerate() {
+        let mut s = pose::session::Session::new();
+        s.run(&format!("syms a b; x = rustcode({e});")).unwrap();
+        let Some(pose::session::Value::Str(code)) = s.var("x") else {
+            panic!("{e}: no code")
+        };
+        src.push_str(&code.replace("pub fn f<", &format!("pub fn f{i}<")));
+    }
+    let pairs = [(1.0, 2.0), (2.0, 1.0), (2.0, 2.0), (-3.0, 2.5), (0.5, 4.0)];
+    src.push_str("fn main() {\n");
+    for (a, b) in pairs {
+        for i in 0..exprs.len() {
+            src.push_str(&format!(
+                "    println!(\"{{}}\", f{i}({a:?}f64, {b:?}f64));\n"
+            ));
+        }
+    }
+    src.push_str("}\n");
+    let dir = std::env::temp_dir().join(format!("pose-rustcode-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("main.rs"), &src).unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let o = Command::new(rustc)
+        .args(["--edition", "2021", "-o"])
+        .arg(dir.join("main"))
+        .arg(dir.join("main.rs"))
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "rustc: {}\n{src}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let run = Command::new(dir.join("main")).output().unwrap();
+    let got: Vec<f64> = String::from_utf8_lossy(&run.stdout)
+        .lines()
+        .map(|l| l.parse().unwrap())
+        .collect();
+    let mut k = 0;
+    for (a, b) in pairs {
+        for (e, f) in &exprs {
+            assert_eq!(got[k], f(a, b), "{e} at a = {a}, b = {b}");
+            k += 1;
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -989,9 +989,86 @@ fn children(op: &Op) -> Vec<Id> {
     }
 }
 
+/// Where an expression stands: as a number, or as a condition (a branch's, or the first
+/// argument of `select`).
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+enum Position {
+    Value,
+    Condition,
+}
+
+/// The body with every truth value in its place: a comparison used as a number (an output,
+/// an operand: `(a > b) + 1`, MATLAB's 1 or 0) becomes `select(cmp, 1, 0)`, and a number used
+/// as a condition becomes `x ≠ 0` — so no back end prints a `bool` where a number is
+/// expected, or a number where a `bool` is (`rustcode(a > b)` did not compile).
+fn truth_in_place(body: &Body) -> Body {
+    fn walk(
+        e: &Expr,
+        at: Position,
+        memo: &mut std::collections::HashMap<(Expr, Position), Expr>,
+    ) -> Expr {
+        if let Some(v) = memo.get(&(e.clone(), at)) {
+            return v.clone();
+        }
+        let rebuilt = match e.node() {
+            Node::Call(Func::Select, a) => Expr::call(
+                Func::Select,
+                vec![
+                    walk(&a[0], Position::Condition, memo),
+                    walk(&a[1], Position::Value, memo),
+                    walk(&a[2], Position::Value, memo),
+                ],
+            ),
+            _ => {
+                let ch: Vec<Expr> = e
+                    .children()
+                    .iter()
+                    .map(|c| walk(c, Position::Value, memo))
+                    .collect();
+                if ch.is_empty() {
+                    e.clone()
+                } else {
+                    e.with_children(ch)
+                }
+            }
+        };
+        let comparison = matches!(rebuilt.node(), Node::Call(f, _) if f.is_comparison());
+        let v = match (at, comparison) {
+            (Position::Value, true) => {
+                Expr::call(Func::Select, vec![rebuilt, Expr::one(), Expr::zero()])
+            }
+            (Position::Condition, false) => Expr::call(Func::Ne, vec![rebuilt, Expr::zero()]),
+            _ => rebuilt,
+        };
+        memo.insert((e.clone(), at), v.clone());
+        v
+    }
+    fn body_walk(b: &Body, memo: &mut std::collections::HashMap<(Expr, Position), Expr>) -> Body {
+        match b {
+            Body::Leaf(v) => Body::Leaf(v.iter().map(|e| walk(e, Position::Value, memo)).collect()),
+            Body::Let { name, value, body } => Body::Let {
+                name: name.clone(),
+                value: walk(value, Position::Value, memo),
+                body: Box::new(body_walk(body, memo)),
+            },
+            Body::Branch {
+                cond,
+                then,
+                otherwise,
+            } => Body::Branch {
+                cond: walk(cond, Position::Condition, memo),
+                then: Box::new(body_walk(then, memo)),
+                otherwise: Box::new(body_walk(otherwise, memo)),
+            },
+        }
+    }
+    body_walk(body, &mut Default::default())
+}
+
 /// Lowers a body to the statements of a function body in `syntax`, ending in its outputs
 /// (every branch ends in them), and the op count of the worst branch.
 pub fn lower_to(body: &Body, syntax: &dyn Syntax) -> (String, OpCount) {
+    let body = &truth_in_place(body);
     // A temporary may never take the name of an input (`t1` as a parameter would otherwise
     // be shadowed by the first temporary): the prefix grows until no input has its form.
     let mut inputs = std::collections::BTreeSet::new();
