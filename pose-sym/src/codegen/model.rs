@@ -1166,9 +1166,50 @@ impl Value {
             }
         };
         let [f1, f2, f3] = x.formulas.clone().map(|f| bind(&flipped(&f)));
-        // Singular when the middle angle's entry is ±1 to within 2 ulp, as the Toolbox tests
-        // `abs(abs(R(3,1)) - 1) < eps`.
-        let mid = bind(&single.mid);
+        // The angle the singular case keeps, read off R with the other outer angle's rotation
+        // removed: R' = A(−θ₁)·R (Eulerian, θ₁ zeroed at the set) or R·C(−θ₃) (Cardanian, θ₃
+        // zeroed). R' is then B(θ₂)C(θ₃) (or A(θ₁)B(θ₂)), whose row (column) on B's axis is
+        // C's alone whatever θ₂ is — the entries the singular formula reads. So the kept
+        // angle is exact at every distance from the set, and an outer angle made inaccurate
+        // there (its atan2 of two small entries) is compensated in the other: the matrix
+        // rebuilds to a few ulp everywhere, where the book's formula for the kept angle
+        // rebuilt it to 1e-8 within 3e-8 of the set. The removed rotation's (sin, cos) are the
+        // zeroed angle's atan2 arguments, unnormalised: both entries read share their scale.
+        let zeroed = if single.zero_first { 0 } else { 2 };
+        let f_zeroed = flipped(&x.formulas[zeroed]);
+        let crate::Node::Call(Func::Atan2, za) = f_zeroed.node() else {
+            return Err("the zeroed angle's formula is not an atan2".into());
+        };
+        let (zs, zc) = (bind(&za[0]), bind(&za[1]));
+        let undo = elementary(seq.0[zeroed], &zc, &-&zs);
+        let rm = mat(3, &r);
+        let removed = if single.zero_first {
+            &undo * &rm
+        } else {
+            &rm * &undo
+        };
+        let kept = {
+            let m: std::collections::BTreeMap<Symbol, Expr> = (0..9)
+                .map(|k| {
+                    (
+                        Symbol::new(&format!("R{}{}", k / 3 + 1, k % 3 + 1)),
+                        removed.entries()[k].clone(),
+                    )
+                })
+                .collect();
+            single.combined.subs(&m)
+        };
+        let (f1, f3) = if single.zero_first {
+            (f1, kept)
+        } else {
+            (kept, f3)
+        };
+        // Singular (the zeroed angle 0, as the Toolbox puts it) only where the middle angle's
+        // sine, the square root in its formula, is below one ulp: the rebuilt matrix is then
+        // within an ulp, and the zeroed angle's atan2 no longer reads two rounding errors.
+        let mid = sine_of_middle(&x.formulas[1])
+            .map(|e| bind(&e))
+            .ok_or("the middle angle's formula has no square root")?;
         let sing = bind(&single.combined);
         let order = |a: Expr, b: Expr, c: Expr| if rpy { vec![c, b, a] } else { vec![a, b, c] };
         let regular = order(f1, f2.clone(), f3);
@@ -1180,10 +1221,7 @@ impl Value {
         Ok(Value {
             kind: Kind::Vec(3),
             body: Body::Branch {
-                cond: Expr::call(
-                    Func::Ge,
-                    vec![mid.abs(), Expr::frac((1 << 51) - 1, 1 << 51)],
-                ),
+                cond: Expr::call(Func::Lt, vec![mid, Expr::num(crate::Rat::new(1, 1 << 52))]),
                 then: Box::new(Body::Leaf(singular)),
                 otherwise: Box::new(Body::Leaf(regular)),
             },
@@ -1194,6 +1232,59 @@ impl Value {
 /// `select(x < 0, −k, k)`: k with x's sign (k for x = 0), as a select rather than a branch —
 /// the kernels choose a quaternion's representative by it, and a random rotation's sign is
 /// random.
+/// The elementary rotation about `axis` whose cosine and sine are `c` and `s` (any common
+/// positive scale of the two).
+fn elementary(axis: construct::Axis, c: &Expr, s: &Expr) -> Matrix {
+    use construct::Axis::*;
+    let (o, z) = (Expr::one(), Expr::zero());
+    let v = match axis {
+        X => vec![
+            o,
+            z.clone(),
+            z.clone(),
+            z.clone(),
+            c.clone(),
+            -s,
+            z.clone(),
+            s.clone(),
+            c.clone(),
+        ],
+        Y => vec![
+            c.clone(),
+            z.clone(),
+            s.clone(),
+            z.clone(),
+            o,
+            z.clone(),
+            -s,
+            z.clone(),
+            c.clone(),
+        ],
+        Z => vec![
+            c.clone(),
+            -s,
+            z.clone(),
+            s.clone(),
+            c.clone(),
+            z.clone(),
+            z.clone(),
+            z,
+            o,
+        ],
+    };
+    Matrix::new(3, 3, v)
+}
+
+/// The square root in a middle angle's `atan2` formula: the magnitude of its sine.
+fn sine_of_middle(f: &Expr) -> Option<Expr> {
+    let crate::Node::Call(Func::Atan2, a) = f.node() else {
+        return None;
+    };
+    a.iter()
+        .find(|x| matches!(x.node(), crate::Node::Call(Func::Sqrt, _)))
+        .cloned()
+}
+
 fn signed(x: &Expr, k: i64) -> Expr {
     Expr::call(
         Func::Select,
