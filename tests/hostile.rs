@@ -58,6 +58,30 @@ fn long_chains_and_scripts_run_in_linear_time() {
     assert!(t < Duration::from_secs(20), "{t:?}");
 }
 
+#[test]
+fn matrix_literals_parse_and_build_in_linear_time() {
+    // 200,000 numbers in one [ ]: a statement of a pasted data set (each element once
+    // appended to a copy of all before it: 10 s). Four times the elements take about four
+    // times as long, not sixteen.
+    let literal = |n: usize| {
+        let v: Vec<String> = (0..n).map(|i| format!("{}.5", i % 1000)).collect();
+        format!("x = [{}];\ndisp(size(x))\n", v.join(" "))
+    };
+    let (code, out, err, small) = run(&literal(50_000));
+    assert_eq!((code, out.trim()), (0, "1    50000"), "{err}");
+    let (code, out, err, big) = run(&literal(200_000));
+    assert_eq!(
+        (code, out.split_whitespace().collect::<Vec<_>>()),
+        (0, vec!["1", "200000"]),
+        "{err}"
+    );
+    assert!(big < Duration::from_secs(10), "{big:?}");
+    assert!(
+        big < small * 10 + Duration::from_millis(300),
+        "50,000 in {small:?}, 200,000 in {big:?}"
+    );
+}
+
 fn pose_args(args: &[&str], stdin: &[u8]) -> (i32, String, String) {
     let o = common::pose(args, stdin);
     (

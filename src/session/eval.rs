@@ -418,18 +418,18 @@ impl Session {
             super::limits::check(r, c, first.span)?;
         }
         let data = if let [(_, parts)] = &blocks[..] {
-            // One row of parts, joined by growing a copy of what is joined so far. Kept as it
-            // was measured: [P, P] of 3×10⁶ points 15–21 ms a statement, against 31–38 with
-            // the result's buffer asked for whole, past glibc's 32 MB mapping threshold
-            // (fresh pages each time); growing a buffer can extend it into the heap's top.
-            let mut q = parts[0].clone();
+            // One row of parts: column-major, the parts' buffers one after another. A copy of
+            // the first, grown once to the whole (growing can extend a buffer into the heap's
+            // top, where asking for the whole past glibc's 32 MB mapping threshold takes fresh
+            // pages: [P, P] of 3×10⁶ points 15–21 ms against 31–38), then the rest appended —
+            // linear in the elements (a copy of everything so far for each part made
+            // 200,000 numbers in [ ] take 10 s).
+            let mut data = parts[0].as_slice().to_vec();
+            data.reserve_exact(r * c - data.len());
             for m in &parts[1..] {
-                let n = q.ncols();
-                let mut g = q.clone().resize_horizontally(n + m.ncols(), 0.0);
-                g.view_mut((0, n), m.shape()).copy_from(*m);
-                q = g;
+                data.extend_from_slice(m.as_slice());
             }
-            q.data.into()
+            data
         } else {
             let mut data = Vec::with_capacity(r * c);
             // For each row of parts: which part, and which of its columns, is next.
