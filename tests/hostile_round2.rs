@@ -305,3 +305,31 @@ fn control_characters_in_titles_leave_the_figure_well_formed() {
     assert!(svg.contains("\u{fffd}q"), "{svg}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn taylor_refuses_what_is_not_analytic_and_takes_the_limit_where_it_is() {
+    // MATLAB's taylor: the Taylor polynomial exists only where f is analytic; sin(x)/x has a
+    // removable singularity at 0, whose series is 1 - x^2/6 + x^4/120.
+    for (f, phrase) in [
+        ("abs(x)", "abs is not analytic"),
+        ("max(x, 0)", "max is not analytic"),
+        ("1/x", "pole"),
+        ("sqrt(x)", "sqrt is not analytic"),
+        ("sign(x)", "sign is not analytic"),
+    ] {
+        fails_with(&format!("syms x; y = taylor({f}, x)"), phrase);
+    }
+    assert_eq!(
+        run("syms x; y = taylor(sin(x)/x, x)").unwrap(),
+        "y =\n    x^4/120 + 1 - x^2/6\n"
+    );
+    assert_eq!(
+        run("syms x; y = taylor(abs(x - 2), x, 'Order', 3)").unwrap(),
+        "y =\n    2 - x\n"
+    );
+    // Exact numbers after 'Order', as pose simplify makes every number.
+    assert_eq!(
+        run("syms x; y = taylor(cos(x), x, 'Order', sym(4))").unwrap(),
+        "y =\n    1 - x^2/2\n"
+    );
+}

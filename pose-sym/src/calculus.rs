@@ -1,5 +1,5 @@
-//! Differentiation, Taylor polynomials and expansion: what the session's `diff`, `jacobian`,
-//! `taylor` and `expand` compute.
+//! Differentiation and expansion: what the session's `diff`, `jacobian` and `expand` compute
+//! (`taylor` is [`crate::series`]).
 //!
 //! [`diff`] applies the chain rule through every function the language has. Where a function
 //! is not differentiable (`abs` and `sign` at 0, `min`/`max` where the arguments meet, the
@@ -18,8 +18,6 @@
 
 use crate::expr::{Expr, Func, Node, Symbol};
 use crate::fxhash::FxHashMap;
-use crate::rational::Rat;
-use std::collections::BTreeMap;
 
 /// ∂e/∂x, unsimplified (sums collected, constants folded).
 pub fn diff(e: &Expr, x: &Symbol) -> Expr {
@@ -132,45 +130,6 @@ fn call(f: Func, a: &[Expr], x: &Symbol, memo: &mut FxHashMap<Expr, Expr>) -> Ex
             Expr::zero()
         }
     }
-}
-
-/// The Taylor polynomial of `e` in `x` about `at`, with the terms of degree below `order`
-/// (MATLAB's `taylor(f, x, a, 'Order', n)`: the error is O((x − a)^n)).
-///
-/// ```
-/// use pose_sym::calculus::taylor;
-/// use pose_sym::{Expr, Symbol};
-/// let th = Expr::sym("theta");
-/// let t = taylor(&th.cos(), &Symbol::new("theta"), &Expr::zero(), 3);
-/// assert_eq!(t.to_string(), "1 - theta^2/2");
-/// ```
-pub fn taylor(e: &Expr, x: &Symbol, at: &Expr, order: usize) -> Expr {
-    let point: BTreeMap<Symbol, Expr> = [(x.clone(), at.clone())].into_iter().collect();
-    let var = Expr::symbol(x);
-    let offset = &var - at;
-    let mut terms = Vec::with_capacity(order);
-    let mut deriv = e.clone();
-    let mut factorial = Rat::ONE;
-    for k in 0..order {
-        if k > 0 {
-            deriv = diff(&deriv, x);
-            factorial = match factorial.checked_mul(Rat::int(k as i64)) {
-                Some(f) => f,
-                None => break,
-            };
-        }
-        let c = deriv.subs(&point);
-        if !c.is_zero() {
-            let Some(inv) = Rat::ONE.checked_div(factorial) else {
-                break;
-            };
-            terms.push(Expr::mul(vec![c, Expr::num(inv), offset.powi(k as i32)]));
-        }
-        if deriv.is_zero() {
-            break;
-        }
-    }
-    Expr::add(terms)
 }
 
 /// Products multiplied out, integer powers of sums expanded, and the sine and cosine of a sum
@@ -320,7 +279,7 @@ mod tests {
     #[test]
     fn taylor_of_sine_is_the_series() {
         let x = Expr::sym("x");
-        let t = taylor(&x.sin(), &Symbol::new("x"), &Expr::zero(), 6);
+        let t = crate::series::taylor(&x.sin(), &Symbol::new("x"), &Expr::zero(), 6).unwrap();
         // Three terms: x, -x^3/6 and x^5/120 (the x^2, x^4 coefficients vanish).
         assert!(matches!(t.node(), Node::Add(ts) if ts.len() == 3), "{t}");
         for p in [0.01, 0.1] {

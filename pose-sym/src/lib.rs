@@ -31,6 +31,7 @@ pub mod poly;
 pub mod print;
 pub mod quat;
 pub mod rational;
+pub mod series;
 pub mod simplify;
 pub mod symbolic;
 pub mod word;

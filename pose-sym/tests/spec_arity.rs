@@ -6,10 +6,10 @@ use pose_sym::codegen::{generate_str, jacobian};
 
 /// The spec functions outside the Jacobian module, as the generator's own error lists them.
 fn value_functions() -> Vec<String> {
-    let e = generate_str("pub fn f(a: SO3) -> SO3 { no_such_function(a) }")
-        .err()
-        .expect("an unknown function is an error")
-        .to_string();
+    let Err(e) = generate_str("pub fn f(a: SO3) -> SO3 { no_such_function(a) }") else {
+        panic!("an unknown function is an error");
+    };
+    let e = e.to_string();
     let list = e
         .split("use ")
         .nth(1)

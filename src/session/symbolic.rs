@@ -617,13 +617,21 @@ impl Session {
         while i < vals.len() {
             match &vals[i].0 {
                 Value::Str(k) if k.eq_ignore_ascii_case("order") => {
-                    let Some((Value::Num(m), sp)) = vals.get(i + 1) else {
+                    // A number, or an exact one (in `pose simplify` every number is exact).
+                    let n = match vals.get(i + 1) {
+                        Some((Value::Num(m), sp)) if m.len() == 1 => Some((m[0], *sp)),
+                        Some((Value::Sym(SymValue::Scalar(e)), sp)) => {
+                            e.as_num().map(|r| (r.to_f64(), *sp))
+                        }
+                        _ => None,
+                    };
+                    let Some((n, sp)) = n else {
                         return err(vals[i].1, "'Order' needs a positive integer after it");
                     };
-                    if m.len() != 1 || m[0].fract() != 0.0 || m[0] < 1.0 || m[0] > 64.0 {
-                        return err(*sp, "'Order' must be an integer from 1 to 64");
+                    if n.fract() != 0.0 || !(1.0..=64.0).contains(&n) {
+                        return err(sp, "'Order' must be an integer from 1 to 64");
                     }
-                    order = m[0] as usize;
+                    order = n as usize;
                     i += 2;
                 }
                 Value::Str(k) => {
@@ -665,7 +673,19 @@ impl Session {
         if pos.len() > 3 {
             return err(pos[3].1, "taylor takes (f, x, a) and 'Order', n");
         }
-        Ok(Value::Sym(f.map(|e| calculus::taylor(e, &x, &at, order))))
+        let failed = std::cell::RefCell::new(None);
+        let t = f.map(|e| match pose_sym::series::taylor(e, &x, &at, order) {
+            Ok(t) => t,
+            Err(m) => {
+                failed.borrow_mut().get_or_insert(m);
+                e.clone()
+            }
+        });
+        let failed = failed.into_inner();
+        match failed {
+            Some(m) => err(s, format!("taylor: {m}")),
+            None => Ok(Value::Sym(t)),
+        }
     }
 
     /// A name for a new symbol, checked.
