@@ -333,3 +333,38 @@ fn taylor_refuses_what_is_not_analytic_and_takes_the_limit_where_it_is() {
         "y =\n    1 - x^2/2\n"
     );
 }
+
+#[test]
+fn exact_numbers_past_two_to_the_63_print_every_factor() {
+    // Exact integers and fractions up to 38 digits fold; past that a product of numbers stays
+    // a product, every factor printed (one was dropped: 4294967296*4294967297 printed
+    // 4294967296).
+    assert_eq!(
+        run("x = char(sym(4294967296)*sym(4294967297))").unwrap(),
+        "x =\n    '18446744078004518912'\n"
+    );
+    assert_eq!(
+        run("x = char(sym(123456789)^3)").unwrap(),
+        "x =\n    '1881676371789154860897069'\n"
+    );
+    // A 16-digit decimal next to a symbol is exact (it was called an Inf or NaN).
+    assert_eq!(
+        run("syms x; y = x + 0.0028942893050953804").unwrap(),
+        "y =\n    x + 7235723262738451/2500000000000000000\n"
+    );
+    // Past 38 digits: each factor kept, in every printer, and the value right.
+    let out = run("w = sym(10)^30 * sym(10)^31; c = char(w), l = latex(w), v = double(w)").unwrap();
+    let (ten30, ten31) = (
+        "1".to_string() + &"0".repeat(30),
+        "1".to_string() + &"0".repeat(31),
+    );
+    assert!(out.contains(&format!("'{ten30}*{ten31}'")), "{out}");
+    assert!(out.contains(&format!("'{ten30} \\cdot {ten31}'")), "{out}");
+    assert!(out.contains("1.0000e+61"), "{out}");
+    // A double beyond the exact numbers is an error that says so.
+    fails_with("syms x; y = 10^40 * x", "beyond the exact numbers");
+    fails_with(
+        "syms x; y = [1 NaN] * x",
+        "element (1, 2): NaN has no exact symbolic form",
+    );
+}

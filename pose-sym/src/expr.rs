@@ -816,7 +816,7 @@ fn fold_call(f: Func, a: &[Expr]) -> Option<Expr> {
         }
         Func::Sign => {
             let r = n(0)?;
-            Some(Expr::int(r.numer().signum()))
+            Some(Expr::int(r.numer().signum() as i64))
         }
         Func::Min | Func::Max => {
             if a[0] == a[1] {

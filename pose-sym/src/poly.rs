@@ -462,7 +462,9 @@ impl Ctx {
                     if let Some(p) = plain.nf(&a[0]) {
                         for (m, c) in &p.0 {
                             let d = den.entry(m.clone()).or_insert(1);
-                            *d = lcm(*d, c.denom()).unwrap_or(*d);
+                            if let Ok(cd) = i64::try_from(c.denom()) {
+                                *d = lcm(*d, cd).unwrap_or(*d);
+                            }
                         }
                     }
                 }
@@ -536,10 +538,10 @@ impl Ctx {
         self.den.iter().map(|(m, d)| (m, *d))
     }
 
-    fn den_of(&self, m: &Mono, k: Rat) -> i64 {
+    fn den_of(&self, m: &Mono, k: Rat) -> Option<i64> {
         match self.den.get(m) {
-            Some(d) if k.checked_mul(Rat::int(*d)).is_some_and(Rat::is_integer) => *d,
-            _ => k.denom(),
+            Some(d) if k.checked_mul(Rat::int(*d)).is_some_and(Rat::is_integer) => Some(*d),
+            _ => i64::try_from(k.denom()).ok(),
         }
     }
 
@@ -668,8 +670,8 @@ impl Ctx {
                 pi_coeff = *k;
                 continue;
             } else {
-                let d = self.den_of(m, *k);
-                let n = k.checked_mul(Rat::int(d))?.numer();
+                let d = self.den_of(m, *k)?;
+                let n = k.checked_mul(Rat::int(d))?.to_i64()?;
                 if n.abs() > MAX_MULTIPLE {
                     return None;
                 }
@@ -691,9 +693,9 @@ impl Ctx {
         } else {
             let ang = Angle {
                 base: pi_mono,
-                den: r.denom(),
+                den: i64::try_from(r.denom()).ok()?,
             };
-            self.multiple(&ang, r.numer())?
+            self.multiple(&ang, i64::try_from(r.numer()).ok()?)?
         };
         self.angle_sum(&acc, &part)
     }

@@ -24,9 +24,11 @@ fn print_order(ts: &[Expr]) -> Vec<Expr> {
 /// Splits a product into (sign, |coefficient|, numerator factors, denominator factors).
 fn split_fraction(e: &Expr) -> (bool, Rat, Vec<Expr>, Vec<Expr>) {
     let (c, rest) = e.split_coeff();
+    // A second number in a product (one the coefficient could not take exactly) is a
+    // factor like any other: printed, never dropped.
     let fs = match rest.node() {
         Node::Mul(fs) => fs.clone(),
-        Node::Num(_) => vec![],
+        _ if rest.is_one() => vec![],
         _ => vec![rest],
     };
     let mut num = Vec::new();
@@ -222,13 +224,29 @@ pub fn latex(e: &Expr) -> String {
                 }
                 _ => latex(f),
             };
-            let join = |c: i64, fs: &[Expr]| {
-                let mut parts = Vec::new();
+            // Juxtaposed, but a number after a number takes \cdot (`10 10` would read as
+            // one number).
+            let join = |c: i128, fs: &[Expr]| {
+                let mut s = String::new();
+                let mut last_number = false;
                 if c != 1 || fs.is_empty() {
-                    parts.push(c.to_string());
+                    s.push_str(&c.to_string());
+                    last_number = true;
                 }
-                parts.extend(fs.iter().map(factor));
-                parts.join(" ")
+                for f in fs {
+                    let number = f.as_num().is_some()
+                        || matches!(f.node(), Node::Pow(b, _) if b.as_num().is_some());
+                    if !s.is_empty() {
+                        s.push_str(if number && last_number {
+                            " \\cdot "
+                        } else {
+                            " "
+                        });
+                    }
+                    s.push_str(&factor(f));
+                    last_number = number;
+                }
+                s
             };
             let sign = if neg { "-" } else { "" };
             let n = join(c.numer(), &num);
@@ -297,7 +315,7 @@ pub fn rust(e: &Expr) -> String {
         Node::Pow(b, k) if *k > 0 => format!("{}.powi({k})", rust(b)),
         Node::Pow(..) | Node::Mul(_) => {
             let (neg, c, num, den) = split_fraction(e);
-            let join = |c: i64, fs: &[Expr]| {
+            let join = |c: i128, fs: &[Expr]| {
                 let mut parts = Vec::new();
                 if c != 1 || fs.is_empty() {
                     parts.push(format!("{c}.0"));

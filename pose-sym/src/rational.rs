@@ -1,8 +1,10 @@
 //! Exact rational numbers, the constants of every expression.
 //!
-//! A [`Rat`] is `n/d` in lowest terms with `d > 0`, stored in `i64`. Arithmetic is checked:
-//! an operation whose exact result does not fit returns `None`, and the caller treats the
-//! expression as opaque rather than computing a wrong answer.
+//! A [`Rat`] is `n/d` in lowest terms with `d > 0`, stored in `i128` (38 digits: a product of
+//! two 16-digit decimals, as a session makes of a number next to a symbol, is exact).
+//! Arithmetic is checked: an operation whose exact result does not fit returns `None`, and
+//! the caller keeps the expression as it is (`a*b` of two numbers, every factor printed)
+//! rather than computing a wrong answer.
 
 use std::cmp::Ordering;
 use std::fmt;
@@ -15,22 +17,43 @@ use std::str::FromStr;
 /// let half = Rat::new(1, 2);
 /// assert_eq!(half.checked_add(half), Some(Rat::ONE));
 /// assert_eq!("0.25".parse::<Rat>().unwrap(), Rat::new(1, 4));
+/// // Past 2^63: 4294967296 · 4294967297 exactly.
+/// let p = Rat::int(4294967296).checked_mul(Rat::int(4294967297)).unwrap();
+/// assert_eq!(p.to_string(), "18446744078004518912");
 /// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub struct Rat {
-    n: i64,
-    d: i64,
+    n: i128,
+    d: i128,
 }
 
-fn gcd(mut a: i128, mut b: i128) -> i128 {
-    a = a.abs();
-    b = b.abs();
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
     while b != 0 {
         let t = a % b;
         a = b;
         b = t;
     }
-    a
+    // Only gcd(i128::MIN, 0) or gcd(i128::MIN, i128::MIN) is 2^127, which does not fit:
+    // the callers then find no exact result.
+    i128::try_from(a).unwrap_or(0)
+}
+
+/// The integer square root (the largest r with r² ≤ v), for v ≥ 0.
+fn isqrt(v: i128) -> i128 {
+    if v < 2 {
+        return v;
+    }
+    // Newton's iteration from above, on unsigned values (no overflow).
+    let v = v as u128;
+    let mut x = 1u128 << (128 - v.leading_zeros()).div_ceil(2);
+    loop {
+        let y = (x + v / x) / 2;
+        if y >= x {
+            return x as i128;
+        }
+        x = y;
+    }
 }
 
 impl Rat {
@@ -44,38 +67,53 @@ impl Rat {
     /// `n/d` reduced to lowest terms. Panics only if `d == 0` (a programming error).
     pub fn new(n: i64, d: i64) -> Rat {
         assert!(d != 0, "Rat::new with zero denominator");
-        Rat::from_i128(n as i128, d as i128).expect("i64 ratio always fits after reduction")
+        Rat::ratio(n as i128, d as i128).expect("an i64 ratio always fits after reduction")
     }
 
     /// The integer `n`.
     pub const fn int(n: i64) -> Rat {
+        Rat { n: n as i128, d: 1 }
+    }
+
+    /// The integer `n` of up to 38 digits.
+    pub const fn int128(n: i128) -> Rat {
         Rat { n, d: 1 }
     }
 
-    fn from_i128(n: i128, d: i128) -> Option<Rat> {
+    /// `n/d` reduced, or `None` if `d` is 0 or a reduced part does not fit.
+    pub fn ratio(n: i128, d: i128) -> Option<Rat> {
         if d == 0 {
             return None;
         }
-        let g = gcd(n, d).max(1);
+        let g = gcd(n, d);
+        if g == 0 {
+            return None;
+        }
         let (mut n, mut d) = (n / g, d / g);
         if d < 0 {
-            n = -n;
-            d = -d;
+            n = n.checked_neg()?;
+            d = d.checked_neg()?;
         }
-        Some(Rat {
-            n: i64::try_from(n).ok()?,
-            d: i64::try_from(d).ok()?,
-        })
+        Some(Rat { n, d })
     }
 
     /// The numerator (carries the sign).
-    pub fn numer(self) -> i64 {
+    pub fn numer(self) -> i128 {
         self.n
     }
 
     /// The denominator (always positive).
-    pub fn denom(self) -> i64 {
+    pub fn denom(self) -> i128 {
         self.d
+    }
+
+    /// The value as an `i64`, if it is an integer that fits.
+    pub fn to_i64(self) -> Option<i64> {
+        if self.d == 1 {
+            i64::try_from(self.n).ok()
+        } else {
+            None
+        }
     }
 
     /// Whether this is an integer.
@@ -100,18 +138,26 @@ impl Rat {
 
     /// `self + o`, or `None` on overflow.
     pub fn checked_add(self, o: Rat) -> Option<Rat> {
-        let n = self.n as i128 * o.d as i128 + o.n as i128 * self.d as i128;
-        Rat::from_i128(n, self.d as i128 * o.d as i128)
+        // a/b + c/d = (a·(d/g) + c·(b/g)) / (b·(d/g)), g = gcd(b, d): no larger than needed.
+        let g = gcd(self.d, o.d);
+        let (bd, db) = (self.d / g, o.d / g);
+        let n = self.n.checked_mul(db)?.checked_add(o.n.checked_mul(bd)?)?;
+        Rat::ratio(n, self.d.checked_mul(db)?)
     }
 
     /// `self - o`, or `None` on overflow.
     pub fn checked_sub(self, o: Rat) -> Option<Rat> {
-        self.checked_add(o.neg())
+        self.checked_add(o.checked_neg()?)
     }
 
     /// `self * o`, or `None` on overflow.
     pub fn checked_mul(self, o: Rat) -> Option<Rat> {
-        Rat::from_i128(self.n as i128 * o.n as i128, self.d as i128 * o.d as i128)
+        // Cross-reduced first, so the products are the result's own parts.
+        let g1 = gcd(self.n, o.d).max(1);
+        let g2 = gcd(o.n, self.d).max(1);
+        let n = (self.n / g1).checked_mul(o.n / g2)?;
+        let d = (self.d / g2).checked_mul(o.d / g1)?;
+        Rat::ratio(n, d)
     }
 
     /// `self / o`, or `None` when `o` is zero or on overflow.
@@ -119,22 +165,30 @@ impl Rat {
         if o.n == 0 {
             return None;
         }
-        Rat::from_i128(self.n as i128 * o.d as i128, self.d as i128 * o.n as i128)
+        self.checked_mul(Rat::ratio(o.d, o.n)?)
     }
 
-    /// `-self`.
+    /// `-self`, or `None` for the one value whose negation does not fit.
+    pub fn checked_neg(self) -> Option<Rat> {
+        Some(Rat {
+            n: self.n.checked_neg()?,
+            d: self.d,
+        })
+    }
+
+    /// `-self` (saturating at the one value whose negation does not fit, −2^127).
     #[allow(clippy::should_implement_trait)]
     pub fn neg(self) -> Rat {
         Rat {
-            n: -self.n,
+            n: self.n.saturating_neg(),
             d: self.d,
         }
     }
 
-    /// `|self|`.
+    /// `|self|` (saturating as [`neg`](Self::neg)).
     pub fn abs(self) -> Rat {
         Rat {
-            n: self.n.abs(),
+            n: self.n.saturating_abs(),
             d: self.d,
         }
     }
@@ -165,17 +219,17 @@ impl Rat {
         if self.n < 0 {
             return None;
         }
-        let isqrt = |v: i64| -> Option<i64> {
-            let r = (v as f64).sqrt().round() as i64;
-            (r - 1..=r + 1).find(|c| *c >= 0 && c.checked_mul(*c) == Some(v))
+        let root = |v: i128| -> Option<i128> {
+            let r = isqrt(v);
+            (r.checked_mul(r) == Some(v)).then_some(r)
         };
         Some(Rat {
-            n: isqrt(self.n)?,
-            d: isqrt(self.d)?,
+            n: root(self.n)?,
+            d: root(self.d)?,
         })
     }
 
-    /// The nearest `f64`.
+    /// The nearest `f64` (within an ulp or so: each part rounded, then divided).
     pub fn to_f64(self) -> f64 {
         self.n as f64 / self.d as f64
     }
@@ -184,13 +238,32 @@ impl Rat {
     pub fn rem_euclid(self, m: Rat) -> Option<Rat> {
         let q = self.checked_div(m)?;
         let fl = q.n.div_euclid(q.d);
-        self.checked_sub(m.checked_mul(Rat::int(fl))?)
+        self.checked_sub(m.checked_mul(Rat::int128(fl))?)
     }
 }
 
 impl Ord for Rat {
+    /// Exact, without overflow: the integer parts first, then (reversed) the reciprocals of
+    /// the fractional parts — the continued-fraction comparison.
     fn cmp(&self, o: &Rat) -> Ordering {
-        (self.n as i128 * o.d as i128).cmp(&(o.n as i128 * self.d as i128))
+        let (mut a, mut b, mut c, mut d) = (self.n, self.d, o.n, o.d);
+        let mut flip = false;
+        loop {
+            let (qa, ra) = (a.div_euclid(b), a.rem_euclid(b));
+            let (qc, rc) = (c.div_euclid(d), c.rem_euclid(d));
+            let ord = qa.cmp(&qc).then_with(|| match (ra == 0, rc == 0) {
+                (true, true) => Ordering::Equal,
+                (true, false) => Ordering::Less,
+                (false, true) => Ordering::Greater,
+                (false, false) => Ordering::Equal,
+            });
+            if ord != Ordering::Equal || ra == 0 || rc == 0 {
+                return if flip { ord.reverse() } else { ord };
+            }
+            // ra/b vs rc/d, both in (0, 1): compare d/rc vs b/ra instead.
+            (a, b, c, d) = (b, ra, d, rc);
+            flip = !flip;
+        }
     }
 }
 
@@ -229,12 +302,9 @@ impl FromStr for Rat {
     fn from_str(s: &str) -> Result<Rat, ParseRatError> {
         let err = || ParseRatError(s.to_string());
         if let Some((a, b)) = s.split_once('/') {
-            let a: i64 = a.trim().parse().map_err(|_| err())?;
-            let b: i64 = b.trim().parse().map_err(|_| err())?;
-            if b == 0 {
-                return Err(err());
-            }
-            return Ok(Rat::new(a, b));
+            let a: i128 = a.trim().parse().map_err(|_| err())?;
+            let b: i128 = b.trim().parse().map_err(|_| err())?;
+            return Rat::ratio(a, b).ok_or_else(err);
         }
         let (mant, exp) = match s.find(['e', 'E']) {
             Some(i) => (&s[..i], s[i + 1..].parse::<i32>().map_err(|_| err())?),
@@ -260,8 +330,7 @@ impl FromStr for Rat {
         };
         let scale = exp - fp.len() as i32;
         let ten = Rat::int(10).checked_pow(scale).ok_or_else(err)?;
-        let n = i64::try_from(n).map_err(|_| err())?;
-        let v = Rat::int(n).checked_mul(ten).ok_or_else(err)?;
+        let v = Rat::int128(n).checked_mul(ten).ok_or_else(err)?;
         Ok(if neg { v.neg() } else { v })
     }
 }
@@ -282,8 +351,10 @@ mod tests {
 
     #[test]
     fn overflow_is_none_not_wrong() {
-        let big = Rat::int(i64::MAX);
+        let big = Rat::int128(i128::MAX);
         assert_eq!(big.checked_mul(Rat::int(2)), None);
+        assert_eq!(big.checked_add(Rat::ONE), None);
+        assert_eq!(Rat::int128(i128::MIN).checked_neg(), None);
         assert_eq!(Rat::int(3).checked_pow(-2), Some(Rat::new(1, 9)));
         assert_eq!(Rat::new(9, 4).sqrt_exact(), Some(Rat::new(3, 2)));
         assert_eq!(Rat::int(2).sqrt_exact(), None);
@@ -292,5 +363,52 @@ mod tests {
             Rat::new(-1, 2).rem_euclid(Rat::int(2)),
             Some(Rat::new(3, 2))
         );
+    }
+
+    #[test]
+    fn past_two_to_the_63_is_exact() {
+        let a = Rat::int(123456789);
+        assert_eq!(
+            a.checked_pow(3).unwrap().to_string(),
+            "1881676371789154860897069"
+        );
+        assert_eq!(
+            "0.0028942893050953804".parse::<Rat>().unwrap().to_string(),
+            "7235723262738451/2500000000000000000"
+        );
+        let sq = Rat::int128(9999999999999999999).checked_pow(2).unwrap();
+        assert_eq!(sq.sqrt_exact(), Some(Rat::int128(9999999999999999999)));
+        assert_eq!(sq.checked_add(Rat::ONE).unwrap().sqrt_exact(), None);
+    }
+
+    #[test]
+    fn comparison_is_exact_where_cross_products_overflow() {
+        let big = i128::MAX / 3;
+        let (a, b) = (
+            Rat::ratio(big, big - 1).unwrap(),
+            Rat::ratio(big - 1, big - 2).unwrap(),
+        );
+        // (n)/(n−1) decreases in n: b is the larger.
+        assert!(a < b && b > a);
+        assert_eq!(a.cmp(&a), Ordering::Equal);
+        let mut v = vec![
+            Rat::new(3, 7),
+            Rat::new(-1, 2),
+            Rat::new(2, 5),
+            Rat::int(-3),
+            Rat::new(5, 12),
+        ];
+        v.sort();
+        assert_eq!(
+            v,
+            [
+                Rat::int(-3),
+                Rat::new(-1, 2),
+                Rat::new(2, 5),
+                Rat::new(5, 12),
+                Rat::new(3, 7)
+            ]
+        );
+        assert!(Rat::new(-1, 3) > Rat::new(-1, 2));
     }
 }

@@ -326,7 +326,7 @@ pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVa
         (BinOp::Pow, Matrix(m), Scalar(k)) => match k.as_num() {
             // A symbolic power multiplies out: past a few dozen factors nothing can be done
             // with the result.
-            Some(r) if r.is_integer() && r.numer().abs() > MAX_SYMBOLIC_POWER => err(
+            Some(r) if r.is_integer() && r.numer().abs() > MAX_SYMBOLIC_POWER as i128 => err(
                 span,
                 format!(
                     "a symbolic matrix to the power {} : at most {MAX_SYMBOLIC_POWER} (substitute values first)",
@@ -334,7 +334,7 @@ pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVa
                 ),
             ),
             Some(r) if r.is_integer() => {
-                m.pow(r.numer()).map(SymValue::from_matrix).map_err(mat_err)
+                m.pow(r.numer() as i64).map(SymValue::from_matrix).map_err(mat_err)
             }
             _ => err(
                 span,
@@ -353,7 +353,7 @@ pub fn binary(op: BinOp, x: &SymValue, y: &SymValue, span: Span) -> Result<SymVa
                     return err(span, "division by zero (0 to a negative power)");
                 }
             }
-            if r.is_integer() && r.numer().abs() > MAX_SYMBOLIC_EXPONENT {
+            if r.is_integer() && r.numer().abs() > MAX_SYMBOLIC_EXPONENT as i128 {
                 return err(
                     span,
                     format!(

@@ -65,22 +65,35 @@ pub(super) fn sym_err(e: sy::SymError) -> Error {
 }
 
 /// A double as an exact rational: its shortest decimal (0.3 is 3/10).
-pub(super) fn exact_number(x: f64) -> Option<Expr> {
-    x.is_finite()
-        .then(|| format!("{x}").parse::<Rat>().ok().map(Expr::num))
-        .flatten()
+pub(super) fn exact_number(x: f64) -> Result<Expr, String> {
+    if !x.is_finite() {
+        return Err(format!("{x} has no exact symbolic form"));
+    }
+    // The shortest decimal that reads back as x, exactly (up to 38 digits of numerator and
+    // denominator).
+    format!("{x}").parse::<Rat>().map(Expr::num).map_err(|_| {
+        format!("{x:e} is beyond the exact numbers (at most 38 digits above and below the fraction bar)")
+    })
 }
 
-/// A numeric matrix as exact symbolic numbers.
-pub(super) fn exact(m: &DMatrix<f64>) -> Option<SymValue> {
-    let entries: Option<Vec<Expr>> = (0..m.nrows())
-        .flat_map(|i| (0..m.ncols()).map(move |j| (i, j)))
-        .map(|(i, j)| exact_number(m[(i, j)]))
-        .collect();
-    Some(SymValue::from_matrix(Matrix::new(
+/// A numeric matrix as exact symbolic numbers, or which element has none.
+pub(super) fn exact(m: &DMatrix<f64>) -> Result<SymValue, String> {
+    let mut entries = Vec::with_capacity(m.len());
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
+            entries.push(exact_number(m[(i, j)]).map_err(|e| {
+                if m.len() == 1 {
+                    e
+                } else {
+                    format!("element ({}, {}): {e}", i + 1, j + 1)
+                }
+            })?);
+        }
+    }
+    Ok(SymValue::from_matrix(Matrix::new(
         m.nrows(),
         m.ncols(),
-        entries?,
+        entries,
     )))
 }
 
@@ -96,17 +109,17 @@ pub(super) fn lift(v: &Value, s: Span) -> R<SymValue> {
                 m.len()
             ),
         ),
-        Value::Num(m) => exact(m).ok_or_else(|| Error {
+        Value::Num(m) => exact(m).map_err(|message| Error {
             line: s.line,
             col: s.col,
-            message: "an Inf or NaN has no exact symbolic form".into(),
+            message,
         }),
         Value::Quat(q) => {
-            let e: Option<Vec<Expr>> = q.iter().map(|x| exact_number(*x)).collect();
-            let e = e.ok_or_else(|| Error {
+            let e: Result<Vec<Expr>, String> = q.iter().map(|x| exact_number(*x)).collect();
+            let e = e.map_err(|m| Error {
                 line: s.line,
                 col: s.col,
-                message: "the quaternion has no exact form".into(),
+                message: format!("the quaternion has no exact form: {m}"),
             })?;
             Ok(SymValue::Quat(pose_sym::quat::Quaternion::new(
                 e[0].clone(),

@@ -343,10 +343,10 @@ impl Lowering<'_> {
                     num.push(self.lit(c.abs()));
                 } else {
                     if c.numer().abs() != 1 {
-                        num.push(self.lit(Rat::int(c.numer().abs())));
+                        num.push(self.lit(Rat::int128(c.numer().abs())));
                     }
                     if c.denom() != 1 {
-                        den.push(self.lit(Rat::int(c.denom())));
+                        den.push(self.lit(Rat::int128(c.denom())));
                     }
                 }
                 for f in &factors {
