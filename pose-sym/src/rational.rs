@@ -389,7 +389,8 @@ mod tests {
             Rat::ratio(big - 1, big - 2).unwrap(),
         );
         // (n)/(n−1) decreases in n: b is the larger.
-        assert!(a < b && b > a);
+        assert!(a < b);
+        assert_eq!(b.cmp(&a), Ordering::Greater);
         assert_eq!(a.cmp(&a), Ordering::Equal);
         let mut v = vec![
             Rat::new(3, 7),
