@@ -53,12 +53,21 @@ pub fn codegen(args: &[String]) -> ExitCode {
     };
     match generate_str(spec) {
         Ok(k) => {
-            match lang {
-                Lang::Rust => print!("{}", k.source()),
-                Lang::C => print!("{}", foreign::c_header(std::slice::from_ref(&k))),
-                Lang::Js => print!("{}", foreign::js_module(std::slice::from_ref(&k))),
+            let text = match lang {
+                Lang::Rust => Ok(k.source()),
+                Lang::C => foreign::c_header(std::slice::from_ref(&k)),
+                Lang::Js => foreign::js_module(std::slice::from_ref(&k)),
+            };
+            match text {
+                Ok(t) => {
+                    print!("{t}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("Error: {e}");
+                    ExitCode::from(1)
+                }
             }
-            ExitCode::SUCCESS
         }
         Err(e) => {
             let start = e.span().start();
@@ -97,11 +106,20 @@ pub fn kernels(args: &[String]) -> ExitCode {
                 }
             }
         }
-        match lang {
-            Lang::C => print!("{}", foreign::c_header(&ks)),
-            _ => print!("{}", foreign::js_module(&ks)),
-        }
-        return ExitCode::SUCCESS;
+        let text = match lang {
+            Lang::C => foreign::c_header(&ks),
+            _ => foreign::js_module(&ks),
+        };
+        return match text {
+            Ok(t) => {
+                print!("{t}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("Error: {e}");
+                ExitCode::from(1)
+            }
+        };
     }
     let json_out = match rest.as_slice() {
         [] => false,

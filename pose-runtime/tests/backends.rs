@@ -244,7 +244,7 @@ fn c_kernels_compile_cleanly_and_agree_with_rust() {
     let cases = cases();
     let d = scratch("c");
     let kernels: Vec<Kernel> = cases.iter().map(|c| c.kernel.clone()).collect();
-    std::fs::write(d.join("pose.h"), c_header(&kernels)).unwrap();
+    std::fs::write(d.join("pose.h"), c_header(&kernels).unwrap()).unwrap();
     let mut main = String::from(
         "#include \"pose.h\"\n#include <stdio.h>\nint main(void) {\n    double in[64], out[128];\n    int i;\n    (void)out;\n",
     );
@@ -329,7 +329,7 @@ fn js_kernels_agree_with_rust() {
     let cases = cases();
     let d = scratch("js");
     let kernels: Vec<Kernel> = cases.iter().map(|c| c.kernel.clone()).collect();
-    std::fs::write(d.join("pose.mjs"), js_module(&kernels)).unwrap();
+    std::fs::write(d.join("pose.mjs"), js_module(&kernels).unwrap()).unwrap();
     let mut main = String::from(
         "import * as K from './pose.mjs';\nimport { readFileSync, writeFileSync } from 'node:fs';\nconst buf = readFileSync(process.argv[2]);\nconst x = new Float64Array(buf.buffer, buf.byteOffset, buf.length / 8);\nconst out = [];\nlet at = 0;\nfunction arg(n) { const v = Array.from(x.subarray(at, at + n)); at += n; return v; }\n",
     );

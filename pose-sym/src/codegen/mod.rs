@@ -29,6 +29,7 @@ pub mod emit;
 pub mod foreign;
 pub mod jacobian;
 pub mod model;
+pub mod names;
 
 use crate::construct::Sequence;
 use crate::ops::OpCount;

@@ -73,7 +73,7 @@ fn kernel_js(name: &str) -> Result<String, String> {
         .find(|e| e.spec.contains(&format!("fn {name}(")))
         .ok_or_else(|| format!("no catalog kernel {name}"))?;
     let k = generate_str(e.spec).map_err(|e| e.to_string())?;
-    Ok(js_source(&k).replacen("export function", "function", 1))
+    Ok(js_source(&k)?.replacen("export function", "function", 1))
 }
 
 /// The page, opening on `initial` with the angles `deg` (degrees).
