@@ -318,6 +318,54 @@ fn the_inverse_of_a_matrix_kind_is_the_matrix_inverse() {
     check(&inverse_mat4(&m4), &m4, 4);
 }
 
+// Parameters named as Rust and the generated code's own names: the generic `T`, the
+// scalar trait's methods, the crates, the result's `r`, std's types.
+pose::kernel! {
+    pub fn rust_names_a(T: Scalar, lit: Vec3) -> UnitQuaternion { exp(T * lit) }
+    pub fn rust_names_b(core: Scalar, std: Vec3) -> UnitQuaternion { exp(core * std) }
+    pub fn rust_names_c(f64: UnitQuaternion, r: Vec3) -> Vec3 { f64 * r }
+    pub fn rust_names_d(sqrt: SO3, Real: SO3) -> SO3 { sqrt * Real }
+    pub fn rust_names_e(usize: Scalar, Vec: Vec3) -> UnitQuaternion { exp(usize * Vec) }
+}
+
+#[test]
+fn kernels_with_parameters_named_as_rust_names_agree_with_nalgebra() {
+    let w = [0.3f64, -0.5, 0.7];
+    let want = nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(0.6, -1.0, 1.4));
+    let want = [want.w, want.i, want.j, want.k];
+    for got in [
+        rust_names_a(2.0, &w),
+        rust_names_b(2.0, &w),
+        rust_names_e(2.0, &w),
+    ] {
+        for i in 0..4 {
+            assert!((got[i] - want[i]).abs() < 1e-14, "{got:?} {want:?}");
+        }
+    }
+    let q = nalgebra::UnitQuaternion::from_euler_angles(0.1f64, 0.2, 0.3);
+    let p = q * nalgebra::Vector3::new(1.0, -2.0, 0.5);
+    let got = rust_names_c(&[q.w, q.i, q.j, q.k], &[1.0, -2.0, 0.5]);
+    for i in 0..3 {
+        assert!((got[i] - p[i]).abs() < 1e-14);
+    }
+    let r = q.to_rotation_matrix();
+    let m: [f64; 9] = std::array::from_fn(|k| r[(k / 3, k % 3)]);
+    let rr = r * r;
+    let got = rust_names_d(&m, &m);
+    for k in 0..9 {
+        assert!((got[k] - rr[(k / 3, k % 3)]).abs() < 1e-14);
+    }
+    // Rust's prelude variants cannot be parameters: a spec error naming the rule.
+    for n in ["None", "Some", "Ok", "Err"] {
+        let (code, _, err) = pose(&[
+            "codegen",
+            &format!("pub fn f({n}: Scalar, w: Vec3) -> UnitQuaternion {{ exp({n} * w) }}"),
+        ]);
+        assert_eq!(code, 1);
+        assert!(err.contains("prelude variants"), "{err}");
+    }
+}
+
 #[test]
 fn codegen_prints_c_and_javascript_from_the_same_form() {
     let spec = "pub fn compose(a: SO2, b: SO2) -> SO2 { a * b }";

@@ -1068,10 +1068,20 @@ fn truth_in_place(body: &Body) -> Body {
 /// Lowers a body to the statements of a function body in `syntax`, ending in its outputs
 /// (every branch ends in them), and the op count of the worst branch.
 pub fn lower_to(body: &Body, syntax: &dyn Syntax) -> (String, OpCount) {
+    lower_to_avoiding(body, syntax, &Default::default())
+}
+
+/// [`lower_to`], the temporaries also clear of `names` (what the function prints besides the
+/// body's symbols: its array parameters' own names, in C and JavaScript).
+pub fn lower_to_avoiding(
+    body: &Body,
+    syntax: &dyn Syntax,
+    names: &std::collections::BTreeSet<String>,
+) -> (String, OpCount) {
     let body = &truth_in_place(body);
     // A temporary may never take the name of an input (`t1` as a parameter would otherwise
     // be shadowed by the first temporary): the prefix grows until no input has its form.
-    let mut inputs = std::collections::BTreeSet::new();
+    let mut inputs = names.clone();
     body.symbols(&mut inputs);
     let mut prefix = "t".to_string();
     while inputs.iter().any(|n| {

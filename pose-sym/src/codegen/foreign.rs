@@ -194,6 +194,11 @@ fn describe(p: &str, kind: super::model::Kind) -> String {
     }
 }
 
+/// The parameters' own names, which the printed function declares besides their elements.
+fn param_names(k: &Kernel) -> std::collections::BTreeSet<String> {
+    k.params.iter().map(|(p, _)| p.clone()).collect()
+}
+
 /// The statements that load each used element of each array parameter (`a_c = a[0]`).
 fn loads(k: &Kernel, decl: &dyn Fn(&str, &str) -> String) -> Vec<String> {
     let mut used = std::collections::BTreeSet::new();
@@ -224,7 +229,7 @@ pub fn c_source(k: &Kernel, scalar: CScalar) -> Result<String, String> {
         scalar,
         returns_scalar,
     };
-    let (body, _) = emit::lower_to(&k.body, &syntax);
+    let (body, _) = emit::lower_to_avoiding(&k.body, &syntax, &param_names(k));
     let name = match scalar {
         CScalar::Double => k.name.clone(),
         CScalar::Float => format!("{}_f", k.name),
@@ -306,7 +311,7 @@ pub fn js_source(k: &Kernel) -> Result<String, String> {
     let syntax = JsSyntax {
         returns_scalar: k.ret.is_scalar(),
     };
-    let (body, _) = emit::lower_to(&k.body, &syntax);
+    let (body, _) = emit::lower_to_avoiding(&k.body, &syntax, &param_names(k));
     let params: Vec<&str> = k.params.iter().map(|(p, _)| p.as_str()).collect();
     let mut s = format!("/** {}\n * {} */\n", summary(k), layout(k));
     s.push_str(&format!(

@@ -533,6 +533,14 @@ fn generate_in(
                     return err(pt.pat.span(), "expected a parameter name");
                 };
                 let name = pi.ident.to_string();
+                // Rust's prelude variants cannot be a parameter's name (`None: T` is a
+                // pattern, not a binding).
+                if ["None", "Some", "Ok", "Err"].contains(&name.as_str()) {
+                    return err(
+                        pi.ident.span(),
+                        format!("a parameter cannot be named '{name}', one of Rust's prelude variants: rename it"),
+                    );
+                }
                 if params.iter().any(|(p, _)| *p == name) {
                     return err(
                         pi.ident.span(),
