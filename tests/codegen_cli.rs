@@ -295,8 +295,9 @@ pose::kernel! {
 
 #[test]
 fn the_inverse_of_a_matrix_kind_is_the_matrix_inverse() {
-    let entry =
-        |i: usize| ((i * 7 + 3) % 11) as f64 / 3.0 - 1.5 + if i % 5 == 0 { 2.0 } else { 0.0 };
+    let entry = |i: usize| {
+        ((i * 7 + 3) % 11) as f64 / 3.0 - 1.5 + if i.is_multiple_of(5) { 2.0 } else { 0.0 }
+    };
     let m2: [f64; 4] = std::array::from_fn(entry);
     let m3: [f64; 9] = std::array::from_fn(entry);
     let m4: [f64; 16] = std::array::from_fn(entry);
@@ -472,7 +473,8 @@ fn jacobian_specs_print_tuples_and_bad_ones_say_why() {
 /// agrees with MATLAB's values; a comparison once printed as a `bool` where `T` was expected.
 #[test]
 fn rustcode_of_comparisons_compiles_and_gives_one_or_zero() {
-    let exprs: [(&str, fn(f64, f64) -> f64); 5] = [
+    type Matlab = fn(f64, f64) -> f64;
+    let exprs: [(&str, Matlab); 5] = [
         ("a > b", |a, b| (a > b) as u8 as f64),
         ("(a > b) + 1", |a, b| (a > b) as u8 as f64 + 1.0),
         ("abs(a) <= b", |a, b| (a.abs() <= b) as u8 as f64),

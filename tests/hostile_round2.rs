@@ -293,7 +293,7 @@ fn control_characters_in_titles_leave_the_figure_well_formed() {
         .unwrap();
     let svg = std::fs::read_to_string(dir.join("figure1.svg")).unwrap();
     for c in svg.chars() {
-        let ok = !((c as u32) < 0x20 && !matches!(c, '\t' | '\n' | '\r'))
+        let ok = ((c as u32) >= 0x20 || matches!(c, '\t' | '\n' | '\r'))
             && c != '\u{fffe}'
             && c != '\u{ffff}';
         assert!(ok, "{:?} in the figure", c);
@@ -366,5 +366,53 @@ fn exact_numbers_past_two_to_the_63_print_every_factor() {
     fails_with(
         "syms x; y = [1 NaN] * x",
         "element (1, 2): NaN has no exact symbolic form",
+    );
+}
+
+#[test]
+fn symbolic_work_is_bounded_and_the_session_survives_it() {
+    // Every symbolic operation draws on one budget a statement (the limits table): nested
+    // subs, sin/cos chains forty deep and their printing, simplifying, expanding, LaTeX and
+    // differentiation end in a value or an error naming the limit, quickly, and the
+    // variables are as they were.
+    let setup = "syms x; s = x; for i=1:40, s = sin(s) + cos(s); end";
+    for (stmt, phrase) in [
+        ("c = char(s);", "symbolic work passed its limit"),
+        ("c = latex(s);", "symbolic work passed its limit"),
+        ("c = expand(s);", "symbolic work passed its limit"),
+        ("c = char(simplify(s));", "symbolic work passed its limit"),
+        (
+            "for i=1:30, s = subs(s, x, sin(s)); end",
+            "nest more than 10000 deep",
+        ),
+    ] {
+        let mut ses = session();
+        ses.run(setup).unwrap();
+        let t = std::time::Instant::now();
+        let e = ses.run(stmt).expect_err(stmt);
+        assert!(e.message.contains(phrase), "{stmt}: {e}");
+        assert!(
+            t.elapsed() < std::time::Duration::from_secs(10),
+            "{stmt}: {:?}",
+            t.elapsed()
+        );
+        // The session goes on with s as it was.
+        ses.run("y = double(subs(s, x, 0.25));").unwrap();
+    }
+    // The subs loop ends (a value here) within the budget's time.
+    let t = std::time::Instant::now();
+    let r = run("syms x; s = x; for i=1:20, s = subs(s, x, x + s); end");
+    assert!(
+        t.elapsed() < std::time::Duration::from_secs(20),
+        "{:?}",
+        t.elapsed()
+    );
+    if let Err(m) = r {
+        assert!(m.contains("limit"), "{m}");
+    }
+    // Small work is untouched: a simplification of a nested expression still happens.
+    assert_eq!(
+        run("syms x; y = simplify(sin(x)^2 + cos(x)^2)").unwrap(),
+        "y =\n    1\n"
     );
 }

@@ -209,7 +209,14 @@ pub enum Node {
 /// assert_eq!(format!("{}", (&x + &y) * (&x - &y)), "(x - y)*(x + y)");
 /// ```
 #[derive(Clone)]
-pub struct Expr(Arc<Node>);
+pub struct Expr(Arc<Interned>);
+
+/// A node with the depth of its tree (1 for a leaf), kept so that nesting is bounded.
+#[derive(Debug)]
+struct Interned {
+    node: Node,
+    depth: u32,
+}
 
 impl PartialEq for Expr {
     fn eq(&self, o: &Expr) -> bool {
@@ -236,7 +243,7 @@ impl fmt::Display for Expr {
 }
 
 struct Interner {
-    table: FxHashMap<u64, Vec<Weak<Node>>>,
+    table: FxHashMap<u64, Vec<Weak<Interned>>>,
     live_at_prune: usize,
     count: usize,
 }
@@ -253,6 +260,21 @@ fn interner() -> &'static Mutex<Interner> {
 }
 
 fn intern(node: Node) -> Expr {
+    // A node's work is its size: a sum of n terms was sorted and collected to be built.
+    crate::budget::charge(match &node {
+        Node::Add(v) | Node::Mul(v) | Node::Call(_, v) => 1 + v.len() as u64,
+        _ => 1,
+    });
+    let depth = 1 + match &node {
+        Node::Add(v) | Node::Mul(v) | Node::Call(_, v) => {
+            v.iter().map(|c| c.0.depth).max().unwrap_or(0)
+        }
+        Node::Pow(b, _) => b.0.depth,
+        _ => 0,
+    };
+    if depth > crate::budget::MAX_DEPTH {
+        crate::budget::too_deep();
+    }
     let mut h = crate::fxhash::FxHasher::default();
     node.hash(&mut h);
     let key = h.finish();
@@ -261,13 +283,13 @@ fn intern(node: Node) -> Expr {
     if let Some(bucket) = it.table.get(&key) {
         for w in bucket {
             if let Some(a) = w.upgrade() {
-                if *a == node {
+                if a.node == node {
                     return Expr(a);
                 }
             }
         }
     }
-    let a = Arc::new(node);
+    let a = Arc::new(Interned { node, depth });
     it.table.entry(key).or_default().push(Arc::downgrade(&a));
     it.count += 1;
     if it.count > 2 * it.live_at_prune {
@@ -284,7 +306,12 @@ fn intern(node: Node) -> Expr {
 impl Expr {
     /// The node at the root.
     pub fn node(&self) -> &Node {
-        &self.0
+        &self.0.node
+    }
+
+    /// The depth of the tree: 1 for a number or a symbol.
+    pub fn depth(&self) -> u32 {
+        self.0.depth
     }
 
     /// An exact rational constant.
@@ -690,6 +717,7 @@ impl Expr {
         if let Some(v) = memo.get(self) {
             return v.clone();
         }
+        crate::budget::charge(1);
         let out = match self.node() {
             Node::Sym(s) => map.get(s).cloned().unwrap_or_else(|| self.clone()),
             Node::Num(_) | Node::Pi => self.clone(),
@@ -894,6 +922,9 @@ fn cmp_atom(a: &Expr, b: &Expr) -> Ordering {
     if a == b {
         return Ordering::Equal;
     }
+    // Comparing two distinct trees walks them (exponentially in depth where they share
+    // nodes): each step is work.
+    crate::budget::charge(1);
     match (a.node(), b.node()) {
         (Node::Num(x), Node::Num(y)) => x.cmp(y),
         (Node::Sym(x), Node::Sym(y)) => x.name().cmp(y.name()),

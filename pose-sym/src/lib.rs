@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 pub mod assume;
+pub mod budget;
 pub mod calculus;
 #[cfg(feature = "codegen")]
 pub mod codegen;

@@ -144,13 +144,47 @@ impl<T: Ord> Ord for Hashed<T> {
         if Arc::ptr_eq(&self.value, &o.value) {
             return std::cmp::Ordering::Equal;
         }
+        // A structural comparison walks both (exponentially in depth where they share
+        // parts): each step is work.
+        crate::budget::charge(1);
         self.value.cmp(&o.value)
     }
 }
 
 /// A monomial: atoms with non-zero integer exponents, sorted by atom.
-#[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Debug, Default)]
+#[derive(Clone, PartialEq, Eq, Hash, Debug, Default)]
 pub struct Mono(pub Vec<(Arc<Atom>, i32)>);
+
+/// The derived order (atoms, then exponents, lexicographically), with a shortcut for one
+/// allocation; each comparison of two nested atoms (a sine, a call, a reciprocal) is drawn
+/// from the work budget, since nesting makes the walk exponentially deep.
+impl Ord for Mono {
+    fn cmp(&self, o: &Mono) -> std::cmp::Ordering {
+        for ((a, ka), (b, kb)) in self.0.iter().zip(&o.0) {
+            let c = if Arc::ptr_eq(a, b) {
+                std::cmp::Ordering::Equal
+            } else {
+                if !matches!(**a, Atom::Sym(_) | Atom::Pi)
+                    && !matches!(**b, Atom::Sym(_) | Atom::Pi)
+                {
+                    crate::budget::charge(1);
+                }
+                a.cmp(b)
+            };
+            let c = c.then(ka.cmp(kb));
+            if c != std::cmp::Ordering::Equal {
+                return c;
+            }
+        }
+        self.0.len().cmp(&o.0.len())
+    }
+}
+
+impl PartialOrd for Mono {
+    fn partial_cmp(&self, o: &Mono) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
 
 /// A polynomial: monomials with non-zero rational coefficients.
 #[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Debug, Default)]

@@ -50,6 +50,7 @@ pub fn plain(e: &Expr) -> String {
 }
 
 fn plain_into(e: &Expr, s: &mut String) {
+    crate::budget::charge(1);
     match e.node() {
         Node::Num(r) => s.push_str(&r.to_string()),
         Node::Pi => s.push_str("pi"),
@@ -187,6 +188,13 @@ fn latex_symbol(name: &str) -> String {
 
 /// LaTeX: `\cos\left(2 \theta\right)`, `\frac{a}{b}`, `\sqrt{x}`.
 pub fn latex(e: &Expr) -> String {
+    let s = latex_node(e);
+    // Each level builds its text from its operands' texts: the copying is the work.
+    crate::budget::charge(1 + s.len() as u64 / 16);
+    s
+}
+
+fn latex_node(e: &Expr) -> String {
     match e.node() {
         Node::Num(r) if r.is_integer() => r.to_string(),
         Node::Num(r) => {
@@ -291,6 +299,13 @@ pub fn latex(e: &Expr) -> String {
 
 /// Rust (f64 method-call syntax), every compound operand parenthesised.
 pub fn rust(e: &Expr) -> String {
+    let s = rust_node(e);
+    // Each level builds its text from its operands' texts: the copying is the work.
+    crate::budget::charge(1 + s.len() as u64 / 16);
+    s
+}
+
+fn rust_node(e: &Expr) -> String {
     match e.node() {
         Node::Num(r) if r.is_integer() => format!("{}.0", r.numer()),
         Node::Num(r) => format!("({}.0 / {}.0)", r.numer(), r.denom()),

@@ -281,7 +281,14 @@ pub enum Limit {
     Rounds(usize),
     /// The normal forms spent this much work (monomial operations, see [`crate::poly::Ctx`]).
     Work(u64),
+    /// The simplification spent this share of the work budget ([`crate::budget`]): nodes
+    /// built and compared.
+    Budget(u64),
 }
+
+/// The share of the work budget ([`crate::budget`]) one simplification may spend: the
+/// heaviest of the chapter's and the suite's use under 200,000.
+pub const SIMPLIFY_WORK: u64 = 5_000_000;
 
 impl std::fmt::Display for Limit {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -289,6 +296,7 @@ impl std::fmt::Display for Limit {
             Limit::Nodes(n) => write!(f, "node limit of {n} e-nodes reached"),
             Limit::Rounds(n) => write!(f, "round limit of {n} rounds reached"),
             Limit::Work(n) => write!(f, "work limit of {n} normal-form operations reached"),
+            Limit::Budget(n) => write!(f, "work budget of {n} expression operations spent"),
         }
     }
 }
@@ -451,7 +459,22 @@ impl Simplifier {
         // egg times every rebuild for its log through quanta, whose first clock calibrates the
         // CPU counter for about a millisecond — the whole per-call floor of a small task in a
         // fresh process. The simplifier's decisions never read that clock, so egg gets a mock.
-        MOCK_CLOCK.with(|c| quanta::with_clock(c, || self.simplify_all_clocked(es)))
+        // Its own share of the work budget, at most what the task has left: past it (nested
+        // functions make comparing normal forms exponential) the input is the answer, as at
+        // any other limit.
+        let run = || MOCK_CLOCK.with(|c| quanta::with_clock(c, || self.simplify_all_clocked(es)));
+        match crate::budget::within(SIMPLIFY_WORK, run) {
+            Ok(s) => s,
+            Err(_) => Simplified {
+                exprs: es.to_vec(),
+                report: Report {
+                    ops_before: ops::total_of(es),
+                    ops_after: ops::total_of(es),
+                    limit: Some(Limit::Budget(SIMPLIFY_WORK)),
+                    ..Report::default()
+                },
+            },
+        }
     }
 
     fn simplify_all_clocked(&self, es: &[Expr]) -> Simplified {

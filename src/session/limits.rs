@@ -15,9 +15,18 @@
 //! | a symbolic value printed, in nodes written out | [`MAX_PRINT`] |
 //! | a numeric matrix printed, in elements | [`MAX_PRINT_ELEMENTS`] |
 //! | the arithmetic of one product, inverse, solve, det, expm, eig … | [`MAX_WORK`] |
+//! | the symbolic work of one top-level statement (expressions built, nodes substituted or printed) | [`MAX_SYMBOLIC_WORK`] |
 
 use super::{err, R};
 use pose_sym::lang::ast::Span;
+
+/// The most symbolic work one top-level statement may do, in units of
+/// [`pose_sym::budget`]: an expression node built (a unit a term or factor), a node
+/// substituted, compared or written out. The heaviest statements of the chapter, its
+/// exercises and the test suite use under 100,000 (a 42-rotation chain's det 35,000); past
+/// this limit, a hundred times that, the statement is an error naming it, within a second
+/// or so on this machine.
+pub const MAX_SYMBOLIC_WORK: u64 = 10_000_000;
 
 /// The most elements one matrix may have.
 pub const MAX_ELEMENTS: usize = 10_000_000;

@@ -211,8 +211,11 @@ impl Session {
         self.depth = 0;
         self.steps = 0;
         // Even a failure nobody foresaw (a panic) is an error for this statement only.
-        let r = match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.stmt(st))) {
-            Ok(r) => r,
+        let r = match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            pose_sym::budget::within(limits::MAX_SYMBOLIC_WORK, || self.stmt(st))
+        })) {
+            Ok(Ok(r)) => r,
+            Ok(Err(e)) => err(st.span, format!("{e}; the statement is undone")),
             Err(p) => {
                 let what = p
                     .downcast_ref::<&str>()
