@@ -416,3 +416,17 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
         "y =\n    1\n"
     );
 }
+
+#[test]
+fn a_derivative_at_a_tie_prints_as_a_function_of_the_language() {
+    // select(...) was printed, which the language does not have; MATLAB writes the same
+    // case split as piecewise(cond, a, b), which now reads back.
+    let out = run("syms x; d = diff(max(x, 1), x)").unwrap();
+    assert_eq!(out, "d =\n    piecewise((x >= 1), 1, 0)\n");
+    let back = run(
+        "syms x; d = piecewise((x >= 1), 1, 0); v = [double(subs(d, x, 2)) double(subs(d, x, 0))]",
+    );
+    assert_eq!(back.unwrap(), "v =\n    1    0\n");
+    assert_eq!(numbers("v = piecewise(0, 5, 6)"), [6.0]);
+    fails_with("v = piecewise(NaN, 5, 6)", "NaN");
+}

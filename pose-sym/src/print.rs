@@ -85,7 +85,12 @@ fn plain_into(e: &Expr, s: &mut String) {
             s.push(')');
         }
         Node::Call(f, args) => {
-            s.push_str(f.name());
+            // select(c, a, b) is MATLAB's piecewise(c, a, b), which the session reads back.
+            s.push_str(if *f == Func::Select {
+                "piecewise"
+            } else {
+                f.name()
+            });
             s.push('(');
             for (i, a) in args.iter().enumerate() {
                 if i > 0 {
@@ -267,6 +272,10 @@ fn latex_node(e: &Expr) -> String {
         Node::Call(f, args) => {
             let a: Vec<String> = args.iter().map(latex).collect();
             match f {
+                Func::Select => format!(
+                    "\\begin{{cases}} {} & {} \\\\ {} & \\text{{otherwise}} \\end{{cases}}",
+                    a[1], a[0], a[2]
+                ),
                 Func::Sqrt => format!("\\sqrt{{{}}}", a[0]),
                 Func::Abs => format!("\\left|{}\\right|", a[0]),
                 Func::Sin | Func::Cos | Func::Tan => {

@@ -663,6 +663,11 @@ pub fn call(
         "sqrt" => unary(&a, Func::Sqrt)?,
         "abs" => unary(&a, Func::Abs)?,
         "sign" => unary(&a, Func::Sign)?,
+        "piecewise" => {
+            a.count(&[3])?;
+            let [c, x, y] = [0, 1, 2].map(|i| a.scalar(i));
+            SymValue::Scalar(Expr::call(Func::Select, vec![c?, x?, y?]))
+        }
         "atan2" | "min" | "max" => {
             a.count(&[2])?;
             let f = Func::from_name(name).expect("known function");

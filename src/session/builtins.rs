@@ -801,6 +801,14 @@ impl Session {
                 a.count(&[1])?;
                 Value::Num((a.mat(0)?.map(|x| if x < 0.0 { std::f64::consts::PI } else { 0.0 })).into())
             }
+            "piecewise" => {
+                a.count(&[3])?;
+                let c = a.num(0)?;
+                if c.is_nan() {
+                    return a.fail(0, "piecewise: the condition is NaN, which is neither true nor false");
+                }
+                a.val(if c != 0.0 { 1 } else { 2 }).clone()
+            }
             "atan2" | "mod" | "rem" | "power" | "hypot" => {
                 a.count(&[2])?;
                 let (x, y) = (a.mat(0)?, a.mat(1)?);

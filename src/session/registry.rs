@@ -208,6 +208,7 @@ pub static FUNCTIONS: &[Function] = &[
     f!(MAT, "acos", "acos(x)", "the inverse cosine, elementwise", "", true),
     f!(MAT, "atan", "atan(x)", "the inverse tangent, elementwise", "", false),
     f!(MAT, "atan2", "atan2(y, x)", "the four-quadrant inverse tangent", "", true),
+    f!(SYM, "piecewise", "piecewise(cond, a, b)", "a where cond holds, else b (MATLAB's piecewise with an otherwise value; how a derivative of max, min or abs at a tie prints)", "", true),
     f!(MAT, "exp", "exp(x)", "the exponential, elementwise", "", false),
     f!(MAT, "log", "log(x)", "the natural logarithm, elementwise", "", false),
     f!(MAT, "abs", "abs(x)", "the absolute value, elementwise", "", true),
