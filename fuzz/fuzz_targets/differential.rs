@@ -11,7 +11,15 @@ fn expr(data: &mut &[u8], depth: usize) -> String {
         return "eye(3)".into();
     };
     *data = rest;
-    let leaf = ["rotx(a)", "roty(b)", "rotz(a + b)", "rpy2r(a, b, 0.5)", "eul2r(b, a, 1)", "angvec2r(a, [1 2 3])", "trexp(skew([a b 1]))"];
+    let leaf = [
+        "rotx(a)",
+        "roty(b)",
+        "rotz(a + b)",
+        "rpy2r(a, b, 0.5)",
+        "eul2r(b, a, 1)",
+        "angvec2r(a, [1 2 3])",
+        "trexp(skew([a b 1]))",
+    ];
     // Shallow enough that every case runs in milliseconds (the symbolic inverse of a sum
     // of products grows fast): inv only of a rotation.
     if depth > 3 || c < 128 {
@@ -37,7 +45,9 @@ fuzz_target!(|data: &[u8]| {
     let mut n = Session::new();
     let num = n.run(&format!("a = {a:?}; b = {b:?}; M = {e};"));
     let mut s = Session::new();
-    let sym = s.run(&format!("syms a b\nM = double(subs({e}, [a b], [{a:?} {b:?}]));"));
+    let sym = s.run(&format!(
+        "syms a b\nM = double(subs({e}, [a b], [{a:?} {b:?}]));"
+    ));
     match (num, sym) {
         (Ok(()), Ok(())) => {
             let (Some(Value::Num(x)), Some(Value::Num(y))) = (n.var("M"), s.var("M")) else {
@@ -45,7 +55,10 @@ fuzz_target!(|data: &[u8]| {
             };
             let (x, y) = (&**x, &**y);
             let scale = x.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-            assert!((x - y).abs().max() <= 1e-9 * scale, "{e} at a={a}, b={b}:\n{x}\n{y}");
+            assert!(
+                (x - y).abs().max() <= 1e-9 * scale,
+                "{e} at a={a}, b={b}:\n{x}\n{y}"
+            );
         }
         (Err(_), Err(_)) => {}
         (n, s) => panic!("{e} at a={a}, b={b}: numeric {n:?}, symbolic {s:?}"),

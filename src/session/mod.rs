@@ -136,6 +136,14 @@ impl Session {
         Session::with_plot_dir(PathBuf::from("pose-plots"))
     }
 
+    /// A session that reads as `pose simplify` does: numbers exact (`0.3` is 3/10), every
+    /// unknown name a real symbol.
+    pub fn exact() -> Session {
+        let mut s = Session::new();
+        s.exact = true;
+        s
+    }
+
     /// A session whose figures are written as SVG files into `dir`.
     pub fn with_plot_dir(dir: PathBuf) -> Session {
         Session {
