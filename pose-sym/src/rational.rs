@@ -29,6 +29,16 @@ pub struct Rat {
 
 fn gcd(a: i128, b: i128) -> i128 {
     let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    // The common case, both within 64 bits: the machine's division, not u128's (a call).
+    if let (Ok(x), Ok(y)) = (u64::try_from(a), u64::try_from(b)) {
+        let (mut x, mut y) = (x, y);
+        while y != 0 {
+            let t = x % y;
+            x = y;
+            y = t;
+        }
+        return x as i128;
+    }
     while b != 0 {
         let t = a % b;
         a = b;
@@ -37,6 +47,14 @@ fn gcd(a: i128, b: i128) -> i128 {
     // Only gcd(i128::MIN, 0) or gcd(i128::MIN, i128::MIN) is 2^127, which does not fit:
     // the callers then find no exact result.
     i128::try_from(a).unwrap_or(0)
+}
+
+/// `a / b`, by the machine's division where both fit in 64 bits (u128's is a call).
+fn div(a: i128, b: i128) -> i128 {
+    match (i64::try_from(a), i64::try_from(b)) {
+        (Ok(x), Ok(y)) if y != -1 => (x / y) as i128,
+        _ => a / b,
+    }
 }
 
 /// The integer square root (the largest r with r² ≤ v), for v ≥ 0.
@@ -89,7 +107,11 @@ impl Rat {
         if g == 0 {
             return None;
         }
-        let (mut n, mut d) = (n / g, d / g);
+        let (mut n, mut d) = if g == 1 {
+            (n, d)
+        } else {
+            (div(n, g), div(d, g))
+        };
         if d < 0 {
             n = n.checked_neg()?;
             d = d.checked_neg()?;
@@ -140,7 +162,7 @@ impl Rat {
     pub fn checked_add(self, o: Rat) -> Option<Rat> {
         // a/b + c/d = (a·(d/g) + c·(b/g)) / (b·(d/g)), g = gcd(b, d): no larger than needed.
         let g = gcd(self.d, o.d);
-        let (bd, db) = (self.d / g, o.d / g);
+        let (bd, db) = (div(self.d, g), div(o.d, g));
         let n = self.n.checked_mul(db)?.checked_add(o.n.checked_mul(bd)?)?;
         Rat::ratio(n, self.d.checked_mul(db)?)
     }
@@ -155,8 +177,8 @@ impl Rat {
         // Cross-reduced first, so the products are the result's own parts.
         let g1 = gcd(self.n, o.d).max(1);
         let g2 = gcd(o.n, self.d).max(1);
-        let n = (self.n / g1).checked_mul(o.n / g2)?;
-        let d = (self.d / g2).checked_mul(o.d / g1)?;
+        let n = div(self.n, g1).checked_mul(div(o.n, g2))?;
+        let d = div(self.d, g2).checked_mul(div(o.d, g1))?;
         Rat::ratio(n, d)
     }
 
@@ -246,6 +268,11 @@ impl Ord for Rat {
     /// Exact, without overflow: the integer parts first, then (reversed) the reciprocals of
     /// the fractional parts — the continued-fraction comparison.
     fn cmp(&self, o: &Rat) -> Ordering {
+        // Parts within 64 bits: their cross products fit in 128.
+        let small = |v: i128| i64::try_from(v).is_ok();
+        if small(self.n) && small(self.d) && small(o.n) && small(o.d) {
+            return (self.n * o.d).cmp(&(o.n * self.d));
+        }
         let (mut a, mut b, mut c, mut d) = (self.n, self.d, o.n, o.d);
         let mut flip = false;
         loop {
