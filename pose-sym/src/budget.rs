@@ -61,49 +61,69 @@ impl std::fmt::Display for Exhausted {
 /// Unwinds with [`Exhausted::Depth`] inside a task with a budget; outside one (the kernel
 /// generator, the library's own use) nesting is the caller's business and this returns.
 pub fn too_deep() {
-    if BUDGET.with(Cell::get).is_some() {
+    if active() {
         std::panic::resume_unwind(Box::new(Exhausted::Depth { limit: MAX_DEPTH }));
     }
 }
 
 thread_local! {
-    /// (units left, the budget) of the current task; `None` outside one.
-    static BUDGET: Cell<Option<(u64, u64)>> = const { Cell::new(None) };
+    /// The units the current task has left (near `u64::MAX` outside one: never spent), and
+    /// its budget (0 outside one). Two cells, so that a charge is one load, compare and
+    /// store.
+    static LEFT: Cell<u64> = const { Cell::new(u64::MAX) };
+    static LIMIT: Cell<u64> = const { Cell::new(0) };
+}
+
+fn active() -> bool {
+    LIMIT.with(Cell::get) != 0
 }
 
 /// Draws `n` units; unwinds with [`Exhausted`] when the current task's budget is spent.
 #[inline]
 pub fn charge(n: u64) {
-    BUDGET.with(|b| {
-        if let Some((left, limit)) = b.get() {
-            if left < n {
-                b.set(Some((0, limit)));
-                // resume_unwind, not panic: no panic hook runs, nothing is printed.
-                std::panic::resume_unwind(Box::new(Exhausted::Work { limit }));
-            }
-            b.set(Some((left - n, limit)));
+    LEFT.with(|l| {
+        let left = l.get();
+        if left < n {
+            exhausted();
         }
+        l.set(left - n);
     })
+}
+
+#[cold]
+fn exhausted() -> ! {
+    let limit = LIMIT.with(Cell::get);
+    LEFT.with(|l| l.set(0));
+    // resume_unwind, not panic: no panic hook runs, nothing is printed.
+    std::panic::resume_unwind(Box::new(Exhausted::Work { limit }))
 }
 
 /// The units the current task has used so far (0 outside one).
 pub fn used() -> u64 {
-    BUDGET.with(|b| b.get().map_or(0, |(left, limit)| limit - left))
+    let limit = LIMIT.with(Cell::get);
+    if limit == 0 {
+        0
+    } else {
+        limit.saturating_sub(LEFT.with(Cell::get))
+    }
 }
 
 /// Runs `f` with a budget of `limit` units: its value, or [`Exhausted`] if it spent them. A
 /// panic of any other kind goes on unwinding. Nested calls share the outer budget (at most
 /// their own).
 pub fn within<R>(limit: u64, f: impl FnOnce() -> R) -> Result<R, Exhausted> {
-    let outer = BUDGET.with(Cell::get);
-    let own = match outer {
-        Some((left, _)) if left < limit => (left, limit),
-        _ => (limit, limit),
+    let (outer_left, outer_limit) = (LEFT.with(Cell::get), LIMIT.with(Cell::get));
+    let own = if outer_limit != 0 && outer_left < limit {
+        outer_left
+    } else {
+        limit
     };
-    BUDGET.with(|b| b.set(Some(own)));
+    LEFT.with(|l| l.set(own));
+    LIMIT.with(|l| l.set(limit.max(1)));
     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
-    let spent = BUDGET.with(|b| b.get().map_or(0, |(left, _)| own.0 - left));
-    BUDGET.with(|b| b.set(outer.map(|(left, l)| (left.saturating_sub(spent), l))));
+    let spent = own - LEFT.with(Cell::get).min(own);
+    LEFT.with(|l| l.set(outer_left.saturating_sub(spent)));
+    LIMIT.with(|l| l.set(outer_limit));
     match r {
         Ok(v) => Ok(v),
         Err(p) => match p.downcast::<Exhausted>() {
