@@ -38,6 +38,20 @@ fn lang_of(args: &[String]) -> Result<(Lang, Vec<String>), String> {
     Ok((lang.unwrap_or(Lang::Rust), rest))
 }
 
+/// Prints generated source, or its error (exit 1).
+fn print_or_fail(text: Result<String, String>) -> ExitCode {
+    match text {
+        Ok(t) => {
+            print!("{t}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("Error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
 /// `pose codegen [--lang rust|c|js] 'SPEC'`: prints the expansion of one kernel spec.
 pub fn codegen(args: &[String]) -> ExitCode {
     let (lang, rest) = match lang_of(args) {
@@ -52,23 +66,11 @@ pub fn codegen(args: &[String]) -> ExitCode {
         return ExitCode::from(2);
     };
     match generate_str(spec) {
-        Ok(k) => {
-            let text = match lang {
-                Lang::Rust => Ok(k.source()),
-                Lang::C => foreign::c_header(std::slice::from_ref(&k)),
-                Lang::Js => foreign::js_module(std::slice::from_ref(&k)),
-            };
-            match text {
-                Ok(t) => {
-                    print!("{t}");
-                    ExitCode::SUCCESS
-                }
-                Err(e) => {
-                    eprintln!("Error: {e}");
-                    ExitCode::from(1)
-                }
-            }
-        }
+        Ok(k) => print_or_fail(match lang {
+            Lang::Rust => Ok(k.source()),
+            Lang::C => foreign::c_header(std::slice::from_ref(&k)),
+            Lang::Js => foreign::js_module(std::slice::from_ref(&k)),
+        }),
         Err(e) => {
             let start = e.span().start();
             eprintln!(
@@ -106,20 +108,10 @@ pub fn kernels(args: &[String]) -> ExitCode {
                 }
             }
         }
-        let text = match lang {
+        return print_or_fail(match lang {
             Lang::C => foreign::c_header(&ks),
             _ => foreign::js_module(&ks),
-        };
-        return match text {
-            Ok(t) => {
-                print!("{t}");
-                ExitCode::SUCCESS
-            }
-            Err(e) => {
-                eprintln!("Error: {e}");
-                ExitCode::from(1)
-            }
-        };
+        });
     }
     let json_out = match rest.as_slice() {
         [] => false,

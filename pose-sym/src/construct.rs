@@ -40,8 +40,17 @@ impl Axis {
 
 /// The elementary rotation about an axis (rotx, roty, rotz).
 pub fn rot_axis(axis: Axis, t: &Expr) -> Matrix {
-    let (c, s) = (t.cos(), t.sin());
+    rot_axis_cs(axis, &t.cos(), &t.sin())
+        .with_kind(Kind::Rotation)
+        .with_word(Some(Word::of(3, Factor::Rot(axis, t.clone()))))
+}
+
+/// The entries of the elementary rotation about `axis` whose cosine and sine are `c` and
+/// `s` — or any common scale of the two (the angle extraction's unnormalised pair), so the
+/// matrix is a general one.
+pub fn rot_axis_cs(axis: Axis, c: &Expr, s: &Expr) -> Matrix {
     let (o, z) = (Expr::one(), Expr::zero());
+    let (c, s) = (c.clone(), s.clone());
     let d = match axis {
         Axis::X => vec![o, z.clone(), z.clone(), z.clone(), c.clone(), -&s, z, s, c],
         Axis::Y => vec![
@@ -58,8 +67,6 @@ pub fn rot_axis(axis: Axis, t: &Expr) -> Matrix {
         Axis::Z => vec![c.clone(), -&s, z.clone(), s, c, z.clone(), z.clone(), z, o],
     };
     Matrix::new(3, 3, d)
-        .with_kind(Kind::Rotation)
-        .with_word(Some(Word::of(3, Factor::Rot(axis, t.clone()))))
 }
 
 /// `rot2(θ)`: the 2D rotation matrix of Eq. 2.4.

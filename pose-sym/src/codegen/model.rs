@@ -1181,7 +1181,7 @@ impl Value {
             return Err("the zeroed angle's formula is not an atan2".into());
         };
         let (zs, zc) = (bind(&za[0]), bind(&za[1]));
-        let undo = elementary(seq.0[zeroed], &zc, &-&zs);
+        let undo = construct::rot_axis_cs(seq.0[zeroed], &zc, &-&zs);
         let rm = mat(3, &r);
         let removed = if single.zero_first {
             &undo * &rm
@@ -1232,49 +1232,6 @@ impl Value {
 /// `select(x < 0, −k, k)`: k with x's sign (k for x = 0), as a select rather than a branch —
 /// the kernels choose a quaternion's representative by it, and a random rotation's sign is
 /// random.
-/// The elementary rotation about `axis` whose cosine and sine are `c` and `s` (any common
-/// positive scale of the two).
-fn elementary(axis: construct::Axis, c: &Expr, s: &Expr) -> Matrix {
-    use construct::Axis::*;
-    let (o, z) = (Expr::one(), Expr::zero());
-    let v = match axis {
-        X => vec![
-            o,
-            z.clone(),
-            z.clone(),
-            z.clone(),
-            c.clone(),
-            -s,
-            z.clone(),
-            s.clone(),
-            c.clone(),
-        ],
-        Y => vec![
-            c.clone(),
-            z.clone(),
-            s.clone(),
-            z.clone(),
-            o,
-            z.clone(),
-            -s,
-            z.clone(),
-            c.clone(),
-        ],
-        Z => vec![
-            c.clone(),
-            -s,
-            z.clone(),
-            s.clone(),
-            c.clone(),
-            z.clone(),
-            z.clone(),
-            z,
-            o,
-        ],
-    };
-    Matrix::new(3, 3, v)
-}
-
 /// The square root in a middle angle's `atan2` formula: the magnitude of its sine.
 fn sine_of_middle(f: &Expr) -> Option<Expr> {
     let crate::Node::Call(Func::Atan2, a) = f.node() else {
