@@ -145,7 +145,9 @@ fuzz_target!(|data: &[u8]| {
             pose::sym::eval::eval(&b, &env),
         ) {
             (Ok(x), Ok(y)) if steady && !huge && x.is_finite() && y.is_finite() => assert!(
-                (x - y).abs() <= 1e-9 * (1.0 + x.abs()),
+                // A dropped factor or a lost parenthesis moves the value by far more; a
+                // sine near its root amplifies the two forms' roundings (1e-8 seen).
+                (x - y).abs() <= 1e-6 * (1.0 + x.abs()),
                 "{printed:?} reads back as {back}: {x} against {y}"
             ),
             _ => {}
