@@ -410,6 +410,21 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
     if let Err(m) = r {
         assert!(m.contains("limit"), "{m}");
     }
+    // The simplifier's interval bounds walk a shared expression once per node, not once per
+    // path: four atan2 and sin substitutions deep, bounding its candidate angles as a tree
+    // took minutes without drawing on the budget (found by the budget fuzz target).
+    let t = std::time::Instant::now();
+    run(
+        "syms x; s = x; for i = 1:4, s = s * s + x; end; for i = 1:3, s = atan2(s, x + 2); end; \
+         for i = 1:3, s = subs(s, x, sin(s)); end; for i = 1:2, s = sin(s) + cos(s); end; \
+         c = simplify(s);",
+    )
+    .unwrap();
+    assert!(
+        t.elapsed() < std::time::Duration::from_secs(5),
+        "{:?}",
+        t.elapsed()
+    );
     // Small work is untouched: a simplification of a nested expression still happens.
     assert_eq!(
         run("syms x; y = simplify(sin(x)^2 + cos(x)^2)").unwrap(),

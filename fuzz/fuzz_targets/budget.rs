@@ -1,6 +1,7 @@
 //! The symbolic work budget: a random chain of nested `subs`, `sin`/`cos` compositions and
 //! sums, then a random operation on the result (print, LaTeX, simplify, expand, diff,
-//! taylor, rustcode, double) ends in a value or the limit's error — never a hang (libFuzzer's
+//! taylor, rustcode, double) ends in a value or the limit's error (the limit lowered to a
+//! hundredth so that inputs run fast) — never a hang (libFuzzer's
 //! timeout), an abort or an internal error — and the session survives it.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
@@ -42,6 +43,10 @@ fuzz_target!(|data: &[u8]| {
         script.push_str(&format!(" for i = 1:{times}, {step} end"));
     }
     let mut session = pose::session::Session::new();
+    // A hundredth of the session's limit: the same checks are reached (each operation's
+    // charge, the limit's error, the undo), a hundred times sooner, so that a campaign
+    // runs millions of inputs rather than thousands.
+    session.set_symbolic_work_limit(100_000);
     for stmt in [script.as_str(), LAST[(last % 9) as usize]] {
         if let Err(e) = session.run(stmt) {
             assert!(!e.message.contains("internal error"), "{stmt}: {e}");

@@ -10,6 +10,7 @@
 //! proven strictly positive.
 
 use crate::expr::{Expr, Func, Node, Symbol};
+use crate::fxhash::FxHashMap;
 use std::collections::BTreeMap;
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -428,6 +429,43 @@ impl Assumptions {
 
     /// A guaranteed enclosure of the values of `e` under these assumptions.
     pub fn bound(&self, e: &Expr) -> Interval {
+        self.bounder().bound(e)
+    }
+
+    /// A [`Bounder`]: bounds of many expressions that share subexpressions, each shared
+    /// node bounded once.
+    pub fn bounder(&self) -> Bounder<'_> {
+        Bounder {
+            assumptions: self,
+            memo: FxHashMap::default(),
+        }
+    }
+}
+
+/// Bounds expressions under [`Assumptions`], remembering the bound of every node it has
+/// seen: an expression is a DAG (`subs(s, x, sin(s))` shares `s` twice), and walking it as
+/// a tree would take time exponential in its depth. Each node bounded is a unit of
+/// [`crate::budget`] work.
+pub struct Bounder<'a> {
+    assumptions: &'a Assumptions,
+    memo: FxHashMap<Expr, Interval>,
+}
+
+impl Bounder<'_> {
+    /// A guaranteed enclosure of the values of `e`.
+    pub fn bound(&mut self, e: &Expr) -> Interval {
+        if let Some(i) = self.memo.get(e) {
+            return *i;
+        }
+        crate::budget::charge(1);
+        let i = self.bound_node(e);
+        if e.depth() > 1 {
+            self.memo.insert(e.clone(), i);
+        }
+        i
+    }
+
+    fn bound_node(&mut self, e: &Expr) -> Interval {
         match e.node() {
             Node::Num(r) => {
                 let v = r.to_f64();
@@ -438,7 +476,7 @@ impl Assumptions {
                 }
             }
             Node::Pi => Interval::point(PI),
-            Node::Sym(s) => self.interval_of(s),
+            Node::Sym(s) => self.assumptions.interval_of(s),
             Node::Add(ts) => ts
                 .iter()
                 .map(|t| self.bound(t))
@@ -458,8 +496,8 @@ impl Assumptions {
         }
     }
 
-    fn bound_call(&self, f: Func, a: &[Expr]) -> Interval {
-        let b = |i: usize| self.bound(&a[i]);
+    fn bound_call(&mut self, f: Func, a: &[Expr]) -> Interval {
+        let mut b = |i: usize| self.bound(&a[i]);
         match f {
             Func::Sin => b(0).sin(),
             Func::Cos => b(0).cos(),

@@ -68,6 +68,13 @@ pub type InternTable<T> = crate::fxhash::FxHashMap<u64, Vec<std::sync::Weak<T>>>
 thread_local! {
     static POLYS: std::cell::RefCell<InternTable<Poly>> = Default::default();
     static ARGS: std::cell::RefCell<InternTable<Vec<Poly>>> = Default::default();
+    static ATOMS: std::cell::RefCell<InternTable<Atom>> = Default::default();
+}
+
+impl Interned for Atom {
+    fn with_table<R>(f: impl FnOnce(&mut InternTable<Self>) -> R) -> R {
+        ATOMS.with(|t| f(&mut t.borrow_mut()))
+    }
 }
 
 impl Interned for Poly {
@@ -112,6 +119,13 @@ impl<T: Interned> Hashed<T> {
     }
 }
 
+impl<T> Hashed<T> {
+    /// Whether the two share one allocation (for interned values: whether they are equal).
+    pub fn same(&self, o: &Self) -> bool {
+        Arc::ptr_eq(&self.value, &o.value)
+    }
+}
+
 impl<T> std::ops::Deref for Hashed<T> {
     type Target = T;
     fn deref(&self) -> &T {
@@ -151,9 +165,14 @@ impl<T: Ord> Ord for Hashed<T> {
     }
 }
 
+/// An atom shared per thread: equal atoms are one allocation, so a monomial's equality and
+/// hash take its atoms' pointers and cached hashes rather than walking them (nested sines
+/// share their inner atoms, and a walk as a tree is exponential in the nesting).
+pub type AtomRef = Hashed<Atom>;
+
 /// A monomial: atoms with non-zero integer exponents, sorted by atom.
 #[derive(Clone, PartialEq, Eq, Hash, Debug, Default)]
-pub struct Mono(pub Vec<(Arc<Atom>, i32)>);
+pub struct Mono(pub Vec<(AtomRef, i32)>);
 
 /// The derived order (atoms, then exponents, lexicographically), with a shortcut for one
 /// allocation; each comparison of two nested atoms (a sine, a call, a reciprocal) is drawn
@@ -161,7 +180,7 @@ pub struct Mono(pub Vec<(Arc<Atom>, i32)>);
 impl Ord for Mono {
     fn cmp(&self, o: &Mono) -> std::cmp::Ordering {
         for ((a, ka), (b, kb)) in self.0.iter().zip(&o.0) {
-            let c = if Arc::ptr_eq(a, b) {
+            let c = if a.same(b) {
                 std::cmp::Ordering::Equal
             } else {
                 if !matches!(**a, Atom::Sym(_) | Atom::Pi)
@@ -169,7 +188,7 @@ impl Ord for Mono {
                 {
                     crate::budget::charge(1);
                 }
-                a.cmp(b)
+                a.value.cmp(&b.value)
             };
             let c = c.then(ka.cmp(kb));
             if c != std::cmp::Ordering::Equal {
@@ -234,7 +253,7 @@ impl Mono {
         self.0.is_empty()
     }
 
-    fn atom(a: Arc<Atom>) -> Mono {
+    fn atom(a: AtomRef) -> Mono {
         Mono(vec![(a, 1)])
     }
 
@@ -305,7 +324,7 @@ impl Poly {
 
     /// A single atom.
     pub fn atom(a: Atom) -> Poly {
-        Poly(BTreeMap::from([(Mono::atom(Arc::new(a)), Rat::ONE)]))
+        Poly(BTreeMap::from([(Mono::atom(Hashed::new(a)), Rat::ONE)]))
     }
 
     fn mono(m: Mono, c: Rat) -> Poly {
@@ -416,8 +435,8 @@ impl Poly {
     }
 
     /// The atoms it mentions (sorted, deduplicated).
-    pub fn atoms(&self) -> Vec<Arc<Atom>> {
-        let mut v: Vec<Arc<Atom>> = self
+    pub fn atoms(&self) -> Vec<AtomRef> {
+        let mut v: Vec<AtomRef> = self
             .0
             .keys()
             .flat_map(|m| m.0.iter().map(|(a, _)| a.clone()))
@@ -622,7 +641,7 @@ impl Ctx {
             if let (Atom::Sin(ang), true) = (&**a, *e >= 2) {
                 let s2 = Mono(vec![(a.clone(), 2)]);
                 let rest = m.divide(&s2)?;
-                let cos = Arc::new(Atom::Cos(ang.clone()));
+                let cos = Hashed::new(Atom::Cos(ang.clone()));
                 // s² → 1 − c²
                 let repl =
                     Poly::constant(Rat::ONE).sub(&Poly::mono(Mono(vec![(cos, 2)]), Rat::ONE));
@@ -670,7 +689,7 @@ impl Ctx {
         }
         let (prim, lc) = p.primitive()?;
         let r = Poly::mono(
-            Mono(vec![(Arc::new(Atom::Recip(Hashed::new(prim))), -k)]),
+            Mono(vec![(Hashed::new(Atom::Recip(Hashed::new(prim))), -k)]),
             lc.checked_pow(k)?,
         );
         self.reduce(r)
@@ -697,7 +716,7 @@ impl Ctx {
     /// too large to expand.
     pub fn trig(&self, arg: &Poly) -> Option<(Poly, Poly)> {
         let mut acc = (Poly::zero(), Poly::constant(Rat::ONE));
-        let pi_mono = Mono::atom(Arc::new(Atom::Pi));
+        let pi_mono = Mono::atom(Hashed::new(Atom::Pi));
         let mut pi_coeff = Rat::ZERO;
         for (m, k) in &arg.0 {
             let part = if *m == pi_mono {

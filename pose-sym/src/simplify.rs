@@ -604,7 +604,7 @@ impl Simplifier {
 
     /// Integer multiples, sums and differences of the base angles of the input.
     fn candidate_angles(&self, ctx: &Ctx) -> Vec<AngleCand> {
-        let pi_mono = Mono(vec![(std::sync::Arc::new(Atom::Pi), 1)]);
+        let pi_mono = Mono(vec![(crate::poly::Hashed::new(Atom::Pi), 1)]);
         let bases: Vec<Expr> = ctx
             .bases()
             .filter(|(m, _)| **m != pi_mono && !m.is_one())
@@ -642,11 +642,13 @@ impl Simplifier {
         }
         list.sort_by(cmp_expr);
         list.dedup();
+        // The candidates share their base angles: one bounder bounds each shared node once.
+        let mut bounder = self.assumptions.bounder();
         list.into_iter()
             .filter_map(|angle| {
                 let p = ctx.nf(&angle)?;
                 let (sin, cos) = ctx.trig(&p)?;
-                let range = self.assumptions.bound(&angle);
+                let range = bounder.bound(&angle);
                 Some(AngleCand {
                     angle,
                     sin,

@@ -112,6 +112,9 @@ pub struct Session {
     stopped: bool,
     /// Steps taken by the current top-level statement (see [`MAX_STEPS`]).
     steps: usize,
+    /// The symbolic work one top-level statement may do ([`limits::MAX_SYMBOLIC_WORK`]
+    /// unless [`Session::set_symbolic_work_limit`] lowered it).
+    work_limit: u64,
     out: String,
     plots: plot::Plots,
     depth: usize,
@@ -154,6 +157,7 @@ impl Session {
             functions: BTreeMap::new(),
             stopped: false,
             steps: 0,
+            work_limit: limits::MAX_SYMBOLIC_WORK,
             out: String::new(),
             plots: plot::Plots::new(dir),
             random: random::Twister::default(),
@@ -208,6 +212,23 @@ impl Session {
         }
     }
 
+    /// Sets the symbolic work each top-level statement may do, in units of
+    /// [`pose_sym::budget`], at most [`limits::MAX_SYMBOLIC_WORK`] (a larger value is that
+    /// limit): a service answering many users, or a fuzzer, may want statements to fail
+    /// sooner. Past it a statement is an error naming the limit, and is undone.
+    ///
+    /// ```
+    /// use pose::session::Session;
+    /// let mut s = Session::new();
+    /// s.set_symbolic_work_limit(1_000);
+    /// let e = s.run("syms x; y = x; for i = 1:12, y = sin(y) + cos(y); end; char(y)").unwrap_err();
+    /// assert!(e.message.contains("limit of 1000 operations"), "{e}");
+    /// s.run("z = 1;").unwrap();
+    /// ```
+    pub fn set_symbolic_work_limit(&mut self, units: u64) {
+        self.work_limit = units.clamp(1, limits::MAX_SYMBOLIC_WORK);
+    }
+
     /// Whether a `return` at the top level ended the script.
     pub fn stopped(&self) -> bool {
         self.stopped
@@ -220,7 +241,7 @@ impl Session {
         self.steps = 0;
         // Even a failure nobody foresaw (a panic) is an error for this statement only.
         let r = match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            pose_sym::budget::within(limits::MAX_SYMBOLIC_WORK, || self.stmt(st))
+            pose_sym::budget::within(self.work_limit, || self.stmt(st))
         })) {
             Ok(Ok(r)) => r,
             Ok(Err(e)) => err(st.span, format!("{e}; the statement is undone")),
