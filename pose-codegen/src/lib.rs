@@ -28,27 +28,3 @@ pub fn kernel(input: TokenStream) -> TokenStream {
         Err(e) => e.to_compile_error().into(),
     }
 }
-
-/// Expands every kernel of pose-runtime's kernel set (`pose_sym::codegen::catalog`); takes
-/// the scalar trait path and optionally a lane trait path, e.g.
-/// `catalog!(crate::Real, crate::Lanes)` (the straight-line kernels also as `NAME_lanes`).
-#[proc_macro]
-pub fn catalog(input: TokenStream) -> TokenStream {
-    let parser = syn::punctuated::Punctuated::<syn::Path, syn::Token![,]>::parse_terminated;
-    let paths = match syn::parse::Parser::parse(parser, input) {
-        Ok(p) => p.into_iter().collect::<Vec<_>>(),
-        Err(e) => return e.to_compile_error().into(),
-    };
-    let Some(real) = paths.first() else {
-        return syn::Error::new(
-            proc_macro2::Span::call_site(),
-            "catalog!(path::to::Real) needs the scalar trait",
-        )
-        .to_compile_error()
-        .into();
-    };
-    match pose_sym::codegen::expand_catalog(real, paths.get(1)) {
-        Ok(t) => t.into(),
-        Err(e) => e.to_compile_error().into(),
-    }
-}

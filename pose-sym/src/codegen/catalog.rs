@@ -1,6 +1,6 @@
 //! The kernel set pose-runtime is built from: one spec per (group, operation).
 //!
-//! `pose_codegen::catalog!()` expands every entry; `pose kernels --json` lists them with their
+//! [`super::committed`] generates every entry into pose-runtime's committed kernel files; `pose kernels --json` lists them with their
 //! op counts. The specs are the single source of these closed forms.
 
 /// One kernel of the runtime.

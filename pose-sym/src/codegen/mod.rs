@@ -25,6 +25,7 @@
 //! parameters' tangents (`jacobian(body, x)`: the Jacobians alone).
 
 pub mod catalog;
+pub mod committed;
 pub mod emit;
 pub mod foreign;
 pub mod jacobian;
@@ -438,7 +439,11 @@ impl Eval<'_> {
 }
 
 /// Formulas longer than this, written out, are summarised in the doc comment by their size.
-const MAX_DESCRIBED: usize = 2_000;
+const MAX_DESCRIBED: usize = 200;
+
+/// The most lines of formula a doc comment shows; the rest is summarised by its count (the
+/// code is the whole truth, and a doc page of thousands of lines helps no reader).
+const MAX_DESCRIBED_LINES: usize = 60;
 
 /// An expression for the doc comment: written out, or its size where that is too long.
 fn shown(e: &crate::Expr) -> String {
@@ -748,7 +753,13 @@ fn generate_in(
         String::new(),
         "```text".to_string(),
     ];
+    let first = doc.len();
     describe(&body, 0, &mut doc);
+    if doc.len() - first > MAX_DESCRIBED_LINES {
+        let more = doc.len() - first - MAX_DESCRIBED_LINES;
+        doc.truncate(first + MAX_DESCRIBED_LINES);
+        doc.push(format!("… {more} more lines: see the code"));
+    }
     doc.push("```".to_string());
     let doc_attrs: Vec<TokenStream> = doc
         .iter()
@@ -852,111 +863,6 @@ pub const LANE_FUNCS: &[crate::Func] = {
         Sin, Cos, Abs, Sqrt, Atan2, CosSqrt, SincSqrt, Atan1pSqrt, Lt, Le, Gt, Ge, Eq, Ne, Select,
     ]
 };
-
-/// Expands every kernel of [`catalog::CATALOG`] with the given scalar trait path, and
-/// `BY_NAME`: each kernel by name on flat `f64` buffers (its parameters' elements in order,
-/// its result's elements), so any kernel can be run generically — what the C and JavaScript
-/// back ends are tested against.
-///
-/// With `lanes`, every kernel with no call but [`LANE_FUNCS`] and at most one branch once its
-/// models' cases are selects ([`generate_lanes`]) is also emitted as `NAME_lanes`, straight-line (the branch as selects), generic over that trait
-/// instead — the
-/// operations a SIMD lane type has (`+ − × ÷`, negation, literals, those functions, and
-/// comparisons to masks that a select takes: [`emit::LANES`]), so a batch can run it on
-/// several elements at once —
-/// and `#[inline(always)]`, so that it is compiled with the target features of the batch loop
-/// it is called from (a kernel left out of line is compiled without them).
-pub fn expand_catalog(real: &syn::Path, lanes: Option<&syn::Path>) -> syn::Result<TokenStream> {
-    let mut out = TokenStream::new();
-    let mut table = Vec::new();
-    for e in catalog::CATALOG {
-        let item: syn::ItemFn = syn::parse_str(e.spec)?;
-        let k = generate(&item, real)?;
-        out.extend(k.tokens.clone());
-        if let Some(lanes) = lanes {
-            let lane_calls = emit::calls(&k.body).iter().all(|f| LANE_FUNCS.contains(f));
-            if lane_calls {
-                let mut lane_item = item.clone();
-                lane_item.sig.ident = format_ident!("{}_lanes", k.name);
-                lane_item.attrs.push(syn::parse_quote!(
-                    #[doc = " The same kernel over a lane type (straight-line arithmetic, a \
-                             branch taken as selects of both arms), always inlined: a batch's \
-                             loop compiled for wider vectors (AVX) must compile it too."]
-                ));
-                lane_item.attrs.push(syn::parse_quote!(#[inline(always)]));
-                // Left out where more than one branch is left once the models' cases are
-                // selects (Shepperd's four are).
-                if let Some(lk) = generate_lanes(&lane_item, lanes, k.simplified)? {
-                    out.extend(lk.tokens);
-                }
-            }
-        }
-        let name = format_ident!("{}", k.name);
-        let flat = format_ident!("flat_{}", k.name);
-        let mut offset = 0usize;
-        let mut args = Vec::new();
-        for (_, kind) in &k.params {
-            let n = kind.size();
-            let (lo, hi) = (
-                proc_macro2::Literal::usize_unsuffixed(offset),
-                proc_macro2::Literal::usize_unsuffixed(offset + n),
-            );
-            args.push(if kind.is_scalar() {
-                quote! { x[#lo] }
-            } else {
-                let len = proc_macro2::Literal::usize_unsuffixed(n);
-                quote! { &{ let mut a = [0.0f64; #len]; a.copy_from_slice(&x[#lo..#hi]); a } }
-            });
-            offset += n;
-        }
-        let (nin, nout) = (
-            proc_macro2::Literal::usize_unsuffixed(offset),
-            proc_macro2::Literal::usize_unsuffixed(k.ret.size()),
-        );
-        let store = if k.parts.len() > 1 {
-            let mut at = 0usize;
-            let mut stmts = Vec::new();
-            for (i, part) in k.parts.iter().enumerate() {
-                let idx = syn::Index::from(i);
-                let n = part.size();
-                let (lo, hi) = (
-                    proc_macro2::Literal::usize_unsuffixed(at),
-                    proc_macro2::Literal::usize_unsuffixed(at + n),
-                );
-                stmts.push(if part.is_scalar() {
-                    quote! { out[#lo] = r.#idx; }
-                } else {
-                    quote! { out[#lo..#hi].copy_from_slice(&r.#idx); }
-                });
-                at += n;
-            }
-            quote! { #(#stmts)* }
-        } else if k.ret.is_scalar() {
-            quote! { out[0] = r; }
-        } else {
-            quote! { out.copy_from_slice(&r); }
-        };
-        out.extend(quote! {
-            fn #flat(x: &[f64], out: &mut [f64]) -> bool {
-                if x.len() != #nin || out.len() != #nout {
-                    return false;
-                }
-                let r = #name::<f64>(#(#args),*);
-                #store
-                true
-            }
-        });
-        let n = k.name.clone();
-        table.push(quote! { (#n, #nin, #nout, #flat as fn(&[f64], &mut [f64]) -> bool) });
-    }
-    out.extend(quote! {
-        /// Every kernel by name, in the catalog's order, with its input and output lengths:
-        /// `f(x, out)` runs it in `f64` on its parameters' elements laid out one after another
-        /// (false if a length is wrong).
-        pub const BY_NAME: &[(&str, usize, usize, fn(&[f64], &mut [f64]) -> bool)] = &[#(#table),*];
-    });
-    Ok(out)
-}
 
 /// Generates one kernel from spec text (for `pose codegen` and tests).
 pub fn generate_str(spec: &str) -> syn::Result<Kernel> {
