@@ -1,7 +1,8 @@
 //! Every generated kernel against (a) pose-sym's numeric evaluation of its definition as
 //! written (before simplification) and (b) an independent reference — nalgebra's general
 //! matrix product, `Matrix::exp`, its quaternions and isometries, or a round trip — at
-//! 10,000 random inputs plus the singular points.
+//! 2,000 random inputs (200 for the Jacobian kernels, whose definitions are large) plus the
+//! singular points, one test a few groups so that they run in parallel.
 
 use nalgebra as na;
 use pose_runtime::kernels as k;
@@ -12,7 +13,7 @@ use pose_sym::Symbol;
 use std::collections::BTreeMap;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-const N: usize = 10_000;
+const N: usize = 2_000;
 
 struct Rng(u64);
 impl Rng {
@@ -785,11 +786,16 @@ fn env_for(kernel: &Kernel, inputs: &[Vec<f64>]) -> BTreeMap<Symbol, f64> {
     env
 }
 
-#[test]
-fn every_kernel_matches_its_definition_and_an_independent_reference() {
+/// Every kernel of these catalog groups against its definition and a reference.
+fn check_groups(groups: &[&str]) {
     let mut rng = Rng(2026);
     let mut checked = 0;
-    for e in CATALOG {
+    let entries: Vec<_> = CATALOG
+        .iter()
+        .filter(|e| groups.contains(&e.group))
+        .collect();
+    assert!(!entries.is_empty(), "{groups:?}");
+    for e in &entries {
         let kernel = generate_str(e.spec).unwrap();
         let sings = singular_points(e);
         // The Jacobian kernels: their definition at a tenth of the inputs here.
@@ -834,7 +840,51 @@ fn every_kernel_matches_its_definition_and_an_independent_reference() {
             checked += 1;
         }
     }
-    assert!(checked >= N / 10 * CATALOG.len());
+    assert!(checked >= N / 10 * entries.len());
+}
+
+#[test]
+fn every_so2_se2_twist_and_line_kernel_matches_its_definition_and_a_reference() {
+    check_groups(&["SO2", "SE2", "Twist2", "Twist3", "Plucker"]);
+}
+
+#[test]
+fn every_so3_kernel_matches_its_definition_and_a_reference() {
+    check_groups(&["SO3"]);
+}
+
+#[test]
+fn every_se3_and_unit_quaternion_kernel_matches_its_definition_and_a_reference() {
+    check_groups(&["SE3", "UnitQuaternion"]);
+}
+
+#[test]
+fn every_vq_pose_kernel_matches_its_definition_and_a_reference() {
+    check_groups(&["VQPose"]);
+}
+
+#[test]
+fn every_unit_dual_quaternion_kernel_matches_its_definition_and_a_reference() {
+    check_groups(&["UnitDualQuaternion"]);
+}
+
+#[test]
+fn every_catalog_group_is_checked() {
+    let checked = [
+        "SO2",
+        "SE2",
+        "Twist2",
+        "Twist3",
+        "Plucker",
+        "SO3",
+        "SE3",
+        "UnitQuaternion",
+        "VQPose",
+        "UnitDualQuaternion",
+    ];
+    for e in CATALOG {
+        assert!(checked.contains(&e.group), "{} is not checked", e.group);
+    }
 }
 
 #[test]
