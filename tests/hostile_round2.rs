@@ -425,6 +425,18 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
         "{:?}",
         t.elapsed()
     );
+    // Generating code for a sum of thousands of terms shares operand pairs in time and memory
+    // drawn from the budget (counting every pair of a wide sum or product took minutes and
+    // gigabytes, found by the budget fuzz target).
+    let t = std::time::Instant::now();
+    let r = run("syms x; s = x; for i = 1:8, s = subs(s, x, s^2); end; s = abs(s) - max(s, x); \
+                 s = subs(s, x, x + s); c = rustcode(s);");
+    assert!(r.as_ref().is_err_and(|m| m.contains("limit")), "{r:?}");
+    assert!(
+        t.elapsed() < std::time::Duration::from_secs(10),
+        "{:?}",
+        t.elapsed()
+    );
     // Small work is untouched: a simplification of a nested expression still happens.
     assert_eq!(
         run("syms x; y = simplify(sin(x)^2 + cos(x)^2)").unwrap(),

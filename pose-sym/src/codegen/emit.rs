@@ -384,20 +384,27 @@ impl Lowering<'_> {
 }
 
 /// Replaces the most frequent operand pair in n-ary products, then sums, by a binary op.
+/// Each pair counted and each operation rewritten is a unit of [`crate::budget`] work (a
+/// session's `rustcode` of a sum of thousands of terms stops at the session's limit).
 fn share_pairs(scope: &mut Scope) {
     loop {
         let mut count: BTreeMap<(Id, Id), usize> = BTreeMap::new();
         for op in &scope.ops {
             if let Op::MulN { num, .. } = op {
-                let mut seen = Vec::new();
+                // Each distinct pair of factors once per product (x·x·y has x·x once); the
+                // pairs are charged before they are made.
+                let n = num.len() as u64;
+                crate::budget::charge(n * n.saturating_sub(1) / 2);
+                let mut pairs = Vec::new();
                 for i in 0..num.len() {
                     for j in i + 1..num.len() {
-                        let p = (num[i], num[j]);
-                        if !seen.contains(&p) {
-                            seen.push(p);
-                            *count.entry(p).or_default() += 1;
-                        }
+                        pairs.push((num[i], num[j]));
                     }
+                }
+                pairs.sort_unstable();
+                pairs.dedup();
+                for p in pairs {
+                    *count.entry(p).or_default() += 1;
                 }
             }
         }
@@ -418,6 +425,7 @@ fn share_pairs(scope: &mut Scope) {
             _ => Op::Mul(u, v),
         };
         scope.ops.push(op);
+        crate::budget::charge(scope.ops.len() as u64);
         for op in scope.ops.iter_mut() {
             if let Op::MulN { num, .. } = op {
                 let Some(i) = num.iter().position(|x| *x == u) else {
@@ -439,7 +447,9 @@ fn share_pairs(scope: &mut Scope) {
         let mut count: BTreeMap<(Term, Term), usize> = BTreeMap::new();
         for op in &scope.ops {
             if let Op::AddN(ts) = op {
-                let mut seen = Vec::new();
+                let n = ts.len() as u64;
+                crate::budget::charge(n * n.saturating_sub(1) / 2);
+                let mut keys = Vec::new();
                 for i in 0..ts.len() {
                     for j in i + 1..ts.len() {
                         let (a, b) = if ts[i].1 <= ts[j].1 {
@@ -453,11 +463,14 @@ fn share_pairs(scope: &mut Scope) {
                         } else {
                             (a, b)
                         };
-                        if !seen.contains(&key) {
-                            seen.push(key);
-                            *count.entry(key).or_default() += 1;
-                        }
+                        keys.push(key);
                     }
+                }
+                // Each distinct pair of terms once per sum.
+                keys.sort_unstable();
+                keys.dedup();
+                for key in keys {
+                    *count.entry(key).or_default() += 1;
                 }
             }
         }
@@ -473,6 +486,7 @@ fn share_pairs(scope: &mut Scope) {
         scope
             .ops
             .push(if bneg { Op::Sub(u, v) } else { Op::Add(u, v) });
+        crate::budget::charge(scope.ops.len() as u64);
         for op in scope.ops.iter_mut() {
             if let Op::AddN(ts) = op {
                 let iu = ts.iter().position(|t| t.1 == u);
