@@ -410,33 +410,31 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
     if let Err(m) = r {
         assert!(m.contains("limit"), "{m}");
     }
-    // The simplifier's interval bounds walk a shared expression once per node, not once per
-    // path: four atan2 and sin substitutions deep, bounding its candidate angles as a tree
-    // took minutes without drawing on the budget (found by the budget fuzz target).
-    let t = std::time::Instant::now();
-    run(
+    // Inputs the budget fuzz target found, each once minutes of work the budget did not see:
+    // the simplifier's interval bounds of its candidate angles walked a shared expression as
+    // a tree; the normal form's atom depth did the same; and generating code for a sum of
+    // thousands of terms counted every pair of operands (minutes, gigabytes). Each now ends
+    // in a value or the limit's error within seconds.
+    for script in [
         "syms x; s = x; for i = 1:4, s = s * s + x; end; for i = 1:3, s = atan2(s, x + 2); end; \
          for i = 1:3, s = subs(s, x, sin(s)); end; for i = 1:2, s = sin(s) + cos(s); end; \
          c = simplify(s);",
-    )
-    .unwrap();
-    assert!(
-        t.elapsed() < std::time::Duration::from_secs(5),
-        "{:?}",
-        t.elapsed()
-    );
-    // Generating code for a sum of thousands of terms shares operand pairs in time and memory
-    // drawn from the budget (counting every pair of a wide sum or product took minutes and
-    // gigabytes, found by the budget fuzz target).
-    let t = std::time::Instant::now();
-    let r = run("syms x; s = x; for i = 1:8, s = subs(s, x, s^2); end; s = abs(s) - max(s, x); \
-                 s = subs(s, x, x + s); c = rustcode(s);");
-    assert!(r.as_ref().is_err_and(|m| m.contains("limit")), "{r:?}");
-    assert!(
-        t.elapsed() < std::time::Duration::from_secs(10),
-        "{:?}",
-        t.elapsed()
-    );
+        "syms x; s = x; for i = 1:3, s = s * s + x; end; s = atan2(s, x + 2); \
+         for i = 1:3, s = subs(s, x, x + s); end; for i = 1:3, s = sin(s) + cos(s); end; \
+         c = simplify(s);",
+        "syms x; s = x; for i = 1:8, s = subs(s, x, s^2); end; s = abs(s) - max(s, x); \
+         s = subs(s, x, x + s); c = rustcode(s);",
+    ] {
+        let t = std::time::Instant::now();
+        if let Err(m) = run(script) {
+            assert!(m.contains("limit"), "{script}: {m}");
+        }
+        assert!(
+            t.elapsed() < std::time::Duration::from_secs(5),
+            "{script}: {:?}",
+            t.elapsed()
+        );
+    }
     // Small work is untouched: a simplification of a nested expression still happens.
     assert_eq!(
         run("syms x; y = simplify(sin(x)^2 + cos(x)^2)").unwrap(),

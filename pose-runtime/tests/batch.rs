@@ -38,6 +38,17 @@ const PATHS: [(&str, bool, bool); 3] = [
     ("AVX-512", true, true),
 ];
 
+/// The paths this machine can take: AVX-512 asked of a machine without it is the AVX path
+/// again (the ratios bench and `set_avx512`'s own test say which was taken), so it is
+/// checked where the machine has it.
+fn paths() -> Vec<(&'static str, bool, bool)> {
+    #[cfg(target_arch = "x86_64")]
+    let avx512 = std::is_x86_feature_detected!("avx512f");
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx512 = false;
+    PATHS.into_iter().filter(|p| avx512 || !p.2).collect()
+}
+
 /// Held by each test that chooses the path: the choice is global, and tests run on threads
 /// side by side (each would still see equal bits, but not the path it asked for).
 fn exclusive() -> std::sync::MutexGuard<'static, ()> {
@@ -169,7 +180,7 @@ fn batches_equal_the_scalar_kernels_bit_for_bit() {
         );
         let (mut ox, mut oy, mut oz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         // Every path: SSE2 halves, AVX vectors, AVX-512 (each where this machine has it).
-        for path in PATHS {
+        for path in paths() {
             let on = b::set_avx(path.1);
             assert!(path.1 || !on, "AVX forbidden but taken");
             take(path);
@@ -244,7 +255,7 @@ fn actions_on_points_equal_the_scalar_kernels_on_every_path() {
     let plane = [c.cos(), c.sin()];
     let se2 = [c.cos(), c.sin(), 1.5, -2.0];
     let p2: Vec<[f64; 2]> = pts.iter().map(|p| [p[0], p[1]]).collect();
-    for path in PATHS {
+    for path in paths() {
         let name = take(path);
         for n in (0..=17).chain([pts.len()]) {
             let (p, p2) = (&pts[..n], &p2[..n]);
@@ -372,7 +383,7 @@ fn streamed_outputs_equal_the_scalar_kernels() {
         .map(|_| [r.f(), r.f()])
         .collect();
     let mut out2 = vec![[0.0; 2]; p2.len() + 7];
-    for path in PATHS {
+    for path in paths() {
         let name = take(path);
         for shift in [0, 1, 2, 4, 6] {
             let o = &mut out[shift..shift + n];
@@ -406,7 +417,7 @@ fn streamed_outputs_equal_the_scalar_kernels() {
     let mq = b::STREAM_MIN_BYTES / 32 + 5;
     let (qa, qb): (Vec<[f64; 4]>, Vec<[f64; 4]>) = (0..mq).map(|_| (r.quat(), r.quat())).unzip();
     let mut qc = vec![[0.0; 4]; mq + 3];
-    for path in PATHS {
+    for path in paths() {
         let name = take(path);
         for shift in 0..4 {
             // Poisoned first, so that an element the batch leaves unwritten fails.
@@ -454,7 +465,7 @@ fn streamed_outputs_equal_the_scalar_kernels() {
         vec![[0.0; 4]; nm + 8],
         vec![[0.0; 12]; tm.len() + 8],
     );
-    for path in PATHS {
+    for path in paths() {
         let name = take(path);
         for shift in [0, 1, 2, 3, 4, 6] {
             let o = &mut m9[shift..shift + nm];
@@ -562,7 +573,7 @@ fn exp_and_log_lanes_are_the_scalar_kernels_bits() {
     }
     q.push([0.0; 4]);
     q.push([2.0, 0.0, 0.0, 0.0]);
-    for path in PATHS {
+    for path in paths() {
         let avx = take(path);
         let mut e = vec![[0.0; 4]; w.len()];
         b::quat_exp(&w, &mut e).unwrap();
@@ -639,7 +650,7 @@ fn rpy_lanes_are_the_scalar_kernels_bits() {
         (b::so3_to_rpy_yxz, k::so3_to_rpy_yxz),
         (b::so3_to_eul, k::so3_to_eul),
     ];
-    for path in PATHS {
+    for path in paths() {
         let avx = take(path);
         for (i, (batch, scalar)) in all.iter().enumerate() {
             let mut o = vec![[0.0; 3]; m.len()];
@@ -716,7 +727,7 @@ fn matrix_to_quaternion_lanes_are_the_scalar_kernels_bits() {
     special.push(odd);
     let mut m = in_every_position(&special, || k::quat_to_matrix(&r.quat()));
     m.extend((0..10_000).map(|_| k::quat_to_matrix(&r.quat())));
-    for path in PATHS {
+    for path in paths() {
         let avx = take(path);
         let f = fields(&m);
         let o = soa_out(m.len(), |o| b::quat_from_matrix_soa(ins(&f), o).unwrap());
@@ -822,7 +833,7 @@ fn structure_of_arrays_batches_equal_the_scalar_kernels() {
             .collect();
         let se2: Vec<[f64; 4]> = ws.iter().map(k::se2_exp).collect();
         let se2b: Vec<[f64; 4]> = ws.iter().map(|w| k::se2_exp(&[w[1], w[2], w[0]])).collect();
-        for path in PATHS {
+        for path in paths() {
             take(path);
             let (fq, fw, ft, fv) = (fields(&qs), fields(&ws), fields(&ts), fields(&vs));
             let e = soa_out(n, |o| b::quat_exp_soa(ins(&fw), o).unwrap());
@@ -1013,7 +1024,7 @@ fn structure_of_arrays_fields_anywhere_in_their_lines_equal_the_scalar_kernels()
             [q[0], q[1], q[2], q[3], t[0], t[1], t[2]]
         })
         .collect();
-    for path in PATHS {
+    for path in paths() {
         let name = take(path);
         for n in 0..=40 {
             let (p, m) = (&pts[..n], &mats[..n]);

@@ -215,22 +215,42 @@ pub const MAX_ATOM_DEPTH: usize = 8;
 impl Poly {
     /// How deeply opaque calls and reciprocals nest in it, counted up to `cap`.
     pub fn atom_depth(&self, cap: usize) -> usize {
+        self.atom_depth_in(cap, &mut crate::fxhash::FxHashMap::default())
+    }
+
+    /// [`Poly::atom_depth`], each atom's depth (by its shared allocation and the cap) found
+    /// once: the atoms of nested forms are shared, and a walk without the memo is
+    /// exponential in their nesting.
+    fn atom_depth_in(
+        &self,
+        cap: usize,
+        memo: &mut crate::fxhash::FxHashMap<(*const Atom, usize), usize>,
+    ) -> usize {
         if cap == 0 {
             return 0;
         }
         let mut d = 0;
         for m in self.0.keys() {
             for (a, _) in &m.0 {
-                let inner = match &**a {
-                    Atom::Fun(_, args) => {
-                        1 + args
-                            .iter()
-                            .map(|p| p.atom_depth(cap - 1))
-                            .max()
-                            .unwrap_or(0)
+                let key = (&**a as *const Atom, cap);
+                let inner = match memo.get(&key) {
+                    Some(&v) => v,
+                    None => {
+                        crate::budget::charge(1);
+                        let v = match &**a {
+                            Atom::Fun(_, args) => {
+                                let mut deepest = 0;
+                                for p in args.iter() {
+                                    deepest = deepest.max(p.atom_depth_in(cap - 1, memo));
+                                }
+                                1 + deepest
+                            }
+                            Atom::Recip(p) => 1 + p.atom_depth_in(cap - 1, memo),
+                            _ => 0,
+                        };
+                        memo.insert(key, v);
+                        v
                     }
-                    Atom::Recip(p) => 1 + p.atom_depth(cap - 1),
-                    _ => 0,
                 };
                 d = d.max(inner);
                 if d >= cap {
