@@ -14,6 +14,7 @@
 
 use crate::group::PoseError;
 use crate::kernels as k;
+use crate::lanes::Lanes;
 use crate::Real;
 #[cfg(feature = "std")]
 use core::fmt;
@@ -42,11 +43,11 @@ impl<T: Real> Plucker<T> {
             return Err(PoseError::NonFinite { index });
         }
         let f = l.map(Real::to_f64);
-        let nw = (f[3] * f[3] + f[4] * f[4] + f[5] * f[5]).sqrt();
+        let nw = Lanes::sqrt(f[3] * f[3] + f[4] * f[4] + f[5] * f[5]);
         if nw == 0.0 {
             return Err(PoseError::ZeroNorm);
         }
-        let nv = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+        let nv = Lanes::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
         let dot = (f[0] * f[3] + f[1] * f[4] + f[2] * f[5]).abs();
         if dot > 1e-9 * nw * nv.max(1.0) {
             return Err(PoseError::NotPlucker { error: dot / nw });

@@ -128,7 +128,7 @@ pub(crate) fn cos_sinc_sqrt(
     } else if (X_SPLIT..X_MAX).contains(&x) {
         range(1, x)
     } else if x >= X_MAX {
-        let r = x.sqrt();
+        let r = crate::lanes::Lanes::sqrt(x);
         let (s, c) = trig(r);
         (c, s / r)
     } else {
