@@ -26,3 +26,8 @@ pub use pose_runtime::Real;
 pub use pose_sym as sym;
 
 pub mod session;
+
+/// README.md's Rust examples, run as doctests so that they stay true.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
