@@ -413,7 +413,8 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
     // Inputs the budget fuzz target found, each once minutes of work the budget did not see:
     // the simplifier's interval bounds of its candidate angles walked a shared expression as
     // a tree; the normal form's atom depth did the same; and generating code for a sum of
-    // thousands of terms counted every pair of operands (minutes, gigabytes). Each now ends
+    // thousands of terms counted every pair of operands (minutes, gigabytes), and a huge
+    // power was lowered to that many factors. Each now ends
     // in a value or the limit's error within seconds.
     for script in [
         "syms x; s = x; for i = 1:4, s = s * s + x; end; for i = 1:3, s = atan2(s, x + 2); end; \
@@ -423,6 +424,10 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
          for i = 1:3, s = subs(s, x, x + s); end; for i = 1:3, s = sin(s) + cos(s); end; \
          c = simplify(s);",
         "syms x; s = x; for i = 1:8, s = subs(s, x, s^2); end; s = abs(s) - max(s, x); \
+         s = subs(s, x, x + s); c = rustcode(s);",
+        // A power of 2^27 lowered to that many copies of its base: gigabytes before the
+        // budget saw it.
+        "syms x; s = subs(x, x, x + x); for i = 1:9, s = subs(s, x, s^2); end; \
          s = subs(s, x, x + s); c = rustcode(s);",
     ] {
         let t = std::time::Instant::now();

@@ -237,6 +237,20 @@ enum Op {
     Recip(Id),
 }
 
+impl Op {
+    /// How many operands it has.
+    fn width(&self) -> u64 {
+        match self {
+            Op::Load(_) | Op::Lit(_) => 0,
+            Op::MulN { num, den, .. } => (num.len() + den.len()) as u64,
+            Op::AddN(ts) => ts.len() as u64,
+            Op::Call(_, a) => a.len() as u64,
+            Op::Neg(_) | Op::Recip(_) => 1,
+            Op::Mul(..) | Op::Add(..) | Op::Sub(..) | Op::Div(..) => 2,
+        }
+    }
+}
+
 /// One scope of SSA operations (the function body, or one arm of a branch).
 #[derive(Default)]
 struct Scope {
@@ -286,6 +300,9 @@ impl Lowering<'_> {
     }
 
     fn push(&mut self, op: Op) -> Id {
+        // An operation's work is its width: it is compared with those of its scope, and
+        // kept twice (in order, and in the memo).
+        crate::budget::charge(1 + op.width());
         if let Some(id) = self.lookup(&op) {
             return id;
         }
@@ -321,7 +338,9 @@ impl Lowering<'_> {
                 self.push(Op::AddN(terms))
             }
             Node::Pow(b, k) if *k > 0 => {
-                // A positive power on its own: repeated products of the base.
+                // A positive power on its own: repeated products of the base (pair sharing
+                // then squares); its copies are charged before they are made.
+                crate::budget::charge(*k as u64);
                 let bid = self.lower(b);
                 self.push(Op::MulN {
                     neg: false,
@@ -356,6 +375,7 @@ impl Lowering<'_> {
                     };
                     // A power contributes its base repeatedly; pair sharing then finds x·x
                     // wherever it recurs (2·x·x shares 2·x with 2·x·y).
+                    crate::budget::charge(u64::from(k.unsigned_abs()));
                     let id = self.lower(&b);
                     let target = if k < 0 { &mut den } else { &mut num };
                     for _ in 0..k.unsigned_abs() {
