@@ -429,13 +429,22 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
         // budget saw it.
         "syms x; s = subs(x, x, x + x); for i = 1:9, s = subs(s, x, s^2); end; \
          s = subs(s, x, x + s); c = rustcode(s);",
+        // The normal form's own work limit is per context, and a simplification makes many:
+        // seconds of polynomial products the statement's budget did not see.
+        "syms x; s = x; for i = 1:8, s = subs(s, x, s^2); end; \
+         for i = 1:3, s = subs(s, x, sin(s)); end; s = subs(s, x, s^2); \
+         for i = 1:4, s = subs(s, x, sin(s)); end; c = simplify(s);",
     ] {
+        // As the budget fuzz target runs them, at a hundredth of the session's limit: work
+        // the budget sees then stops in milliseconds.
+        let mut ses = session();
+        ses.set_symbolic_work_limit(100_000);
         let t = std::time::Instant::now();
-        if let Err(m) = run(script) {
-            assert!(m.contains("limit"), "{script}: {m}");
+        if let Err(e) = ses.run(script) {
+            assert!(e.message.contains("limit"), "{script}: {e}");
         }
         assert!(
-            t.elapsed() < std::time::Duration::from_secs(5),
+            t.elapsed() < std::time::Duration::from_secs(1),
             "{script}: {:?}",
             t.elapsed()
         );

@@ -595,8 +595,11 @@ impl Ctx {
         self.work.get() > self.budget
     }
 
-    /// Spends `n` units of work; `None` once the budget is spent.
+    /// Spends `n` units of work; `None` once the budget is spent. The units are drawn from
+    /// the task's [`crate::budget`] too, so that the many contexts of one statement cannot
+    /// together run without bound.
     pub(crate) fn charge(&self, n: usize) -> Option<()> {
+        crate::budget::charge(n as u64);
         let w = self.work.get().saturating_add(n as u64);
         self.work.set(w);
         if w > self.budget {
