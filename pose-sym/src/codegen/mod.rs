@@ -28,13 +28,15 @@ pub mod catalog;
 pub mod committed;
 pub mod emit;
 pub mod foreign;
+mod form;
 pub mod jacobian;
 pub mod model;
 pub mod names;
+mod signature;
+mod tokens;
 
 use crate::construct::Sequence;
 use crate::ops::OpCount;
-use crate::simplify::Simplifier;
 use emit::Body;
 use model::{Fresh, Kind, Value};
 use proc_macro2::TokenStream;
@@ -517,83 +519,21 @@ pub fn generate_lanes(
     generate_in(item, lanes, Some((&emit::LANES, simplified)))
 }
 
-/// [`generate`], or with a lane `syntax` and the scalar kernel's form, [`generate_lanes`].
+/// [`generate`], or with a lane `syntax` and the scalar kernel's form, [`generate_lanes`]:
+/// the stages in order — the signature read ([`signature`]), the body evaluated over
+/// pose-sym ([`Eval`]), the form chosen and lowered ([`form`]), the tokens written
+/// ([`tokens`]).
 fn generate_in(
     item: &syn::ItemFn,
     real: &syn::Path,
     lanes: Option<(&dyn emit::Syntax, bool)>,
 ) -> syn::Result<Option<Kernel>> {
-    let sig = &item.sig;
-    if !sig.generics.params.is_empty() {
-        return err(
-            sig.generics.span(),
-            "a kernel spec takes no generics: it is made generic over the scalar",
-        );
-    }
-    let mut params = Vec::new();
-    for input in &sig.inputs {
-        match input {
-            syn::FnArg::Typed(pt) => {
-                let syn::Pat::Ident(pi) = &*pt.pat else {
-                    return err(pt.pat.span(), "expected a parameter name");
-                };
-                let name = pi.ident.to_string();
-                // Rust's prelude variants cannot be a parameter's name (`None: T` is a
-                // pattern, not a binding).
-                if ["None", "Some", "Ok", "Err"].contains(&name.as_str()) {
-                    return err(
-                        pi.ident.span(),
-                        format!("a parameter cannot be named '{name}', one of Rust's prelude variants: rename it"),
-                    );
-                }
-                if params.iter().any(|(p, _)| *p == name) {
-                    return err(
-                        pi.ident.span(),
-                        format!("the parameter '{name}' is declared twice"),
-                    );
-                }
-                params.push((name, kind_of(&pt.ty)?));
-            }
-            syn::FnArg::Receiver(r) => return err(r.span(), "a kernel spec has no `self`"),
-        }
-    }
-    // The generated code names each parameter's elements (`r_0`, `r_1` for `r: Vec2`): no
-    // parameter may have one of those names, or the element would shadow it.
-    for (p, k) in &params {
-        if k.is_scalar() {
-            continue;
-        }
-        let fields: Vec<String> = k.symbols(p).iter().map(|s| s.to_string()).collect();
-        for input in &sig.inputs {
-            if let syn::FnArg::Typed(pt) = input {
-                if let syn::Pat::Ident(pi) = &*pt.pat {
-                    let n = pi.ident.to_string();
-                    if n != *p && fields.contains(&n) {
-                        return err(
-                            pi.ident.span(),
-                            format!(
-                                "the parameter '{n}' has the name of an element of '{p}' ({}): rename it",
-                                fields.join(", ")
-                            ),
-                        );
-                    }
-                }
-            }
-        }
-    }
-    let parts = match &sig.output {
-        syn::ReturnType::Type(_, ty) => kinds_of(ty)?,
-        syn::ReturnType::Default => return err(sig.span(), "a kernel spec needs a return kind"),
-    };
-    let ret = match parts.as_slice() {
-        [k] => *k,
-        many => Kind::Vec(many.iter().map(|k| k.size()).sum()),
-    };
-    let stmts = &item.block.stmts;
-    let body_expr = match stmts.as_slice() {
-        [syn::Stmt::Expr(e, None)] => e,
-        _ => return err(item.block.span(), "a kernel body is one expression"),
-    };
+    let signature::Signature {
+        params,
+        parts,
+        ret,
+        body: body_expr,
+    } = signature::read(item)?;
     let mut ev = Eval {
         params: &params,
         ret: parts[0],
@@ -629,161 +569,12 @@ fn generate_in(
             ),
         );
     }
-    // The simplified variant, under the inputs' side relations.
-    let mut asm = crate::assume::Assumptions::new();
-    for (p, k) in &params {
-        for (l, r) in k.relations(&k.symbols(p)) {
-            asm.assume_relation(l, r);
-        }
-    }
-    let simp = Simplifier::with_assumptions(asm);
     let definition = raw.clone();
-    let lr = emit::lower(&raw);
-    // The simplified variant is tried when the inlined definition is small enough to be
-    // worth it (large branchy bodies such as SE(3) log are emitted as defined).
-    let inlined = raw.inline_lets();
-    let size: usize = {
-        let mut seen = crate::fxhash::FxHashSet::default();
-        for leaf in inlined.leaves() {
-            for e in leaf {
-                e.visit(&mut |x| {
-                    seen.insert(x.clone());
-                });
-            }
-        }
-        seen.len()
-    };
-    // Sharing hides how large a polynomial normal form gets: a chain of products has few
-    // distinct nodes but an expansion exponential in its length. The written-out size
-    // bounds that work, so long chains are emitted as defined (near-linear in the chain).
-    let written: usize = inlined
-        .leaves()
-        .iter()
-        .flat_map(|l| l.iter())
-        .fold(0usize, |n, e| {
-            n.saturating_add(e.tree_size_capped(MAX_SIMPLIFY_WRITTEN + 1))
-        });
-    let try_simplified = match lanes {
-        Some((_, simplified)) => simplified,
-        None => size <= MAX_SIMPLIFY_NODES && written <= MAX_SIMPLIFY_WRITTEN,
-    };
-    let candidate = try_simplified.then(|| {
-        let b = inlined.map(&mut |v| simp.simplify_all(v).exprs);
-        let l = emit::lower(&b);
-        (b, l)
-    });
-    let (body, mut lowered, is_simp) = match candidate {
-        Some((b, l)) if lanes.is_some() || l.ops.total() < lr.ops.total() => (b, l, true),
-        _ => (raw, lr, false),
-    };
-    if let Some((syntax, _)) = lanes {
-        lowered.body = emit::lower_in(&body.selects(), syntax).body;
-    }
-
-    let name = sig.ident.clone();
-    let vis = &item.vis;
-    let arr = |k: Kind| -> TokenStream {
-        if k.is_scalar() {
-            quote! { T }
-        } else {
-            let n = proc_macro2::Literal::usize_unsuffixed(k.size());
-            quote! { [T; #n] }
-        }
-    };
-    let mut args = Vec::new();
-    let mut loads = Vec::new();
-    for (p, k) in &params {
-        let id = format_ident!("{}", p);
-        if k.is_scalar() {
-            args.push(quote! { #id: T });
-        } else {
-            let a = arr(*k);
-            args.push(quote! { #id: &#a });
-            let fields: Vec<_> = k
-                .symbols(p)
-                .iter()
-                .map(|s| format_ident!("{}", s.to_string()))
-                .collect();
-            loads.push(quote! { #[allow(unused_variables)] let [#(#fields),*] = *#id; });
-        }
-    }
-    let inner = &lowered.body;
-    let (ret_ty, result) = if parts.len() > 1 {
-        // A tuple: the flat outputs split into each part.
-        let total = parts.iter().map(|k| k.size()).sum::<usize>();
-        let names: Vec<_> = (0..total).map(|i| format_ident!("o{}", i)).collect();
-        let mut at = 0;
-        let mut tys = Vec::new();
-        let mut vals = Vec::new();
-        for k in &parts {
-            let n = k.size();
-            let slice = &names[at..at + n];
-            tys.push(arr(*k));
-            vals.push(if k.is_scalar() {
-                quote! { #(#slice)* }
-            } else {
-                quote! { [#(#slice),*] }
-            });
-            at += n;
-        }
-        (
-            quote! { (#(#tys),*) },
-            quote! { let [#(#names),*] = #inner; (#(#vals),*) },
-        )
-    } else if ret.is_scalar() {
-        (arr(ret), quote! { let [r] = #inner; r })
-    } else {
-        (arr(ret), quote! { #inner })
-    };
-    let user_docs: Vec<&syn::Attribute> = item
-        .attrs
-        .iter()
-        .filter(|a| a.path().is_ident("doc"))
-        .collect();
-    // `#[inline]` unless the item asks for another inlining (the lane forms: always).
-    let inline = item
-        .attrs
-        .iter()
-        .find(|a| a.path().is_ident("inline"))
-        .map_or_else(|| quote! { #[inline] }, |a| quote! { #a });
+    let (body, lowered, is_simp) = form::choose(raw, &params, lanes);
+    let tokens = tokens::kernel(item, real, &params, &parts, ret, &body, &lowered, is_simp);
     let c = lowered.ops;
-    let mut doc = vec![
-        String::new(),
-        format!("Generated by pose-codegen: {}", ops_line(c, is_simp)),
-        String::new(),
-        "```text".to_string(),
-    ];
-    let first = doc.len();
-    describe(&body, 0, &mut doc);
-    if doc.len() - first > MAX_DESCRIBED_LINES {
-        let more = doc.len() - first - MAX_DESCRIBED_LINES;
-        doc.truncate(first + MAX_DESCRIBED_LINES);
-        doc.push(format!("… {more} more lines: see the code"));
-    }
-    doc.push("```".to_string());
-    let doc_attrs: Vec<TokenStream> = doc
-        .iter()
-        .map(|d| {
-            let d = if d.is_empty() {
-                String::new()
-            } else {
-                format!(" {d}")
-            };
-            quote! { #[doc = #d] }
-        })
-        .collect();
-    let tokens = quote! {
-        #(#user_docs)*
-        #(#doc_attrs)*
-        #inline
-        #[allow(unused_parens, clippy::all)]
-        #vis fn #name<T: #real>(#(#args),*) -> #ret_ty {
-            #(#loads)*
-            #result
-        }
-    };
     Ok(Some(Kernel {
-        name: sig.ident.to_string(),
+        name: item.sig.ident.to_string(),
         params,
         ret,
         parts,
