@@ -68,3 +68,28 @@ fn a_body_of_another_kind_than_the_return_is_refused_at_the_body() {
         "the body is a UnitQuaternion but the spec returns SO3",
     );
 }
+
+#[test]
+fn brackets_nested_thousands_deep_are_an_error_not_a_stack_overflow() {
+    // Two thousand nested blocks overflowed the parser's stack on a fuzzer's main thread.
+    for (open, close) in [("{", "}"), ("(", ")"), ("[", "]")] {
+        let spec = format!(
+            "pub fn f(a: SO3) -> SO3 {{ {}a{} }}",
+            open.repeat(4000),
+            close.repeat(4000)
+        );
+        let e = pose_sym::codegen::generate_str(&spec)
+            .err()
+            .expect("refused");
+        assert!(e.to_string().contains("nest more than 128 deep"), "{e}");
+        let tokens: proc_macro2::TokenStream = spec.parse().unwrap();
+        assert!(pose_sym::codegen::expand(tokens).is_err());
+    }
+    // A body nested a little is still read.
+    let spec = format!(
+        "pub fn f(a: SO3) -> SO3 {{ {}a{} }}",
+        "(".repeat(20),
+        ")".repeat(20)
+    );
+    assert!(pose_sym::codegen::generate_str(&spec).is_ok());
+}

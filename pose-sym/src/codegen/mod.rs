@@ -636,8 +636,39 @@ impl syn::parse::Parse for Specs {
     }
 }
 
+/// The deepest a spec's brackets may nest: the parser recurses once a level, and a few
+/// thousand levels overflow the stack of the thread it runs on (a compiler's, a fuzzer's).
+/// A kernel's body nests a handful.
+pub const MAX_SPEC_NESTING: usize = 128;
+
+/// Refuses tokens whose groups (`()`, `[]`, `{}`) nest deeper than [`MAX_SPEC_NESTING`], at
+/// the first group too deep; walked with an explicit stack, so the check itself cannot
+/// overflow.
+fn check_nesting(tokens: &TokenStream) -> syn::Result<()> {
+    let mut stack = vec![tokens.clone().into_iter()];
+    while let Some(top) = stack.last_mut() {
+        match top.next() {
+            Some(proc_macro2::TokenTree::Group(g)) => {
+                if stack.len() >= MAX_SPEC_NESTING {
+                    return err(
+                        g.span(),
+                        format!("brackets nest more than {MAX_SPEC_NESTING} deep in this spec"),
+                    );
+                }
+                stack.push(g.stream().into_iter());
+            }
+            Some(_) => {}
+            None => {
+                stack.pop();
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Expands the whole input of `kernel!` (what the proc-macro calls).
 pub fn expand(input: TokenStream) -> syn::Result<TokenStream> {
+    check_nesting(&input)?;
     let specs: Specs = syn::parse2(input)?;
     let mut out = TokenStream::new();
     for item in &specs.items {
@@ -657,7 +688,17 @@ pub const LANE_FUNCS: &[crate::Func] = {
 
 /// Generates one kernel from spec text (for `pose codegen` and tests).
 pub fn generate_str(spec: &str) -> syn::Result<Kernel> {
-    let specs: Specs = syn::parse_str(spec)?;
+    // Lexed by proc-macro2 (syn's token buffer recurses once a group), then checked.
+    let tokens: TokenStream = spec
+        .parse()
+        .map_err(|e: proc_macro2::LexError| {
+            syn::Error::new(
+                e.span(),
+                "the spec is not Rust tokens: an unclosed string, comment or bracket, or a character Rust does not use",
+            )
+        })?;
+    check_nesting(&tokens)?;
+    let specs: Specs = syn::parse2(tokens)?;
     match specs.items.as_slice() {
         [item] => generate(item, &specs.real),
         _ => err(
