@@ -78,9 +78,7 @@ fn brackets_nested_thousands_deep_are_an_error_not_a_stack_overflow() {
             open.repeat(4000),
             close.repeat(4000)
         );
-        let e = pose_sym::codegen::generate_str(&spec)
-            .err()
-            .expect("refused");
+        let e = pose_sym::codegen::generate_str(&spec).expect_err("refused");
         assert!(e.to_string().contains("nest more than 128 deep"), "{e}");
         let tokens: proc_macro2::TokenStream = spec.parse().unwrap();
         assert!(pose_sym::codegen::expand(tokens).is_err());
