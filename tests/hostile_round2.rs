@@ -399,6 +399,13 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
         // The session goes on with s as it was.
         ses.run("y = double(subs(s, x, 0.25));").unwrap();
     }
+    // A series of an expression nested 8,192 deep (within the budget's depth) recursed past
+    // the stack of the thread it ran on (found by the budget fuzz target: a segfault on its
+    // 8 MB main thread; this test's thread has 2 MB): an error naming the depth.
+    fails_with(
+        "syms x; s = x; for i = 1:13, s = subs(s, x, sin(s)); end; c = taylor(s, x, 'Order', 3);",
+        "nests 8192 deep, more than the 500",
+    );
     // The subs loop ends (a value here) within the budget's time.
     let t = std::time::Instant::now();
     let r = run("syms x; s = x; for i=1:20, s = subs(s, x, x + s); end");

@@ -26,6 +26,9 @@ const EXTRA: i32 = 8;
 /// Why there is no Taylor polynomial.
 pub type SeriesError = String;
 
+/// The deepest expression [`taylor`] expands.
+pub const MAX_SERIES_DEPTH: u32 = 500;
+
 /// `(x − a)^lo · Σ c[k] (x − a)^k`, known up to but excluding the power `lo + c.len()`.
 #[derive(Clone, Debug)]
 struct Series {
@@ -383,6 +386,15 @@ impl Builder<'_> {
 /// (MATLAB's `taylor(f, x, a, 'Order', n)`), or why there is none: `e` is not analytic at the
 /// point (a pole, `abs`/`sqrt`/`max`/`sign` where their argument is 0 or ties, an unknown sign).
 pub fn taylor(e: &Expr, x: &Symbol, at: &Expr, order: usize) -> Result<Expr, SeriesError> {
+    // The series of a node is built from its children's, recursively, each level a few
+    // kilobytes of stack: deeper than this would overflow a thread's stack (a test's 2 MB)
+    // well before the budget's depth limit.
+    if e.depth() > MAX_SERIES_DEPTH {
+        return Err(format!(
+            "the expression nests {} deep, more than the {MAX_SERIES_DEPTH} a series is taken of (simplify it or substitute numbers first)",
+            e.depth()
+        ));
+    }
     let order = order as i32;
     let mut b = Builder {
         x,
