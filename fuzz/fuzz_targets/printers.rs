@@ -133,7 +133,18 @@ fuzz_target!(|data: &[u8]| {
                 (pose::sym::Symbol::new(n), Expr::num(r.unwrap_or(Rat::ONE)))
             })
             .collect();
-        let steady = match (
+        // A sine or cosine of an argument past 10^4 turns the two forms' last-bit roundings
+        // of that argument into differences of 1e-12 and more, which a pole downstream
+        // amplifies (cos of 3.9e8 under a division: 4e-6 seen): no numeric verdict there.
+        let mut wild = false;
+        a.visit(&mut |s| {
+            if let pose::sym::Node::Call(Func::Sin | Func::Cos, args) = s.node() {
+                if pose::sym::eval::eval(&args[0], &env).is_ok_and(|v: f64| v.abs() > 1e4) {
+                    wild = true;
+                }
+            }
+        });
+        let steady = !wild && match (
             pose::sym::eval::eval(&a, &env),
             pose::sym::eval::eval(&e.subs(&nudged), &env),
         ) {
