@@ -16,6 +16,9 @@
 //! | a numeric matrix printed, in elements | [`MAX_PRINT_ELEMENTS`] |
 //! | the arithmetic of one product, inverse, solve, det, expm, eig … | [`MAX_WORK`] |
 //! | the symbolic work of one top-level statement (expressions built, nodes substituted or printed) | [`MAX_SYMBOLIC_WORK`] |
+//! | the nesting of a symbolic expression | `pose_sym::budget::MAX_DEPTH` (10,000) |
+//! | the nesting of an expression `taylor` expands | `pose_sym::series::MAX_SERIES_DEPTH` (500) |
+//! | the nesting of brackets in a kernel spec (`pose codegen`, `kernel!`) | `pose_sym::codegen::MAX_SPEC_NESTING` (128) |
 
 use super::{err, R};
 use pose_sym::lang::ast::Span;
