@@ -406,6 +406,25 @@ fn symbolic_work_is_bounded_and_the_session_survives_it() {
         "syms x; s = x; for i = 1:13, s = subs(s, x, sin(s)); end; c = taylor(s, x, 'Order', 3);",
         "nests 8192 deep, more than the 500",
     );
+    // The code of an expression nested 8,192 deep writes its single-use values inline, and
+    // formatting it recursed past the stack (a segfault in the budget fuzz target): the
+    // code is printed unformatted instead. On a thread of a main thread's 8 MB, as the
+    // fuzzer's: the walks of an expression this deep need more than a test thread's 2 MB
+    // (the `pose` command runs statements on a larger stack).
+    let r = std::thread::Builder::new()
+        .stack_size(8 << 20)
+        .spawn(|| {
+            run(
+                "syms x; s = subs(x, x, x + x); for i = 1:12, s = subs(s, x, sin(s)); end; \
+                 c = rustcode(s);",
+            )
+        })
+        .unwrap()
+        .join()
+        .unwrap();
+    if let Err(m) = r {
+        assert!(m.contains("limit"), "{m}");
+    }
     // The issue's subs loop ends (a value here) within the budget's time.
     let t = std::time::Instant::now();
     let r = run("syms x; s = x; for i=1:20, s = subs(s, x, x + s); end");

@@ -69,10 +69,7 @@ pub struct Kernel {
 impl Kernel {
     /// The expansion as formatted Rust source (prettyplease).
     pub fn source(&self) -> String {
-        match syn::parse2::<syn::File>(self.tokens.clone()) {
-            Ok(f) => prettyplease::unparse(&f),
-            Err(_) => self.tokens.to_string(),
-        }
+        formatted(&self.tokens)
     }
 }
 
@@ -755,6 +752,17 @@ pub fn expression_source(name: &str, exprs: &[crate::Expr]) -> String {
             #result
         }
     };
+    formatted(&tokens)
+}
+
+/// Generated tokens as formatted source (prettyplease), or as they are where they nest
+/// deeper than [`MAX_SPEC_NESTING`]: syn's parser and prettyplease recurse once a level, and
+/// the code of an expression nested thousands deep (single-use values are written inline)
+/// would overflow the stack.
+fn formatted(tokens: &TokenStream) -> String {
+    if check_nesting(tokens).is_err() {
+        return tokens.to_string();
+    }
     match syn::parse2::<syn::File>(tokens.clone()) {
         Ok(f) => prettyplease::unparse(&f),
         Err(_) => tokens.to_string(),
