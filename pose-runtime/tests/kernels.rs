@@ -843,47 +843,48 @@ fn check_groups(groups: &[&str]) {
     assert!(checked >= N / 10 * entries.len());
 }
 
+/// The catalog's groups as the tests below split them: each test checks one slice.
+const SPLIT: [&[&str]; 5] = [
+    &["SO2", "SE2", "Twist2", "Twist3", "Plucker"],
+    &["SO3"],
+    &["SE3", "UnitQuaternion"],
+    &["VQPose"],
+    &["UnitDualQuaternion"],
+];
+
 #[test]
 fn every_so2_se2_twist_and_line_kernel_matches_its_definition_and_a_reference() {
-    check_groups(&["SO2", "SE2", "Twist2", "Twist3", "Plucker"]);
+    check_groups(SPLIT[0]);
 }
 
 #[test]
 fn every_so3_kernel_matches_its_definition_and_a_reference() {
-    check_groups(&["SO3"]);
+    check_groups(SPLIT[1]);
 }
 
 #[test]
 fn every_se3_and_unit_quaternion_kernel_matches_its_definition_and_a_reference() {
-    check_groups(&["SE3", "UnitQuaternion"]);
+    check_groups(SPLIT[2]);
 }
 
 #[test]
 fn every_vq_pose_kernel_matches_its_definition_and_a_reference() {
-    check_groups(&["VQPose"]);
+    check_groups(SPLIT[3]);
 }
 
 #[test]
 fn every_unit_dual_quaternion_kernel_matches_its_definition_and_a_reference() {
-    check_groups(&["UnitDualQuaternion"]);
+    check_groups(SPLIT[4]);
 }
 
 #[test]
 fn every_catalog_group_is_checked() {
-    let checked = [
-        "SO2",
-        "SE2",
-        "Twist2",
-        "Twist3",
-        "Plucker",
-        "SO3",
-        "SE3",
-        "UnitQuaternion",
-        "VQPose",
-        "UnitDualQuaternion",
-    ];
     for e in CATALOG {
-        assert!(checked.contains(&e.group), "{} is not checked", e.group);
+        assert!(
+            SPLIT.iter().any(|g| g.contains(&e.group)),
+            "{} is not checked",
+            e.group
+        );
     }
 }
 

@@ -5,14 +5,20 @@
 
 use pose_sym::codegen::committed::{groups, kernel_files, COMMAND, DIR};
 
+/// The generated files, made once for both tests (generating them is most of the time).
+fn files() -> &'static [(String, String)] {
+    static FILES: std::sync::OnceLock<Vec<(String, String)>> = std::sync::OnceLock::new();
+    FILES.get_or_init(|| kernel_files(&groups()).unwrap())
+}
+
 #[test]
 fn the_committed_kernels_are_what_the_generator_makes() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("..")
         .join(DIR);
-    let files = kernel_files(&groups()).unwrap();
+    let files = files();
     let mut stale = Vec::new();
-    for (name, text) in &files {
+    for (name, text) in files {
         match std::fs::read_to_string(dir.join(name)) {
             Ok(committed) if committed == *text => {}
             Ok(committed) => {
@@ -41,7 +47,7 @@ fn the_committed_kernels_are_what_the_generator_makes() {
 
 #[test]
 fn every_kernel_is_filed_once_under_its_group() {
-    let files = kernel_files(&groups()).unwrap();
+    let files = files();
     for e in pose_sym::codegen::catalog::CATALOG {
         let name = e
             .spec
